@@ -23,7 +23,17 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1")
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 
 option(FORKBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-if(FORKBENCH_SANITIZE)
+# The libFuzzer targets of the input parsers (fuzz/). Needs clang; everything is built with
+# libFuzzer's coverage instrumentation and the sanitizers, so one build folder serves both
+# the fuzz targets and a sanitized test pass.
+option(FORKBENCH_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies FORKBENCH_SANITIZE)" OFF)
+if(FORKBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FORKBENCH_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(FORKBENCH_SANITIZE OR FORKBENCH_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -59,6 +69,9 @@ add_subdirectory(calibration)
 add_subdirectory(reports)
 add_subdirectory(app)
 add_subdirectory(benchmarks)
+if(FORKBENCH_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

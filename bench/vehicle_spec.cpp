@@ -281,8 +281,9 @@ std::vector<T> readArraySection(const JsonObject& root, const std::string& key, 
 
 }  // namespace
 
-VehicleSpec readVehicleSpec(const std::string& path) {
-    const nlohmann::json doc = readJsonFile(path);
+namespace {
+
+VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path) {
     const JsonObject root(doc, path, "");
     VehicleSpec spec;
     spec.file = path;
@@ -343,6 +344,14 @@ VehicleSpec readVehicleSpec(const std::string& path) {
     validateVehicleSpec(spec);
     applyExtensions(spec, extensions, path + ": extensions");
     return spec;
+}
+
+}  // namespace
+
+VehicleSpec readVehicleSpec(const std::string& path) { return parseVehicleSpec(readJsonFile(path), path); }
+
+VehicleSpec readVehicleSpecText(const std::string& text, const std::string& path) {
+    return parseVehicleSpec(parseJsonText(text, path), path);
 }
 
 void validateVehicleSpec(const VehicleSpec& spec) {

@@ -179,6 +179,10 @@ struct VehicleSpec {
 /// file, the field and the value.
 VehicleSpec readVehicleSpec(const std::string& path);
 
+/// The same from the JSON text of the entry file `path` (named in messages; subsystem files
+/// and meshes are still looked up beside it).
+VehicleSpec readVehicleSpecText(const std::string& text, const std::string& path);
+
 /// Throws InputError if the spec is inconsistent (duplicate names, unknown bodies,
 /// topology not a tree rooted at ground, ...). Called by readVehicleSpec; public so that
 /// code which edits a spec (calibration, extensions) can re-check it.

@@ -154,13 +154,7 @@ CalibrationSpec parseCalibrationSpec(const nlohmann::json& doc, const std::strin
 CalibrationSpec readCalibrationSpec(const std::string& path) { return parseCalibrationSpec(readJsonFile(path), path); }
 
 CalibrationSpec readCalibrationSpecText(const std::string& text, const std::string& file) {
-    nlohmann::json doc;
-    try {
-        doc = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(file + ": not valid JSON (" + e.what() + ")");
-    }
-    return parseCalibrationSpec(doc, file);
+    return parseCalibrationSpec(parseJsonText(text, file), file);
 }
 
 const std::string& defaultCalibrationSpecText() {

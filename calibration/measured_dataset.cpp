@@ -138,14 +138,21 @@ std::vector<std::string> findRunFiles(const std::string& folder, const TestDefin
     return files;
 }
 
-}  // namespace
-
-TimeHistory readMeasuredCsv(const std::string& path, const TestDefinition& test) {
-    TimeHistory h = readTimeHistoryCsv(path);
+TimeHistory checkedMeasuredCsv(const std::string& path, TimeHistory h, const TestDefinition& test) {
     checkColumns(path, h, test);
     checkTimeBase(path, h, test);
     for (auto& c : h.channels) c.unit = "m/s^2";
     return h;
+}
+
+}  // namespace
+
+TimeHistory readMeasuredCsv(const std::string& path, const TestDefinition& test) {
+    return checkedMeasuredCsv(path, readTimeHistoryCsv(path), test);
+}
+
+TimeHistory readMeasuredCsv(std::istream& in, const std::string& file, const TestDefinition& test) {
+    return checkedMeasuredCsv(file, readTimeHistoryCsv(in, file), test);
 }
 
 MeasuredDataset readMeasuredDataset(const std::string& folder) {

@@ -33,6 +33,8 @@ MeasuredDataset readMeasuredDataset(const std::string& folder);
 /// One measured-layout CSV checked against `test` as described above.
 /// @throws InputError naming file, line and column.
 TimeHistory readMeasuredCsv(const std::string& path, const TestDefinition& test);
+/// The same from a stream holding the text of `file` (named in messages).
+TimeHistory readMeasuredCsv(std::istream& in, const std::string& file, const TestDefinition& test);
 
 /// Run-to-run scatter of one channel.
 struct ChannelRepeatability {

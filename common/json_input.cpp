@@ -19,10 +19,16 @@ std::string describe(const nlohmann::json& value) {
 nlohmann::json readJsonFile(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseJsonText(text.str(), path);
+}
+
+nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
     try {
-        return nlohmann::json::parse(in);
+        return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(path + ": not valid JSON (" + e.what() + ")");
+        throw InputError(file + ": not valid JSON (" + e.what() + ")");
     }
 }
 

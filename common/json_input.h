@@ -17,6 +17,8 @@ namespace forkbench {
 
 /// Parse a JSON file; throws InputError naming the file on I/O or syntax errors.
 nlohmann::json readJsonFile(const std::string& path);
+/// Parse JSON text read from `file` (named in the message of a syntax error).
+nlohmann::json parseJsonText(const std::string& text, const std::string& file);
 
 class JsonObject {
 public:

@@ -94,11 +94,12 @@ ObstacleDefinition readObstacle(const JsonObject& root) {
     return obstacle;
 }
 
-}  // namespace
+std::string testFile(const std::string& folder) {
+    return (std::filesystem::path(folder) / "test.json").string();
+}
 
-TestDefinition readTestDefinition(const std::string& folder) {
-    const std::string file = (std::filesystem::path(folder) / "test.json").string();
-    const nlohmann::json json = readJsonFile(file);
+TestDefinition parseTestDefinition(const nlohmann::json& json, const std::string& folder) {
+    const std::string file = testFile(folder);
     const JsonObject root(json, file, "");
 
     TestDefinition test;
@@ -143,6 +144,16 @@ TestDefinition readTestDefinition(const std::string& folder) {
     // Descriptive fields (description, sensor_locations, lowpass_type, ...) are ignored on
     // purpose: the data format allows them, so unknown keys are not rejected here.
     return test;
+}
+
+}  // namespace
+
+TestDefinition readTestDefinition(const std::string& folder) {
+    return parseTestDefinition(readJsonFile(testFile(folder)), folder);
+}
+
+TestDefinition readTestDefinitionText(const std::string& text, const std::string& folder) {
+    return parseTestDefinition(parseJsonText(text, testFile(folder)), folder);
 }
 
 }  // namespace forkbench

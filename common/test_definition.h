@@ -38,4 +38,7 @@ struct TestDefinition {
 /// format; descriptive extra fields are ignored. @throws InputError naming file and field.
 TestDefinition readTestDefinition(const std::string& folder);
 
+/// The same from the JSON text of `<folder>/test.json` (the file messages name).
+TestDefinition readTestDefinitionText(const std::string& text, const std::string& folder);
+
 }  // namespace forkbench

@@ -67,6 +67,10 @@ std::string location(const std::string& path, std::size_t line, const std::strin
 TimeHistory readTimeHistoryCsv(const std::string& path, const CsvReadOptions& options) {
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open file");
+    return readTimeHistoryCsv(in, path, options);
+}
+
+TimeHistory readTimeHistoryCsv(std::istream& in, const std::string& path, const CsvReadOptions& options) {
     std::string line;
     if (!std::getline(in, line)) throw InputError(path + ": file is empty (expected a header line)");
     if (!line.empty() && line.back() == '\r') line.pop_back();

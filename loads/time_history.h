@@ -5,6 +5,7 @@
 /// CSV layout (../shared/data-format.md): header line, comma separated, first column
 /// `time_s`, then one column per channel. A column name may carry its unit in brackets,
 /// `hub_FL_Fz [N]`; measured acceleration columns carry none (their unit is m/s^2).
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ struct CsvReadOptions {
 /// strictly increasing or not uniform.
 /// @throws InputError
 TimeHistory readTimeHistoryCsv(const std::string& path, const CsvReadOptions& options = {});
+
+/// The same from a stream holding the text of `file` (named in messages).
+TimeHistory readTimeHistoryCsv(std::istream& in, const std::string& file, const CsvReadOptions& options = {});
 
 /// Column header text for a channel: `name [unit]`, or `name` if the unit is empty.
 std::string csvColumnName(const Channel& channel);

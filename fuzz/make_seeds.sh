@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Writes the seed corpus (corpus/<target>/) from the bundled data. Run from anywhere; needs jq.
+# The vehicle seeds are whole vehicle files with their subsystem files inlined and each mesh
+# solid replaced by a box of the same mass (the fuzz target reads no file but its input).
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+data="$here/../data"
+corpus="$here/corpus"
+rm -rf "$corpus"
+mkdir -p "$corpus"/{vehicle_spec,calibration_spec,test_definition,time_history_csv,measured_csv}
+
+inline_vehicle='
+def box: {shape: "box", mass_kg: .mass_kg, center_m: .mesh_position_m, size_m: [0.5, 0.5, 0.5]};
+.bodies = $bodies[0]
+| walk(if type == "object" and has("mesh")
+       then (if has("shape") then ({name} + box) else {name, parts: [box]} end)
+       else . end)'
+for dir in "$data"/vehicles/*/; do
+  truck=$(basename "$dir")
+  jq -c --slurpfile bodies "$dir/bodies.json" "$inline_vehicle" "$dir/vehicle.json" \
+    > "$corpus/vehicle_spec/$truck.json"
+done
+
+jq -c . "$data/calibration/published.json" > "$corpus/calibration_spec/published.json"
+for dir in "$data"/tests/*/; do
+  jq -c . "$dir/test.json" > "$corpus/test_definition/$(basename "$dir").json"
+done
+
+head -n 6 "$data/tests/traigo80-bump-11kmh/average.csv" > "$corpus/time_history_csv/average_head.csv"
+printf 'time_s,hub_FL_Fz [N],pitch [rad]\r\n0,1.5e4,0\r\n0.001,1.51e4,-2.5e-4\r\n0.002,1.49e4,1e-3\r\n' \
+  > "$corpus/time_history_csv/units_crlf.csv"
+
+# The measured_csv target checks against sensors FL and CH, 4 samples at 1 kHz.
+printf 'time_s,FL_ax,FL_az,CH_ax,CH_ay,CH_az\n0,0.1,-0.2,0.01,0,0.3\n0.001,0.2,-0.1,0.02,0.001,0.25\n0.002,0.15,0.4,-0.01,0,0.2\n0.003,0.1,0.5,0,0.002,0.1\n' \
+  > "$corpus/measured_csv/fl_ch.csv"
+printf 'time_s,FL_ax [m/s^2],FL_az [m/s^2],CH_ax,CH_ay,CH_az\n0,0,0,0,0,0\n0.001,1,2,3,4,5\n0.002,1,2,3,4,5\n0.003,1,2,3,4,5\n' \
+  > "$corpus/measured_csv/units.csv"
