@@ -29,6 +29,9 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
         return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         throw InputError(file + ": not valid JSON (" + e.what() + ")");
+    } catch (const nlohmann::json::out_of_range& e) {
+        // A number beyond the range of a double (1e999): the parser has no NaN or inf.
+        throw InputError(file + ": a number is out of range (" + e.what() + "), expected a finite double");
     }
 }
 

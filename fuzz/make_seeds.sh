@@ -21,6 +21,10 @@ for dir in "$data"/vehicles/*/; do
     > "$corpus/vehicle_spec/$truck.json"
 done
 
+# One seed switches model extensions on (bench/extensions/), with a parameter set.
+jq -c '.extensions = [{"id": "battery_rattle", "gap_m": 0.002}, {"id": "rear_backlash"}]' \
+  "$corpus/vehicle_spec/traigo80.json" > "$corpus/vehicle_spec/traigo80_extensions.json"
+
 jq -c . "$data/calibration/published.json" > "$corpus/calibration_spec/published.json"
 for dir in "$data"/tests/*/; do
   jq -c . "$dir/test.json" > "$corpus/test_definition/$(basename "$dir").json"

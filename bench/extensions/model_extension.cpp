@@ -59,16 +59,18 @@ ExtensionSetting parseExtensionSetting(const std::string& text) {
 void applyExtensions(VehicleSpec& spec, const std::vector<ExtensionSetting>& settings, const std::string& where) {
     for (const ExtensionSetting& setting : settings) {
         const ModelExtension& ext = findExtension(setting.id);
+        // parameters() returns a new vector each call: keep one, `param` points into it.
+        const std::vector<ExtensionParameter> parameters = ext.parameters();
         std::map<std::string, double> values;
-        for (const auto& p : ext.parameters()) values[p.name] = p.defaultValue;
+        for (const auto& p : parameters) values[p.name] = p.defaultValue;
         for (const auto& [key, value] : setting.values) {
             const ExtensionParameter* param = nullptr;
-            for (const auto& p : ext.parameters())
+            for (const auto& p : parameters)
                 if (p.name == key) param = &p;
             std::ostringstream msg;
             if (!param) {
                 msg << where << ": extension " << setting.id << " has no parameter \"" << key << "\" (parameters:";
-                for (const auto& p : ext.parameters()) msg << " " << p.name;
+                for (const auto& p : parameters) msg << " " << p.name;
                 msg << ")";
                 throw InputError(msg.str());
             }
