@@ -7,6 +7,7 @@ add_library(forkbench_bench
   tmeasy_vertical.cpp
   vehicle_spec.cpp
   contact_law.cpp
+  lugre_friction.cpp
   road_profile.cpp
   tyre_contact_force.cpp
   bushing.cpp

@@ -1,5 +1,6 @@
 #include "bench/tyre_contact_force.h"
 
+#include "bench/lugre_friction.h"
 #include "bench/tmeasy_vertical.h"
 
 namespace forkbench {
@@ -14,6 +15,53 @@ TyreContactForce::TyreContactForce(const SimbodyMatterSubsystem& matter, const G
 void TyreContactForce::realizeTopology(State& state) const {
     // Allocated in the force subsystem, whose topology is being realized right now.
     offsetIndex_ = state.allocateDiscreteVariable(subsystem_, Stage::Instance, new Value<Real>(0.0));
+    groundBristles_.assign(tyres_.size(), ZIndex());
+    obstacleBristles_.assign(tyres_.size(), ZIndex());
+    for (std::size_t i = 0; i < tyres_.size(); ++i) {
+        if (tyres_[i].ground.friction_law == "lugre") groundBristles_[i] = state.allocateZ(subsystem_, Vector(2, 0.0));
+        if (tyres_[i].obstacle.friction_law == "lugre" && !tyres_[i].imposed)
+            obstacleBristles_[i] = state.allocateZ(subsystem_, Vector(2, 0.0));
+    }
+}
+
+void TyreContactForce::realizeDynamics(const State& state) const {
+    bool any = false;
+    for (std::size_t i = 0; i < tyres_.size(); ++i) any = any || groundBristles_[i].isValid() || obstacleBristles_[i].isValid();
+    if (!any) return;
+    const std::vector<TyreContactSample> contacts = calcContacts(state);
+    Vector& zdot = state.updZDot(subsystem_);
+    for (std::size_t i = 0; i < tyres_.size(); ++i) {
+        for (const auto& [index, sample] : {std::pair(groundBristles_[i], &contacts[i].ground),
+                                            std::pair(obstacleBristles_[i], &contacts[i].obstacle)}) {
+            if (!index.isValid()) continue;
+            zdot[index] = sample->bristleRate_mps[0];
+            zdot[index + 1] = sample->bristleRate_mps[1];
+        }
+    }
+}
+
+void TyreContactForce::addFriction(const ContactLawSpec& law, const Vec3& slip, const Vec3& t, double pressing,
+                                   ZIndex bristles, const State& state, ContactSample& c) const {
+    Vec3 friction(0);
+    if (law.friction_law == "lugre") {
+        const Vector& z = state.getZ(subsystem_);
+        c.bristle_m = Vec2(z[bristles], z[bristles + 1]);
+        if (pressing > 0) {
+            const Vec2 v(dot(slip, t), slip[1]);
+            c.bristleRate_mps = calcLugreBristleRate(law, c.bristle_m, v);
+            const Vec2 f = pressing * calcLugreForcePerLoad(law, c.bristle_m, c.bristleRate_mps, v);
+            friction = f[0] * t + Vec3(0, f[1], 0);
+        } else {
+            c.bristleRate_mps = -c.bristle_m / kLugreRelaxationTime_s;
+        }
+    } else {
+        const double slipSpeed = slip.norm();
+        if (slipSpeed > 1e-12 && pressing > 0)
+            friction = -(calcFrictionCoefficient(law, slipSpeed) * pressing / slipSpeed) * slip;
+    }
+    c.force_G += friction;
+    c.tangentialForce_N = dot(friction, t);
+    c.lateralForce_N = friction[1];
 }
 
 void TyreContactForce::setObstacleOffset(State& state, double dx) const {
@@ -26,13 +74,16 @@ double TyreContactForce::getObstacleOffset(const State& state) const {
 
 ContactSample TyreContactForce::evaluate(const MobilizedBody& wheel, const Vec3& centreVelocity_G,
                                          const ProfileContact& g, const ContactLawSpec& law, double y_G,
-                                         const State& state) const {
+                                         ZIndex bristles, const State& state) const {
     ContactSample c;
     c.penetration_m = g.penetration_m;
     c.point_G = Vec3(g.point.x, y_G, g.point.z);
-    if (g.penetration_m <= 0) return c;
     const Vec3 n(g.normal.x, 0, g.normal.z);
     const Vec3 t(g.normal.z, 0, -g.normal.x);  // in-plane tangent, forward on flat ground
+    if (g.penetration_m <= 0) {
+        addFriction(law, Vec3(0), t, 0.0, bristles, state, c);  // LuGre bristles relax
+        return c;
+    }
     // Velocity of the wheel's material point now at the contact point (includes spin).
     const Vec3 station_B = wheel.findStationAtGroundPoint(state, c.point_G);
     const Vec3 v = wheel.findStationVelocityInGround(state, station_B);
@@ -41,14 +92,8 @@ ContactSample TyreContactForce::evaluate(const MobilizedBody& wheel, const Vec3&
     c.normalForce_N = law.normal_law == "tmeasy"
                           ? calcTmeasyNormalForce(law.tmeasy, g.penetration_m, penetrationRate)
                           : calcImpactNormalForce(law, g.penetration_m, penetrationRate);
-    const Vec3 slip = v - dot(v, n) * n;
-    const double slipSpeed = slip.norm();
-    Vec3 friction(0);
-    if (slipSpeed > 1e-12 && c.normalForce_N > 0)
-        friction = -(calcFrictionCoefficient(law, slipSpeed) * c.normalForce_N / slipSpeed) * slip;
-    c.force_G = c.normalForce_N * n + friction;
-    c.tangentialForce_N = dot(friction, t);
-    c.lateralForce_N = friction[1];
+    c.force_G = c.normalForce_N * n;
+    addFriction(law, v - dot(v, n) * n, t, c.normalForce_N, bristles, state, c);
     return c;
 }
 
@@ -60,7 +105,7 @@ double TyreContactForce::calcObstaclePenetration(const State& state, std::size_t
 
 ContactSample TyreContactForce::evaluateImposed(const MobilizedBody& wheel, const TyreGeometry& tyre, const Vec3& c_G,
                                                const Vec3& cv_G, const ObstacleProfile& obstacle,
-                                               const State& state) const {
+                                               ZIndex bristles, const State& state) const {
     ContactSample c;
     const double h = obstacle.heightAt(c_G[0]);
     const double slope = (obstacle.heightAt(c_G[0] + 1e-4) - obstacle.heightAt(c_G[0] - 1e-4)) / 2e-4;
@@ -72,15 +117,8 @@ ContactSample TyreContactForce::evaluateImposed(const MobilizedBody& wheel, cons
                       (tyre.ground.normal_law == "tmeasy" ? tyre.ground.tmeasy.damping_N_s_per_m
                                                           : tyre.ground.damping_max_N_s_per_m) * rate;
     const Vec3 v = wheel.findStationVelocityInGround(state, wheel.findStationAtGroundPoint(state, c.point_G));
-    const Vec3 slip(v[0], v[1], 0);
-    const double slipSpeed = slip.norm();
-    Vec3 friction(0);
-    const double pressing = std::max(0.0, c.normalForce_N);
-    if (slipSpeed > 1e-12 && pressing > 0)
-        friction = -(calcFrictionCoefficient(tyre.ground, slipSpeed) * pressing / slipSpeed) * slip;
-    c.force_G = Vec3(0, 0, c.normalForce_N) + friction;
-    c.tangentialForce_N = friction[0];
-    c.lateralForce_N = friction[1];
+    c.force_G = Vec3(0, 0, c.normalForce_N);
+    addFriction(tyre.ground, Vec3(v[0], v[1], 0), Vec3(1, 0, 0), std::max(0.0, c.normalForce_N), bristles, state, c);
     return c;
 }
 
@@ -93,12 +131,14 @@ std::vector<TyreContactSample> TyreContactForce::calcContacts(const State& state
         const Vec3 c_G = wheel.findStationLocationInGround(state, tyre.centre_B);
         const Vec3 cv_G = wheel.findStationVelocityInGround(state, tyre.centre_B);
         if (tyre.imposed) {
-            out[i].ground = evaluateImposed(wheel, tyre, c_G, cv_G, obstacle, state);
+            out[i].ground = evaluateImposed(wheel, tyre, c_G, cv_G, obstacle, groundBristles_[i], state);
             continue;
         }
         const Point2 c{c_G[0], c_G[2]};
-        out[i].ground = evaluate(wheel, cv_G, calcGroundContact(c, tyre.radius_m), tyre.ground, c_G[1], state);
-        out[i].obstacle = evaluate(wheel, cv_G, obstacle.calcCircleContact(c, tyre.radius_m), tyre.obstacle, c_G[1], state);
+        out[i].ground =
+            evaluate(wheel, cv_G, calcGroundContact(c, tyre.radius_m), tyre.ground, c_G[1], groundBristles_[i], state);
+        out[i].obstacle = evaluate(wheel, cv_G, obstacle.calcCircleContact(c, tyre.radius_m), tyre.obstacle, c_G[1],
+                                   obstacleBristles_[i], state);
     }
     return out;
 }

@@ -4,8 +4,9 @@
 /// Each tyre is a circle of its unloaded radius in the x–z plane through its centre
 /// (small-angle assumption: wheel camber from axle roll is ignored for the geometry; the
 /// force still acts at the true contact point, so roll moments are right). Ground and
-/// obstacle are separate contact functions with their own IMPACT and friction parameters
-/// and may act at once. The force acts at the wheel's material point at the closest
+/// obstacle are separate contact functions with their own normal and friction laws and
+/// may act at once. A contact function with LuGre friction owns two continuous states
+/// per tyre (the bristle deflection, bench/lugre_friction.h), integrated with the truck. The force acts at the wheel's material point at the closest
 /// profile point; friction opposes that point's slip velocity.
 #include "bench/contact_law.h"
 #include "bench/road_profile.h"
@@ -41,6 +42,9 @@ struct ContactSample {
     double lateralForce_N = 0;        ///< along ground y
     SimTK::Vec3 point_G{0};           ///< contact point on the surface
     SimTK::Vec3 force_G{0};           ///< total force on the tyre
+    /// LuGre only: the bristle deflection and its rate in (tangent, lateral) [m], [m/s].
+    SimTK::Vec2 bristle_m{0};
+    SimTK::Vec2 bristleRate_mps{0};
 };
 
 struct TyreContactSample {
@@ -70,20 +74,30 @@ public:
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
     bool dependsOnlyOnPositions() const override { return false; }
     void realizeTopology(SimTK::State& state) const override;
+    /// Sets the bristle rates of the LuGre contacts.
+    void realizeDynamics(const SimTK::State& state) const override;
 
 private:
     ContactSample evaluateImposed(const SimTK::MobilizedBody& wheel, const TyreGeometry& tyre,
                                   const SimTK::Vec3& centre_G, const SimTK::Vec3& centreVelocity_G,
-                                  const ObstacleProfile& obstacle, const SimTK::State& state) const;
+                                  const ObstacleProfile& obstacle, SimTK::ZIndex bristles,
+                                  const SimTK::State& state) const;
     ContactSample evaluate(const SimTK::MobilizedBody& wheel, const SimTK::Vec3& centreVelocity_G,
                            const ProfileContact& geometry, const ContactLawSpec& law, double y_G,
-                           const SimTK::State& state) const;
+                           SimTK::ZIndex bristles, const SimTK::State& state) const;
+    /// Friction of a pressed contact from the slip velocity of the tread (in the tangent
+    /// plane spanned by t and ground y), filling force_G and the tangential components.
+    void addFriction(const ContactLawSpec& law, const SimTK::Vec3& slip_G, const SimTK::Vec3& t_G, double pressing_N,
+                     SimTK::ZIndex bristles, const SimTK::State& state, ContactSample& c) const;
 
     const SimTK::SimbodyMatterSubsystem& matter_;
     std::vector<TyreGeometry> tyres_;
     ObstacleProfile obstacle_;
     // Set once in realizeTopology (Simbody's pattern for state-variable indices).
     mutable SimTK::DiscreteVariableIndex offsetIndex_;
+    /// First of the two bristle states of each tyre's ground / obstacle contact (invalid
+    /// when that contact's friction is not LuGre).
+    mutable std::vector<SimTK::ZIndex> groundBristles_, obstacleBristles_;
     SimTK::SubsystemIndex subsystem_;
 };
 

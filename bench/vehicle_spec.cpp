@@ -185,6 +185,18 @@ BushingSpec readBushing(const JsonObject& o) {
     return b;
 }
 
+LugreFrictionSpec readLugreFriction(const JsonObject& o) {
+    LugreFrictionSpec l;
+    l.sigma0_per_m = o.getNumber("sigma0_per_m", 1.0, 1e7);
+    l.sigma1_s_per_m = o.getNumber("sigma1_s_per_m", 0.0, 1e4);
+    l.sigma2_s_per_m = o.getNumber("sigma2_s_per_m", 0.0, 10.0);
+    l.stribeck_velocity_mps = o.getNumber("stribeck_velocity_mps", 1e-4, 100.0);
+    l.stribeck_exponent = o.getNumber("stribeck_exponent", 0.5, 0.1, 4.0);
+    o.allow("source");
+    o.rejectUnknownKeys();
+    return l;
+}
+
 ContactLawSpec readContactLaw(const JsonObject& o) {
     ContactLawSpec c;
     c.normal_law = o.getChoice("normal_law", {"impact", "tmeasy"}, "impact");
@@ -215,14 +227,24 @@ ContactLawSpec readContactLaw(const JsonObject& o) {
     }
     c.mu_static = o.getNumber("mu_static", 0.0, 3.0);
     c.mu_dynamic = o.getNumber("mu_dynamic", 0.0, 3.0);
-    c.stiction_velocity_mps = o.getPositive("stiction_velocity_mps");
-    c.friction_velocity_mps = o.getPositive("friction_velocity_mps");
     if (c.mu_dynamic > c.mu_static)
         throw InputError(o.where("mu_dynamic") + ": dynamic friction " + std::to_string(c.mu_dynamic) +
                          " is greater than static friction " + std::to_string(c.mu_static));
-    if (c.friction_velocity_mps <= c.stiction_velocity_mps)
-        throw InputError(o.where("friction_velocity_mps") + ": must be greater than stiction_velocity_mps (" +
-                         std::to_string(c.stiction_velocity_mps) + ")");
+    c.friction_law = o.getChoice("friction_law", {"coulomb", "lugre"}, "coulomb");
+    if (c.friction_law == "coulomb") {
+        c.stiction_velocity_mps = o.getPositive("stiction_velocity_mps");
+        c.friction_velocity_mps = o.getPositive("friction_velocity_mps");
+        if (c.friction_velocity_mps <= c.stiction_velocity_mps)
+            throw InputError(o.where("friction_velocity_mps") + ": must be greater than stiction_velocity_mps (" +
+                             std::to_string(c.stiction_velocity_mps) + ")");
+    } else {
+        c.lugre = readLugreFriction(o.getObject("lugre"));
+        // The bristles' steady deflection is g / sigma0: g must stay positive.
+        if (!(c.mu_dynamic > 0))
+            throw InputError(o.where("mu_dynamic") + ": LuGre friction needs mu_dynamic > 0");
+        o.allow("stiction_velocity_mps");
+        o.allow("friction_velocity_mps");
+    }
     o.allow("source");
     o.rejectUnknownKeys();
     return c;

@@ -68,7 +68,17 @@ struct TmeasyVerticalSpec {
     double damping_N_s_per_m = 0;
 };
 
-/// The IMPACT normal law and the smooth Coulomb friction of one contact function.
+/// LuGre bristle parameters, normalised by the normal load (bench/lugre_friction.h).
+struct LugreFrictionSpec {
+    double sigma0_per_m = 0;            ///< bristle stiffness per unit load [1/m]
+    double sigma1_s_per_m = 0;          ///< bristle damping per unit load [s/m]
+    double sigma2_s_per_m = 0;          ///< viscous friction per unit load [s/m]
+    double stribeck_velocity_mps = 0;   ///< v_s of the Stribeck curve
+    double stribeck_exponent = 0.5;     ///< delta: exp(-|v/v_s|^delta) (0.5 as the forklift study)
+};
+
+/// The normal law (IMPACT or TMeasy) and the friction law (smooth Coulomb or LuGre) of
+/// one contact function.
 struct ContactLawSpec {
     /// "impact" (the study's law, the fields below) or "tmeasy" (`tmeasy`; K, m, dmax unused).
     std::string normal_law = "impact";
@@ -79,8 +89,11 @@ struct ContactLawSpec {
     double full_damping_depth_m = 0;    ///< dmax: penetration of full damping
     double mu_static = 0;
     double mu_dynamic = 0;
+    /// "coulomb" (Adams' smooth Coulomb curve: v_s, v_d below) or "lugre" (`lugre`).
+    std::string friction_law = "coulomb";
     double stiction_velocity_mps = 0;   ///< v_s
     double friction_velocity_mps = 0;   ///< v_d
+    LugreFrictionSpec lugre;
 };
 
 struct AxleContactSpec {
