@@ -3,6 +3,7 @@
 #include "bench/coordinates.h"
 #include "common/errors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -11,6 +12,12 @@ namespace forkbench {
 using namespace SimTK;
 
 namespace {
+
+constexpr int kMaxIterations = 300;
+constexpr double kAcceptedRise = 2.0;
+/// The first pseudo-time step after a rejected Newton step [s^2]: 1/dtau = 100 s^-2 is the
+/// stiffness/mass of a 1.6 Hz mode, below the truck's rigid-body modes on its tyres.
+constexpr double kFirstShortStep_s2 = 1e-1;
 
 Vector residualAt(const ForkliftModel& model, State& s, const ElasticCoordinates& c) {
     model.system().realize(s, Stage::Acceleration);
@@ -38,40 +45,54 @@ EquilibriumResult calcStaticEquilibrium(const ForkliftModel& model, double toler
         s.updQ()[QIndex(root.getFirstQIndex(s) + 5)] = -0.02;
     s.updU() = 0;
 
+    // Pseudo-transient continuation (switched evolution relaxation): each step solves
+    // (I / dtau - J) dq = r, an implicit Euler step of the overdamped flow dq/dtau = udot(q),
+    // which slides into a stable equilibrium. dtau grows while the residual falls, so the
+    // smooth base model converges as in Newton (dtau starts huge); at a kink (a battery
+    // meeting its bay wall, a joint taking up its play) a rejected step shrinks dtau and
+    // the next one is a short, safe one instead of an overshoot into the stiff side.
     Vector r = residualAt(model, s, c);
     EquilibriumResult result;
     const double h = 1e-7;
-    for (int it = 0; it < 100; ++it) {
+    double dtau = 1e8;  // [s^2]: 1/dtau is far below any stiffness/mass of the truck
+    Matrix J(n, n);
+    bool jacobianCurrent = false;
+    for (int it = 0; it < kMaxIterations; ++it) {
         result.iterations = it;
         if (maxAbs(r) < tolerance) break;
-        Matrix J(n, n);
-        for (int j = 0; j < n; ++j) {
-            State sp = s;
-            sp.updQ()[QIndex(c.q[j])] += h;
-            const Vector rp = residualAt(model, sp, c);
-            for (int i = 0; i < n; ++i) J(i, j) = (rp[i] - r[i]) / h;
+        if (!jacobianCurrent) {
+            for (int j = 0; j < n; ++j) {
+                State sp = s;
+                sp.updQ()[QIndex(c.q[j])] += h;
+                const Vector rp = residualAt(model, sp, c);
+                for (int i = 0; i < n; ++i) J(i, j) = (rp[i] - r[i]) / h;
+            }
+            jacobianCurrent = true;
         }
+        Matrix A = -J;
+        for (int i = 0; i < n; ++i) A(i, i) += 1.0 / dtau;
         // Rank-revealing least squares: directions without stiffness (a battery inside its
         // play, a joint inside its dead band) are neutral and get the minimum-norm step.
-        FactorQTZ qtz(J, 1e-10);
+        FactorQTZ qtz(A, 1e-10);
         Vector dq(n);
-        const Vector minusR = -r;
-        qtz.solve(minusR, dq);
-        // Damp: no step moves a coordinate by more than 10 mm / 0.05 rad, and backtrack
-        // until the residual drops.
+        qtz.solve(r, dq);
+        // No step moves a coordinate by more than 10 mm / 0.01 rad.
         const double biggest = maxAbs(dq);
-        double alpha = biggest > 0.01 ? 0.01 / biggest : 1.0;
-        const double r0 = maxAbs(r);
-        bool improved = false;
-        for (int tries = 0; tries < 20 && !improved; ++tries, alpha *= 0.5) {
-            State trial = s;
-            for (int j = 0; j < n; ++j) trial.updQ()[QIndex(c.q[j])] += alpha * dq[j];
-            const Vector rt = residualAt(model, trial, c);
-            if (maxAbs(rt) < r0 || tries == 19) {
-                s = trial;
-                r = rt;
-                improved = true;
-            }
+        if (biggest > 0.01) dq *= 0.01 / biggest;
+        State trial = s;
+        for (int j = 0; j < n; ++j) trial.updQ()[QIndex(c.q[j])] += dq[j];
+        const Vector rt = residualAt(model, trial, c);
+        const double before = r.norm(), after = rt.norm();
+        // Pseudo-time steps need not lower |udot| (it is not the flow's Lyapunov function:
+        // the potential energy is), so a moderate rise is accepted; a jump means the step
+        // crossed a kink into a stiff region and is retried shorter.
+        if (after < kAcceptedRise * before) {
+            s = trial;
+            r = rt;
+            jacobianCurrent = false;
+            dtau *= std::clamp(before / after, 2.0, 10.0);
+        } else {
+            dtau = std::min(dtau, kFirstShortStep_s2) * 0.25;
         }
     }
     result.maxResidual = maxAbs(r);
@@ -80,7 +101,7 @@ EquilibriumResult calcStaticEquilibrium(const ForkliftModel& model, double toler
         for (int i = 0; i < n; ++i)
             if (std::abs(r[i]) > std::abs(r[worst])) worst = i;
         std::ostringstream msg;
-        msg << "static equilibrium did not converge after " << result.iterations << " Newton iterations: residual "
+        msg << "static equilibrium did not converge after " << result.iterations << " iterations: residual "
             << r[worst] << " on " << c.names[worst] << " (tolerance " << tolerance << ")";
         throw ComputationError(msg.str());
     }

@@ -70,3 +70,24 @@ TEST(ExtensionRuns, ImposedExcitationCannotLiftOffAndTyreLiftoffCan) {
     EXPECT_GE(minimum(free.run.loads.get("tyre_FL1_ground_Fn").values), 0.0);
     EXPECT_FALSE(findLiftoffIntervals(free.run.loads, free.run.statics.empty() ? WheelStationSpec{} : vehicleWith("").stations[0]).empty());
 }
+
+// Play and unilateral supports make the static problem non-smooth: a joint inside its dead
+// band has (almost) no stiffness until the play is taken up. The equilibrium must still be
+// be found (these values made a plain damped Newton stall at a kink) and the tyres carry
+// the whole weight.
+TEST(ExtensionRuns, EquilibriumTakesUpThePlayOfDeadBandsAndSupports) {
+    for (const std::string setting :
+         {"rear_backlash:gap_m=0.0016,stiffness_N_per_m=1.3e8,damping_N_s_per_m=5e3",
+          "battery_rattle:gap_m=0.0032,support_stiffness_N_per_m=8e7,support_damping_N_s_per_m=6e3,friction_mu=0.6"}) {
+        const VehicleSpec spec = vehicleWith(setting);
+        const ForkliftModel model(spec, ObstacleDefinition{});
+        EquilibriumResult eq = calcStaticEquilibrium(model);
+        EXPECT_LT(eq.maxResidual, 1e-7) << setting;
+        model.system().realize(eq.state, SimTK::Stage::Acceleration);
+        const auto contacts = model.contacts().calcContacts(eq.state);
+        double load = 0;
+        for (const auto& c : contacts) load += c.ground.normalForce_N;
+        const double weight = spec.totalMass_kg() * spec.gravity_mps2;
+        EXPECT_NEAR(load, weight, 1e-5 * weight) << setting;
+    }
+}
