@@ -1,4 +1,6 @@
 // Bad vehicle files end with exit code 2 and a message naming file, field and value.
+#include "tests/scratch_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -19,7 +21,7 @@ struct Outcome {
 
 Outcome runModes(const std::string& vehicle) {
     const std::string cmd = std::string(FORKBENCH_EXECUTABLE) + " modes --vehicle " + vehicle + " --out " +
-                            (std::filesystem::temp_directory_path() / "forkbench_bad_vehicle_out").string() + " 2>&1";
+                            forkbench::testing_scratch::scratchDir("bad_vehicle_out") + " 2>&1";
     FILE* pipe = popen(cmd.c_str(), "r");
     std::string out;
     char buf[512];
@@ -30,7 +32,7 @@ Outcome runModes(const std::string& vehicle) {
 
 /// A copy of the bundled vehicle folder (subsystem files, meshes) with one edit.
 std::string writeEdited(const std::string& name, const std::function<void(nlohmann::json&, nlohmann::json&)>& edit) {
-    const auto dir = std::filesystem::temp_directory_path() / ("forkbench_bad_" + name);
+    const auto dir = std::filesystem::path(forkbench::testing_scratch::scratchDir("bad_" + name));
     std::filesystem::remove_all(dir);
     std::filesystem::copy(kVehicleDir, dir, std::filesystem::copy_options::recursive);
     nlohmann::json vehicle = nlohmann::json::parse(std::ifstream(kVehicleDir + "/vehicle.json"));
@@ -81,4 +83,24 @@ TEST(VehicleFileErrors, UnknownKeyIsATypo) {
     EXPECT_EQ(o.exitCode, 2) << o.output;
     EXPECT_NE(o.output.find("tyre_contacts.front.ground.stifness_N_per_m_pow"), std::string::npos) << o.output;
     EXPECT_NE(o.output.find("unknown field"), std::string::npos) << o.output;
+}
+
+TEST(VehicleFileErrors, UnknownKeyInSubsystemFileNamesThatFile) {
+    const auto path = writeEdited("unknown_sub", [](nlohmann::json&, nlohmann::json& b) { b[1]["parts"][0]["centre_m"] = {0, 0, 0}; });
+    const Outcome o = runModes(path);
+    EXPECT_EQ(o.exitCode, 2) << o.output;
+    EXPECT_NE(o.output.find("bodies.json: bodies[1].parts[0].centre_m: unknown field"), std::string::npos) << o.output;
+}
+
+TEST(VehicleFileErrors, NumberTooLargeForADoubleIsOutOfRange) {
+    // JSON has no inf; 1e999 would overflow to it.
+    const auto path = writeEdited("infinite", [](nlohmann::json&, nlohmann::json& b) { b[1]["parts"][0]["mass_kg"] = 1450.25; });
+    std::ifstream in(std::filesystem::path(path).parent_path() / "bodies.json");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("1450.25"), 7, "1e999");
+    std::ofstream(std::filesystem::path(path).parent_path() / "bodies.json") << text;
+    const Outcome o = runModes(path);
+    EXPECT_EQ(o.exitCode, 2) << o.output;
+    EXPECT_NE(o.output.find("bodies.json: a number is out of range"), std::string::npos) << o.output;
+    EXPECT_NE(o.output.find("1e999"), std::string::npos) << o.output;
 }

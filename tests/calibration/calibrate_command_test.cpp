@@ -2,6 +2,7 @@
 // before any simulation.
 #include "common/file_output.h"
 #include "process.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@ namespace {
 const std::string kData = FORKBENCH_DATA_DIR;
 
 struct CalibrateCommand : testing::Test {
-    std::string dir = testing::TempDir() + "/forkbench_calibrate_command";
+    std::string dir = testing_scratch::scratchDir("calibrate_command");
     void SetUp() override {
         std::filesystem::remove_all(dir);
         std::filesystem::create_directories(dir);

@@ -4,6 +4,7 @@
 #include "common/json_input.h"
 #include "process.h"
 #include "synthetic_dataset.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -49,7 +50,7 @@ std::vector<std::string> parameterKeys(const std::string& history) {
 }  // namespace
 
 TEST(CalibrateResume, KilledRunResumesWithoutRepeatingAnEvaluationAndMatchesAnUninterruptedRun) {
-    const std::string dir = testing::TempDir() + "/forkbench_calibrate_resume";
+    const std::string dir = testing_scratch::scratchDir("calibrate_resume");
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     writeFileAtomically(dir + "/spec.json", kSpec);

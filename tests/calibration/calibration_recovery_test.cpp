@@ -4,6 +4,7 @@
 #include "common/file_output.h"
 #include "common/json_input.h"
 #include "synthetic_dataset.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -37,7 +38,7 @@ const std::map<std::string, double> kTruthFactor{
 struct Recovery : testing::Test {
     static std::string dir;
     static void SetUpTestSuite() {
-        dir = testing::TempDir() + "/forkbench_calibration_recovery";
+        dir = testing_scratch::scratchDir("calibration_recovery");
         std::filesystem::remove_all(dir);
         std::filesystem::create_directories(dir);
         writeFileAtomically(dir + "/spec.json", kSpec);

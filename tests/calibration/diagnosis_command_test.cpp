@@ -4,6 +4,7 @@
 #include "common/json_input.h"
 #include "common/test_definition.h"
 #include "process.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +20,7 @@ const std::string kVehicle = kData + "/vehicles/traigo80/vehicle.json";
 const std::string kDataset = kData + "/tests/traigo80-bump-11kmh";
 
 struct DiagnoseCommand : testing::Test {
-    std::string dir = testing::TempDir() + "/forkbench_diagnose_command";
+    std::string dir = testing_scratch::scratchDir("diagnose_command");
     void SetUp() override {
         std::filesystem::remove_all(dir);
         std::filesystem::create_directories(dir);

@@ -1,5 +1,6 @@
 #include "calibration/evaluation_cache.h"
 #include "common/errors.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -32,7 +33,7 @@ std::string readAll(const std::string& path) {
 }
 
 struct HistoryFile : testing::Test {
-    std::string dir = testing::TempDir() + "/forkbench_history_test";
+    std::string dir = testing_scratch::scratchDir("history");
     std::string path = dir + "/history.csv";
     std::vector<std::string> names{"contact.front.ground.K", "hub.rear.Ctz"};
     void SetUp() override {

@@ -1,5 +1,6 @@
 #include "calibration/measured_dataset.h"
 #include "common/errors.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -22,7 +23,7 @@ struct TinyDataset {
     double step = 0.01;
 
     std::string write(const std::string& name) const {
-        const fs::path dir = fs::temp_directory_path() / ("forkbench_md_" + name);
+        const fs::path dir = fs::path(testing_scratch::scratchDir("md_" + name));
         fs::remove_all(dir);
         fs::create_directories(dir / "runs");
         std::ofstream(dir / "test.json")

@@ -1,6 +1,7 @@
 #include "calibration/parameter_map.h"
 #include "common/errors.h"
 #include "common/file_output.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -72,7 +73,7 @@ TEST(ParameterMap, CalibratedVehicleFileStandsAloneAndReadsBack) {
                            v);
     nlohmann::json doc = readVehicleJsonInlined(kVehicle);
     map.applyToJson(doc, {2e8, 1.5e7});
-    const std::string dir = testing::TempDir() + "/forkbench_calibrated_vehicle";
+    const std::string dir = testing_scratch::scratchDir("calibrated_vehicle");
     std::filesystem::create_directories(dir);
     writeJsonFile(dir + "/vehicle.json", doc);
     const VehicleSpec back = readVehicleSpec(dir + "/vehicle.json");

@@ -2,6 +2,7 @@
 // nothing of its truth, deterministically for a seed.
 #include "calibration/measured_dataset.h"
 #include "calibration/synthetic_dataset.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -24,7 +25,7 @@ TEST(SyntheticDataset, ValidLayoutNoHintDeterministic) {
     const std::string data = FORKBENCH_DATA_DIR;
     const VehicleSpec base = readVehicleSpec(data + "/vehicles/traigo80/vehicle.json");
     const TestDefinition tmpl = readTestDefinition(data + "/tests/traigo80-bump-11kmh");
-    const auto parent = (std::filesystem::temp_directory_path() / "forkbench_synthetic").string();
+    const auto parent = testing_scratch::scratchDir("synthetic");
     std::filesystem::remove_all(parent);
     SyntheticDatasetOptions o;
     o.seed = 7;

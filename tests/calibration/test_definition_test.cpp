@@ -1,5 +1,6 @@
 #include "common/errors.h"
 #include "common/test_definition.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +31,7 @@ const char* kValidJson = R"({
 
 /// A fresh folder holding only test.json with `text`.
 std::string writeTestFolder(const std::string& name, const std::string& text) {
-    const auto dir = std::filesystem::temp_directory_path() / ("forkbench_td_" + name);
+    const auto dir = std::filesystem::path(testing_scratch::scratchDir("td_" + name));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "test.json") << text;
@@ -84,7 +85,8 @@ TEST(TestDefinition, OptionalFieldsMayBeAbsentAndNameDefaultsToFolder) {
   "runs": 15)", "");
     const std::string folder = writeTestFolder("minimal", text);
     const TestDefinition t = readTestDefinition(folder + "/");
-    EXPECT_EQ(t.name, "forkbench_td_minimal");
+    // Without "name" the dataset is named after its folder.
+    EXPECT_EQ(t.name, std::filesystem::path(folder).filename().string());
     EXPECT_EQ(t.runs, -1);
     EXPECT_EQ(t.channels.size(), 12u);
 }
@@ -165,7 +167,7 @@ TEST(TestDefinition, RunsMustBeAPositiveInteger) {
 }
 
 TEST(TestDefinition, MissingFileNamesIt) {
-    const auto dir = std::filesystem::temp_directory_path() / "forkbench_td_nofile";
+    const auto dir = std::filesystem::path(testing_scratch::scratchDir("td_nofile"));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     const std::string msg = readError(dir.string());

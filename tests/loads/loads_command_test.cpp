@@ -2,6 +2,7 @@
 #include "loads/loads_command.h"
 #include "loads/rpc3.h"
 #include "loads/time_history.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path scratch(const std::string& name) {
-    const fs::path p = fs::temp_directory_path() / ("forkbench_loads_cmd_" + name);
+    const fs::path p = fs::path(testing_scratch::scratchDir("loads_cmd_" + name));
     fs::remove_all(p);
     return p;
 }

@@ -1,6 +1,7 @@
 #include "common/errors.h"
 #include "loads/rpc3.h"
 #include "loads/rpc3_header.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,7 @@ using namespace forkbench;
 
 namespace {
 std::string tempPath(const std::string& name) {
-    return (std::filesystem::temp_directory_path() / ("forkbench_rpc_" + name)).string();
+    return testing_scratch::scratchDir("rpc_" + name);
 }
 
 void writeBytes(const std::string& path, const std::string& bytes) {

@@ -1,5 +1,6 @@
 #include "common/errors.h"
 #include "loads/time_history.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,7 @@ using namespace forkbench;
 
 namespace {
 std::string writeTemp(const std::string& name, const std::string& text) {
-    const auto path = std::filesystem::temp_directory_path() / ("forkbench_th_" + name);
+    const auto path = std::filesystem::path(testing_scratch::scratchDir("th_" + name));
     std::ofstream(path) << text;
     return path.string();
 }
@@ -32,7 +33,7 @@ TEST(TimeHistoryCsv, RoundTripKeepsNamesUnitsAndValues) {
     f.values = {1.0, -2.5, 3.25e4, 0.0, 1e-7};
     auto& a = h.add("FL_az", "");
     a.values = {0.1, 0.2, 0.3, 0.4, 0.5};
-    const auto path = (std::filesystem::temp_directory_path() / "forkbench_th_roundtrip.csv").string();
+    const auto path = testing_scratch::scratchDir("th_roundtrip.csv");
     writeTimeHistoryCsv(path, h);
     const TimeHistory r = readTimeHistoryCsv(path);
     ASSERT_EQ(r.channels.size(), 2u);
@@ -68,4 +69,19 @@ TEST(TimeHistoryCsv, RowWithWrongCellCount) {
     const std::string msg = readError(writeTemp("cells.csv", "time_s,a,b\n0,1,2\n1,1\n"));
     EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;
     EXPECT_NE(msg.find("expected 3 cells"), std::string::npos) << msg;
+}
+
+TEST(TimeHistoryCsv, HeaderMustStartWithTimeAndNameEveryColumnOnce) {
+    EXPECT_NE(readError(writeTemp("no_time.csv", "t,a\n0,1\n1,2\n")).find("line 1, column 1: first column must be \"time_s\""),
+              std::string::npos);
+    EXPECT_NE(readError(writeTemp("twice.csv", "time_s,a,a [N]\n0,1,2\n1,2,3\n")).find("line 1, column 3: duplicate column \"a\""),
+              std::string::npos);
+    EXPECT_NE(readError(writeTemp("unnamed.csv", "time_s,,b\n0,1,2\n1,2,3\n")).find("line 1, column 2: empty column name"),
+              std::string::npos);
+}
+
+TEST(TimeHistoryCsv, OneRowOrAnEmptyLineInsideTheDataIsRejected) {
+    EXPECT_NE(readError(writeTemp("one_row.csv", "time_s,a\n0,1\n")).find("fewer than two data rows"), std::string::npos);
+    EXPECT_NE(readError(writeTemp("gap.csv", "time_s,a\n0,1\n\n1,2\n")).find("line 3, column 1: empty line"),
+              std::string::npos);
 }

@@ -1,5 +1,6 @@
 #include "common/errors.h"
 #include "reports/sha256.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ TEST(Sha256, MatchesTheFipsExamples) {
 }
 
 TEST(Sha256, FileHashEqualsTheHashOfItsBytesAcrossReadChunks) {
-    const auto path = std::filesystem::temp_directory_path() / "forkbench_sha256_test.bin";
+    const auto path = std::filesystem::path(testing_scratch::scratchDir("sha256_test.bin"));
     std::string bytes;
     for (int k = 0; k < 200000; ++k) bytes.push_back(static_cast<char>((k * 7919) % 251));  // > one 64 KiB chunk
     std::ofstream(path, std::ios::binary) << bytes;

@@ -9,6 +9,7 @@
 #include "reports/run_manifest.h"
 #include "reports/simulation_outputs.h"
 #include "reports/test_report.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -68,7 +69,11 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 /// them, with calibrate and diagnose recorded as not run.
 class ReportFromRunFolder : public ::testing::Test {
 protected:
-    static fs::path root() { return fs::temp_directory_path() / "forkbench_report_test"; }
+    /// Named once, in the suite's set-up (scratchDir names it after the process there).
+    static fs::path root() {
+        static const fs::path folder = testing_scratch::scratchDir("report_test");
+        return folder;
+    }
     static fs::path run() { return root() / "run"; }
 
     static void SetUpTestSuite() {
@@ -213,7 +218,7 @@ TEST_F(ReportFromRunFolder, AFolderWithoutRunJsonIsAnInputErrorAndWritesNoPdf) {
 }
 
 TEST(RunCommand, AMissingInputIsExitCode2NamingTheFileAndTheWorkingDirectory) {
-    const fs::path out = fs::temp_directory_path() / "forkbench_run_missing_input";
+    const fs::path out = fs::path(testing_scratch::scratchDir("run_missing_input"));
     fs::remove_all(out);
     const CommandRun r = runCommand("cd '" + fs::temp_directory_path().string() + "' && '" + FORKBENCH_EXECUTABLE +
                                     "' run --out '" + out.string() + "'");
