@@ -13,6 +13,7 @@ add_library(forkbench_calibration
   free_fall.cpp
   features.cpp
   feature_spectra.cpp
+  obstacle_clearance.cpp
   simulation.cpp
   synthetic_dataset.cpp
   calibration_spec.cpp

@@ -1,6 +1,7 @@
 #include "calibration/simulation.h"
 
 #include "bench/forklift_model.h"
+#include "calibration/obstacle_clearance.h"
 #include "bench/static_equilibrium.h"
 #include "common/errors.h"
 
@@ -21,6 +22,7 @@ double pitchOf(const std::vector<Mode>& modes) {
 SimulationOutcome simulateBumpTest(const VehicleSpec& vehicle, const TestDefinition& test,
                                    const SimulationOptions& options) {
     const auto start = std::chrono::steady_clock::now();
+    checkObstacleBelowTyreRadii(vehicle, test);
     const ForkliftModel model(vehicle, test.obstacle);
     SimulationOutcome out;
     out.run = runBumpTest(model, test, options.bump);
