@@ -16,6 +16,7 @@ forkbench_add_test_executable(calibration_tests
 forkbench_add_test_executable(calibration_command_tests
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/calibrate_command_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/determinism_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/obstacle_clearance_test.cpp
   LIBRARIES forkbench_calibration)
 # Whole calibrations against data the model made itself (minutes): label "long".

@@ -1,0 +1,85 @@
+// The same inputs give byte-identical result files run after run: `simulate`, `loads` on its
+// loads.csv and a short `calibrate`, each run twice into two folders. Wall-clock figures
+// live only in timing.json, which is left out of the comparison.
+#include "common/file_output.h"
+#include "common/json_input.h"
+#include "process.h"
+#include "result_files.h"
+#include "synthetic_dataset.h"
+#include "tests/scratch_dir.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+using namespace forkbench;
+using namespace forkbench::testing_process;
+namespace fs = std::filesystem;
+
+namespace {
+
+void expectIdenticalResults(const std::string& first, const std::string& second) {
+    const auto a = resultFilesExceptTiming(first), b = resultFilesExceptTiming(second);
+    ASSERT_FALSE(a.empty()) << first;
+    std::vector<std::string> namesA, namesB;
+    for (const auto& f : a) namesA.push_back(f.first);
+    for (const auto& f : b) namesB.push_back(f.first);
+    ASSERT_EQ(namesA, namesB);
+    for (const auto& [name, bytes] : a) EXPECT_TRUE(bytes == b.at(name)) << name << " differs between the runs";
+}
+
+struct Determinism : testing::Test {
+    std::string dir = testing_scratch::scratchDir("determinism");
+    void SetUp() override {
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override {
+        if (!HasFailure()) fs::remove_all(dir);
+    }
+    /// The bundled test.json with a 2.6 s record (both impacts and the pk windows).
+    std::string shortTest() const {
+        const std::string test = dir + "/test";
+        fs::create_directories(test);
+        nlohmann::json t = readJsonFile(synthetic::kBundledDataset + "/test.json");
+        t["record_length_s"] = 2.6;
+        t.erase("runs");
+        writeJsonFile(test + "/test.json", t);
+        return test;
+    }
+    void run(const std::vector<std::string>& args, const std::string& name) {
+        const Result r = runForkbench(args, dir + "/" + name);
+        ASSERT_EQ(r.code, 0) << name << ": " << r.err;
+    }
+};
+
+}  // namespace
+
+TEST_F(Determinism, SimulateAndLoadsTwiceGiveByteIdenticalFiles) {
+    const std::string test = shortTest();
+    for (const std::string run : {"a", "b"}) {
+        this->run({"simulate", "--vehicle", synthetic::kBundledVehicle, "--test", test, "--out", dir + "/" + run + "/simulate"},
+                  "simulate_" + run);
+        this->run({"loads", "--input", dir + "/" + run + "/simulate/loads.csv", "--out", dir + "/" + run + "/loads"},
+                  "loads_" + run);
+    }
+    expectIdenticalResults(dir + "/a", dir + "/b");
+}
+
+TEST_F(Determinism, ShortCalibrateTwiceGivesByteIdenticalFiles) {
+    // Two unknowns against a dataset the model made with one of them off its nominal value,
+    // three evaluations and the identifiability study each time.
+    const std::string data = dir + "/data";
+    VehicleSpec truth = readVehicleSpec(synthetic::kBundledVehicle);
+    truth.contacts.at("front").ground.stiffness_N_per_m_pow *= 1.3;
+    synthetic::writeModelDataset(data, truth, 2.6);
+    writeFileAtomically(dir + "/spec.json", R"({"parameters": [
+        {"name": "contact.front.ground.K", "lower_factor": 0.25, "upper_factor": 4},
+        {"name": "contact.front.obstacle.Cmax", "lower_factor": 0.25, "upper_factor": 4}]})");
+    for (const std::string run : {"a", "b"})
+        this->run({"calibrate", "--vehicle", synthetic::kBundledVehicle, "--test", data, "--spec", dir + "/spec.json",
+                   "--out", dir + "/" + run, "--max-evals", "3"},
+                  "calibrate_" + run);
+    expectIdenticalResults(dir + "/a", dir + "/b");
+}
