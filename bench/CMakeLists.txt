@@ -9,6 +9,7 @@ add_library(forkbench_bench
   contact_law.cpp
   lugre_friction.cpp
   road_profile.cpp
+  obstacle_section.cpp
   tyre_contact_force.cpp
   bushing.cpp
   drive_motion.cpp

@@ -1,5 +1,7 @@
 #include "bench/forklift_model.h"
 
+#include "bench/obstacle_section.h"
+
 #include "bench/tmeasy_vertical.h"
 
 #include "common/errors.h"
@@ -126,7 +128,7 @@ ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacl
     }
     // The obstacle starts at x = 0 and is moved into place through the state.
     auto* contacts = new TyreContactForce(matter_, forces_, tyres,
-                                          ObstacleProfile::trapezoid(obstacle, 0.0).rounded(spec_.obstacle_edge_radius_m));
+                                          makeObstacleProfile(obstacle, 0.0).rounded(spec_.obstacle_edge_radius_m));
     Force::Custom(forces_, contacts);
     contacts_ = contacts;
 

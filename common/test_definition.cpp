@@ -3,6 +3,7 @@
 #include "common/errors.h"
 #include "common/json_input.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -80,17 +81,61 @@ std::vector<std::string> readChannels(const JsonObject& root, const std::vector<
     return channels;
 }
 
+ObstacleDefinition readObstacle(const JsonObject& root);
+
+}  // namespace
+
+void checkObstacleSection(const std::vector<double>& x, const std::vector<double>& z, const std::string& where) {
+    auto fail = [&](std::size_t i, const std::string& what) {
+        std::ostringstream msg;
+        msg << where << ": point " << i << " (x " << x[i] << " m, z " << z[i] << " m): " << what;
+        throw InputError(msg.str());
+    };
+    if (x.size() != z.size())
+        throw InputError(where + ": x_m has " + std::to_string(x.size()) + " values, z_m " + std::to_string(z.size()) +
+                         " (expected one z per x)");
+    if (x.size() < 3) throw InputError(where + ": " + std::to_string(x.size()) + " points (expected at least 3)");
+    if (std::abs(x.front()) > 1e-9 || std::abs(z.front()) > 1e-9)
+        fail(0, "the section starts at its leading bottom edge (expected x = 0, z = 0)");
+    if (std::abs(z.back()) > 1e-9) fail(x.size() - 1, "the section ends on the ground (expected z = 0)");
+    double top = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (i > 0 && x[i] < x[i - 1]) fail(i, "x decreases (expected x never to decrease along the section)");
+        if (z[i] < 0) fail(i, "below the ground (expected z >= 0)");
+        top = std::max(top, z[i]);
+    }
+    if (!(top > 0)) throw InputError(where + ": the section never rises above the ground");
+}
+
+namespace {
+
 ObstacleDefinition readObstacle(const JsonObject& root) {
     const JsonObject o = root.getObject("obstacle");
     ObstacleDefinition obstacle;
-    obstacle.shape = o.getChoice("shape", {"trapezoid"});
+    obstacle.shape = o.getChoice("shape", {"trapezoid", "profile", "mesh"});
+    obstacle.x_position_m = o.getPositive("x_position_m");
+    if (obstacle.shape == "profile") {
+        const JsonObject s = o.getObject("section");
+        obstacle.section_x_m = s.getNumberArray("x_m");
+        obstacle.section_z_m = s.getNumberArray("z_m");
+        checkObstacleSection(obstacle.section_x_m, obstacle.section_z_m, s.where());
+        obstacle.height_m = *std::max_element(obstacle.section_z_m.begin(), obstacle.section_z_m.end());
+        if (o.has("height_m") && std::abs(o.getPositive("height_m") - obstacle.height_m) > 1e-3)
+            throw InputError(o.where("height_m") + ": value " + std::to_string(o.getPositive("height_m")) +
+                             " m does not match the section's highest point " + std::to_string(obstacle.height_m) + " m");
+        return obstacle;
+    }
     obstacle.height_m = o.getPositive("height_m");
+    if (obstacle.shape == "mesh") {
+        obstacle.mesh_file = (std::filesystem::path(root.file()).parent_path() / o.getString("mesh_file")).string();
+        obstacle.mesh_unit = o.getChoice("mesh_unit", {"m", "mm"}, "m");
+        return obstacle;
+    }
     obstacle.top_width_m = o.getNumber("top_width_m", 0.0, 1e300);
     obstacle.ramp_width_m = o.getNumber("ramp_width_m", 0.0, 1e300);
     if (!(obstacle.top_width_m + 2 * obstacle.ramp_width_m > 0))
         throw InputError(o.where("top_width_m") +
                          ": the obstacle has zero length (top_width_m and ramp_width_m are both 0)");
-    obstacle.x_position_m = o.getPositive("x_position_m");
     return obstacle;
 }
 

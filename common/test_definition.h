@@ -6,12 +6,18 @@
 
 namespace forkbench {
 
-/// The obstacle crossed at right angles; the analytic trapezoid of the test rig.
+/// The obstacle crossed at right angles. Its section is the analytic trapezoid of the test
+/// rig ("trapezoid", the default), a measured section ("profile": points from the leading
+/// bottom edge up and back to the ground) or the section of a CAD mesh of the obstacle
+/// ("mesh": cut at mid-width, bench/obstacle_section.h).
 struct ObstacleDefinition {
     std::string shape = "trapezoid";
-    double height_m = 0;
-    double top_width_m = 0;    ///< flat top
-    double ramp_width_m = 0;   ///< horizontal length of each sloped side
+    double height_m = 0;       ///< profile: the section's highest point; mesh: declared, checked
+    double top_width_m = 0;    ///< trapezoid: flat top
+    double ramp_width_m = 0;   ///< trapezoid: horizontal length of each sloped side
+    std::vector<double> section_x_m, section_z_m;  ///< profile: x from the leading edge, z up
+    std::string mesh_file;     ///< mesh: path (resolved against the test folder)
+    std::string mesh_unit = "m";
     /// Distance from the front-axle centre at record time 0 to the leading bottom edge.
     double x_position_m = 0;
 };
@@ -33,6 +39,11 @@ struct TestDefinition {
     /// round(record_length_s * sample_rate_hz)
     std::size_t sampleCount() const;
 };
+
+/// A section from the leading bottom edge over the obstacle and back to the ground: at
+/// least three points, x starting at 0 and never decreasing, z >= 0, starting and ending on
+/// the ground, rising above it. @throws InputError quoting `where`, the point and its value.
+void checkObstacleSection(const std::vector<double>& x_m, const std::vector<double>& z_m, const std::string& where);
 
 /// Reads and validates `<folder>/test.json`. Required fields and ranges as in the data
 /// format; descriptive extra fields are ignored. @throws InputError naming file and field.
