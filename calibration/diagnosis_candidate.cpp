@@ -4,8 +4,10 @@
 #include "calibration/simulation.h"
 #include "common/errors.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 namespace forkbench {
@@ -20,6 +22,43 @@ std::string number(double x) {
     s << x;
     return s.str();
 }
+/// Screening before the local fit. The candidate starts neutral (the base model's fit,
+/// z = 0), but a local optimiser from there cannot find an effect whose size lies decades
+/// away (a bending mode at 40 Hz, play of 1 mm). So the local fit starts from the best of:
+/// the neutral point, the catalogue's typical effect, and that typical effect with each
+/// added parameter alone moved to the first and third quartile of its range (optimiser
+/// coordinates, so log-scaled ones at a geometric quartile). Around the typical effect, not
+/// the neutral point: from neutral, some parameters do nothing (play does not matter to a
+/// battery held by friction). 2 + 2k simulations for k added parameters.
+std::vector<double> screenExtension(const CandidateModel& model, const std::vector<double>& lower,
+                                    const std::vector<double>& upper,
+                                    const std::function<PointValue(const std::vector<double>&)>& evaluate) {
+    std::vector<double> best(lower.size(), 0.0);
+    if (model.addedParameterCount() == 0) return best;
+    double bestObjective = evaluate(best).objective;
+    auto consider = [&](const std::vector<double>& z) {
+        const double objective = evaluate(z).objective;
+        if (objective < bestObjective) {
+            bestObjective = objective;
+            best = z;
+        }
+    };
+    std::vector<double> typical = model.initialPhysical();
+    for (std::size_t i = 0; i < typical.size(); ++i)
+        if (model.parameters()[i].extension) typical[i] = model.parameters()[i].catalogueDefault;
+    const std::vector<double> zTypical = model.toOptimiser(typical);
+    consider(zTypical);
+    for (std::size_t i = 0; i < lower.size(); ++i) {
+        if (!model.parameters()[i].extension) continue;
+        for (double quartile : {0.25, 0.75}) {
+            std::vector<double> z = zTypical;
+            z[i] = lower[i] + quartile * (upper[i] - lower[i]);
+            consider(z);
+        }
+    }
+    return best;
+}
+
 }  // namespace
 
 CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& baseMap, std::vector<double> warmStart,
@@ -36,11 +75,15 @@ CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& base
         parameters_.push_back(p);
     }
     if (!extension_.empty()) {
-        for (const ExtensionParameter& e : findExtension(extension_).parameters()) {
+        const ModelExtension& ext = findExtension(extension_);
+        const std::map<std::string, double> neutral = ext.neutralValues(base);
+        for (const ExtensionParameter& e : ext.parameters()) {
             DiagnosisParameter p;
             p.name = extension_ + "." + e.name;
             p.key = e.name;
-            p.initial = e.defaultValue;
+            p.catalogueDefault = e.defaultValue;
+            const auto n = neutral.find(e.name);
+            p.initial = n == neutral.end() ? e.defaultValue : std::clamp(n->second, e.lower, e.upper);
             p.lower = e.lower;
             p.upper = e.upper;
             p.logScale = e.logScale;
@@ -141,7 +184,7 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
     long step = 0;
     const std::string label = model.extension().empty() ? "base" : model.extension();
 
-    auto evaluateOne = [&](const std::vector<double>& z) {
+    std::function<PointValue(const std::vector<double>&)> evaluateOne = [&](const std::vector<double>& z) {
         const std::vector<double> x = model.toPhysical(z);
         HistoryRow row;
         if (auto found = history.find(x)) {
@@ -185,7 +228,7 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
             problem.upper.push_back((p.upper - p.initial) / ((p.upper - p.lower) / 4.0));
         }
     }
-    problem.start.assign(x0.size(), 0.0);
+    problem.start = screenExtension(model, problem.lower, problem.upper, evaluateOne);
     problem.constraintCount = 0;
     problem.jobs = 1;
     problem.evaluate = [&](int, const std::vector<std::vector<double>>& points) {

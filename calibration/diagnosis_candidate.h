@@ -18,7 +18,8 @@ namespace forkbench {
 
 struct DiagnosisParameter {
     std::string name;       ///< "contact.front.ground.K" or "<extension>.<key>"
-    double initial = 0, lower = 0, upper = 0;
+    double initial = 0, lower = 0, upper = 0;  ///< extensions start at their neutral value
+    double catalogueDefault = 0;              ///< extensions: the catalogue's typical effect
     bool logScale = true;
     bool extension = false; ///< an extension parameter (counts as added)
     std::string key;        ///< the extension's key

@@ -29,6 +29,11 @@ namespace {
 
 constexpr double kFastRecord_s = 2.6;
 constexpr double kWindowEndAfterRear_s = 0.8;
+/// The smallest held-out gain named as a cause [% of the base model's residual RMS]. The
+/// per-run standard error only measures the runs' noise (they share the truck's systematic
+/// error), so a tiny gain can be "significant" and still explain nothing an engineer would
+/// act on: such a candidate is reported with its numbers, not named.
+constexpr double kMinimumGain_pct = 3.0;
 
 struct Assessment {
     std::string id;  ///< "" for the base model
@@ -252,7 +257,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         const double se = g.size() > 1 ? std::sqrt(var / static_cast<double>(g.size() - 1) / static_cast<double>(g.size())) : INFINITY;
         a.runGainMean_pct = mean;
         a.runGainSe_pct = se;
-        a.significant = a.gain_pct > 0 && mean > 2.0 * se;
+        a.significant = a.gain_pct >= kMinimumGain_pct && mean > 2.0 * se;
         say("candidate " + a.id + ": held-out gain " + fmt(a.gain_pct) + " %, per-run " + fmt(mean) + " +- " + fmt(se) +
             " %, BIC " + fmt(a.criterion, 6) + " (base " + fmt(base.criterion, 6) + ")");
     }
@@ -406,6 +411,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
           {"channels", data.channels},
           {"effective_sample_count", nEff},
           {"criterion", "BIC = N ln(mean square held-out residual) + k ln(N)"},
+          {"verdict_rule", "lowest BIC below the base model's, held-out gain >= minimum_gain_pct, mean per-run gain > 2 standard errors"},
+          {"minimum_gain_pct", kMinimumGain_pct},
           {"fast", o.fast}}}};
     writeJsonFile((out / "vehicle.extended.json").string(), modelVehicle(chosen));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

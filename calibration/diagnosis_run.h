@@ -7,17 +7,19 @@
 /// 2. Its residuals against the measured average become named symptoms (diagnosis_symptoms.h).
 /// 3. Every extension of the catalogue that applies (tyre_liftoff only to a base model with
 ///    imposed excitation; none the vehicle already has) is calibrated together with the
-///    same base parameters, warm-started from the calibrated base model and the extension's
-///    defaults. Candidates run in parallel on --jobs threads; each is serial and
-///    deterministic, so the result does not depend on --jobs.
+///    same base parameters, warm-started from the calibrated base model with the extension
+///    at its neutral values (so it fits at least as well as the base), after a screening of
+///    the extension's typical effect and each parameter's quartiles (diagnosis_candidate.h).
+///    Candidates run in parallel on --jobs threads; each is serial and deterministic, so
+///    the result does not depend on --jobs.
 /// 4. Every model is measured on the held-out data (the even runs): the residual RMS on their
 ///    average, and per held-out run. The criterion is BIC on the held-out residual,
 ///      BIC = N ln(mean square) + k ln(N),
 ///    with k the fitted parameters and N the effective number of independent samples of the
 ///    base model's held-out residual (its correlation length per channel). The verdict is the
 ///    candidate with the lowest BIC if that is below the base model's, its held-out gain is
-///    positive and its mean per-run gain exceeds twice its standard error across the held-out
-///    runs (the run-to-run noise); otherwise "none".
+///    at least 3 % and its mean per-run gain exceeds twice its standard error across the
+///    held-out runs (the run-to-run noise); otherwise "none".
 /// 5. Files: diagnosis.json, vehicle.extended.json (the vehicle file standalone, with the
 ///    calibrated base values and the verdict's extension, or none), timing.json,
 ///    baseline/ and candidates/<id>/ (history.csv, calibration.json, vehicle.calibrated.json).

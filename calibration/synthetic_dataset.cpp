@@ -1,6 +1,7 @@
 #include "calibration/synthetic_dataset.h"
 
 #include "bench/extensions/model_extension.h"
+#include "bench/obstacle_section.h"
 #include "calibration/simulation.h"
 #include "common/file_output.h"
 #include "loads/butterworth.h"
@@ -45,6 +46,8 @@ void perturbUnfittedProperties(VehicleSpec& spec, double scatter, std::mt19937_6
     spec.solver.max_step_s = 1e-3;
 }
 
+constexpr int kVisibilityAttempts = 8;
+
 std::string hashName(std::uint64_t seed, const std::string& hidden) {
     std::uint64_t h = 1469598103934665603ULL ^ seed;
     for (char c : hidden) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
@@ -53,33 +56,65 @@ std::string hashName(std::uint64_t seed, const std::string& hidden) {
     return s.str();
 }
 
+
+/// RMS over every channel and sample of the difference of two records [m/s^2].
+double rmsDifference(const TimeHistory& a, const TimeHistory& b) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.channels.size(); ++i)
+        for (std::size_t k = 0; k < a.sampleCount(); ++k) {
+            const double d = a.channels[i].values[k] - b.channels[i].values[k];
+            sum += d * d;
+            ++n;
+        }
+    return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
+}
+
 }  // namespace
 
 SyntheticDataset makeSyntheticDataset(const VehicleSpec& base, const TestDefinition& templateTest,
                                       const std::string& parentFolder, const SyntheticDatasetOptions& o) {
     std::mt19937_64 rng(o.seed);
-    VehicleSpec truth = base;
-    SyntheticDataset out;
-    if (!o.hiddenExtension.empty()) {
-        const ModelExtension& e = findExtension(o.hiddenExtension);
-        if (o.hiddenExtension == "tyre_liftoff") truth.excitation = "contact";  // the truth can lift off
-        out.truth = {e.id(), drawParameters(e, rng)};
-        applyExtensions(truth, {out.truth}, "synthetic truth");
-    }
-    perturbUnfittedProperties(truth, o.massPropertyScatter, rng);
-
     TestDefinition test = templateTest;
     if (o.record_length_s > 0) test.record_length_s = o.record_length_s;
     test.runs = o.runs;
     test.name = hashName(o.seed, o.hiddenExtension);
+    SimulationOptions simOptions;
+    simOptions.computeModes = false;
+
+    VehicleSpec truth = base;
+    perturbUnfittedProperties(truth, o.massPropertyScatter, rng);
+    SyntheticDataset out;
+    if (!o.hiddenExtension.empty()) {
+        const ModelExtension& e = findExtension(o.hiddenExtension);
+        VehicleSpec without = truth;
+        if (o.hiddenExtension == "tyre_liftoff") without.excitation = "imposed";  // the truth can lift off
+        const TimeHistory reference = simulateBumpTest(without, test, simOptions).run.channels;
+        // Redraw until the effect shows in the record: an effect below the data's floor
+        // is no test of a diagnosis (nobody could name it). The most visible draw wins
+        // if none reaches the threshold.
+        double bestVisibility = -1;
+        for (int attempt = 0; attempt < kVisibilityAttempts && bestVisibility < o.minimumVisibility_mps2; ++attempt) {
+            VehicleSpec candidate = truth;
+            if (o.hiddenExtension == "tyre_liftoff") candidate.excitation = "imposed";
+            const ExtensionSetting setting{e.id(), drawParameters(e, rng)};
+            applyExtensions(candidate, {setting}, "synthetic truth");
+            const double visibility = rmsDifference(simulateBumpTest(candidate, test, simOptions).run.channels, reference);
+            if (visibility > bestVisibility) {
+                bestVisibility = visibility;
+                out.truth = setting;
+                out.visibility_rms_mps2 = visibility;
+            }
+        }
+        if (o.hiddenExtension == "tyre_liftoff") truth.excitation = "imposed";
+        applyExtensions(truth, {out.truth}, "synthetic truth");
+    }
     out.folder = parentFolder + "/" + test.name;
     makeDirectories(out.folder + "/runs");
 
     std::normal_distribution<double> speed(0.0, o.speedScatter), noise(0.0, o.noise_mps2);
     std::uniform_int_distribution<int> jitter(-1, 1);
     TimeHistory average;
-    SimulationOptions simOptions;
-    simOptions.computeModes = false;
     for (int r = 0; r < o.runs; ++r) {
         TestDefinition runTest = test;
         runTest.speed_kmh = test.speed_kmh * (1.0 + speed(rng));
@@ -110,16 +145,24 @@ SyntheticDataset makeSyntheticDataset(const VehicleSpec& base, const TestDefinit
 
     nlohmann::json sensors = nlohmann::json::array();
     for (const auto& s : test.sensors) sensors.push_back(s);
+    nlohmann::json obstacle = {{"shape", "trapezoid"},
+                               {"height_m", test.obstacle.height_m},
+                               {"top_width_m", test.obstacle.top_width_m},
+                               {"ramp_width_m", test.obstacle.ramp_width_m},
+                               {"x_position_m", test.obstacle.x_position_m}};
+    if (test.obstacle.shape != "trapezoid") {  // a measured or meshed section: its points
+        nlohmann::json x = nlohmann::json::array(), z = nlohmann::json::array();
+        for (const Point2& p : makeObstacleProfile(test.obstacle, 0.0).vertices()) {
+            x.push_back(p.x);
+            z.push_back(p.z);
+        }
+        obstacle = {{"shape", "profile"}, {"section", {{"x_m", x}, {"z_m", z}}}, {"x_position_m", test.obstacle.x_position_m}};
+    }
     nlohmann::json j = {{"name", test.name},
                         {"sample_rate_hz", test.sample_rate_hz},
                         {"lowpass_hz", test.lowpass_hz},
                         {"speed_kmh", test.speed_kmh},
-                        {"obstacle",
-                         {{"shape", test.obstacle.shape},
-                          {"height_m", test.obstacle.height_m},
-                          {"top_width_m", test.obstacle.top_width_m},
-                          {"ramp_width_m", test.obstacle.ramp_width_m},
-                          {"x_position_m", test.obstacle.x_position_m}}},
+                        {"obstacle", obstacle},
                         {"front_impact_time_s", test.front_impact_time_s},
                         {"record_length_s", test.record_length_s},
                         {"sensors", sensors},

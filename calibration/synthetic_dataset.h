@@ -24,11 +24,15 @@ struct SyntheticDatasetOptions {
     double noise_mps2 = 0.05;          ///< white sensor noise, standard deviation
     double massPropertyScatter = 0.03; ///< relative scatter of inertias and COM heights
     double record_length_s = 0;        ///< 0: the template's
+    /// The hidden effect must change the noise-free record by at least this RMS over all
+    /// channels (against the same truck without it); parameters are redrawn until it does.
+    double minimumVisibility_mps2 = 0.4;
 };
 
 struct SyntheticDataset {
     std::string folder;
     ExtensionSetting truth;             ///< what was hidden (for the test's assertion only)
+    double visibility_rms_mps2 = 0;     ///< RMS change of the record the hidden effect makes
 };
 
 /// Writes the dataset into `parentFolder/<hash>/` and returns it. The template test gives

@@ -18,6 +18,10 @@ public:
                 {"support_damping_N_s_per_m", 5e4, 1e2, 1e6, true, "flange contact damping (vertical)"},
                 {"friction_mu", 0.3, 0.0, 1.0, false, "sliding friction battery tray on steel flange"}};
     }
+    std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
+        // No play, a stiff and well-damped flange that holds by friction: the welded battery.
+        return {{"gap_m", 0.0}, {"support_stiffness_N_per_m", 1e9}, {"support_damping_N_s_per_m", 1e6}, {"friction_mu", 1.0}};
+    }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         JointSpec& seat = jointOf(spec, "battery", id());
         const BodySpec& battery = spec.body("battery");

@@ -17,6 +17,9 @@ public:
         return {{"reference_deflection_m", 0.006, 0.001, 0.05, true,
                  "deflection at which the stiffness has doubled: k(d) = k (1 + (d/d_ref)^2)"}};
     }
+    std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
+        return {{"reference_deflection_m", 0.05}};  // doubling at 50 mm: linear over the bearings' travel
+    }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         int changed = 0;
         for (auto& b : spec.bushings)

@@ -15,6 +15,9 @@ public:
         return {{"support_stiffness_N_per_m", 2e7, 1e5, 1e9, true, "carriage stop stiffness (vertical)"},
                 {"support_damping_N_s_per_m", 2e4, 1e2, 1e6, true, "carriage stop damping"}};
     }
+    std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
+        return {{"support_stiffness_N_per_m", 1e9}};  // a stop that never lets go under -1 g
+    }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         JointSpec& mount = jointOf(spec, "carriage", id());
         const double k = v.at("support_stiffness_N_per_m"), c = v.at("support_damping_N_s_per_m");

@@ -45,6 +45,9 @@ public:
         return {{"bending_stiffness_N_m_per_rad", 5e7, 1e6, 1e10, true, "rotational stiffness of the lumped bending joint"},
                 {"bending_damping_N_m_s_per_rad", 5e4, 1e2, 1e7, true, "its damping"}};
     }
+    std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
+        return {{"bending_stiffness_N_m_per_rad", 1e10}};  // bending far above the record's band
+    }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         BodySpec& chassis = spec.updBody("chassis");
         if (chassis.parts.empty())

@@ -28,6 +28,11 @@ public:
     /// The physical cause in one sentence (what the diagnosis names).
     virtual std::string description() const = 0;
     virtual std::vector<ExtensionParameter> parameters() const = 0;
+    /// Values at which the extended model (nearly) reproduces `base`: a stiffness at its
+    /// upper bound, no play, the base law's own exponent. A nested fit starts there, so an
+    /// extension never fits worse than the model it extends. Parameters missing from the
+    /// map have no neutral value (their default is used).
+    virtual std::map<std::string, double> neutralValues(const VehicleSpec& base) const { return {}; }
     /// Edits `spec`; `values` holds every parameter (defaults filled in, ranges checked).
     /// @throws InputError if the vehicle lacks what the extension acts on.
     virtual void apply(VehicleSpec& spec, const std::map<std::string, double>& values) const = 0;

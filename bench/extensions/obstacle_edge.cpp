@@ -18,6 +18,11 @@ public:
         return {{"edge_radius_m", 0.01, 0.0, 0.03, false, "effective rounding radius of the obstacle's edges"},
                 {"full_damping_depth_m", 0.005, 1e-4, 0.02, true, "obstacle contact's full-damping penetration"}};
     }
+    std::map<std::string, double> neutralValues(const VehicleSpec& base) const override {
+        std::map<std::string, double> v = {{"edge_radius_m", 0.0}};  // the sharp trapezoid
+        if (!base.contacts.empty()) v["full_damping_depth_m"] = base.contacts.begin()->second.obstacle.full_damping_depth_m;
+        return v;
+    }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         spec.obstacle_edge_radius_m = v.at("edge_radius_m");
         for (auto& [axle, laws] : spec.contacts) laws.obstacle.full_damping_depth_m = v.at("full_damping_depth_m");

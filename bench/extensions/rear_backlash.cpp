@@ -16,6 +16,9 @@ public:
                 {"stiffness_N_per_m", 3e8, 1e6, 1e10, true, "contact stiffness once the play is taken up"},
                 {"damping_N_s_per_m", 2e5, 1e2, 1e7, true, "contact damping once engaged"}};
     }
+    std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
+        return {{"gap_m", 0.0}, {"stiffness_N_per_m", 1e10}};  // no play, a rigid pin
+    }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         JointSpec& pivot = jointOf(spec, "rear_axle", id());
         const double k = v.at("stiffness_N_per_m"), c = v.at("damping_N_s_per_m"), gap = v.at("gap_m");

@@ -18,6 +18,12 @@ public:
     std::vector<ExtensionParameter> parameters() const override {
         return {{"exponent", 2.2, 1.0, 3.0, false, "exponent m of F = K p^m (nominal 1.5), static deflection kept"}};
     }
+    std::map<std::string, double> neutralValues(const VehicleSpec& base) const override {
+        // The base law's own exponent (the front axle's ground contact).
+        for (const auto& [axle, laws] : base.contacts)
+            if (laws.ground.normal_law == "impact") return {{"exponent", laws.ground.exponent}};
+        return {};
+    }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         const double m = v.at("exponent");
         for (auto& [axle, laws] : spec.contacts) {
