@@ -365,6 +365,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
     writeJsonFile((out / "baseline" / "vehicle.calibrated.json").string(), modelVehicle(base));
     nlohmann::json candJson = nlohmann::json::array();
     int evaluations = base.fit.evaluations;
+    // What --resume read back from history.csv rather than simulated again.
+    int simulated = base.fit.simulated, reused = base.fit.reused;
     long steps = base.fit.steps;
     nlohmann::json timingModels = {{"base", base.wall_s}};
     for (const Assessment& a : done) {
@@ -384,6 +386,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
                             {"evaluations", a.fit.evaluations},
                             {"description", findExtension(a.id).description()}});
         evaluations += a.fit.evaluations;
+        simulated += a.fit.simulated;
+        reused += a.fit.reused;
         steps += a.fit.steps;
         timingModels[a.id] = a.wall_s;
     }
@@ -417,7 +421,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
     writeJsonFile((out / "vehicle.extended.json").string(), modelVehicle(chosen));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     writeJsonFile((out / "timing.json").string(),
-                  {{"wall_time_s", wall}, {"steps", steps}, {"evaluations", evaluations}, {"models_wall_time_s", timingModels}});
+                  {{"wall_time_s", wall}, {"steps", steps}, {"evaluations", evaluations}, {"simulated", simulated},
+                   {"reused_from_history", reused}, {"models_wall_time_s", timingModels}});
     writeJsonFile((out / "diagnosis.json").string(), diagnosis);
 
     DiagnosisRunSummary s;
