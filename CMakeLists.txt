@@ -52,13 +52,12 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE FORKBENCH_GIT_REVISION
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT FORKBENCH_GIT_REVISION)
-  set(FORKBENCH_GIT_REVISION "unknown")
-endif()
+# The git revision is read at every build (cmake/git_revision.cmake), not only at configure.
+add_custom_target(forkbench_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/forkbench_revision.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/forkbench_revision.h
+  COMMENT "Reading the git revision")
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

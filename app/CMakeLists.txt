@@ -10,7 +10,7 @@ add_executable(forkbench
   cmd_diagnose.cpp
   cmd_massprops.cpp
 )
-target_include_directories(forkbench PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(forkbench PRIVATE
-  FORKBENCH_VERSION="${PROJECT_VERSION}" FORKBENCH_GIT_REVISION="${FORKBENCH_GIT_REVISION}")
+target_include_directories(forkbench PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(forkbench PRIVATE FORKBENCH_VERSION="${PROJECT_VERSION}")
+add_dependencies(forkbench forkbench_git_revision)
 target_link_libraries(forkbench PRIVATE forkbench_reports forkbench_calibration forkbench_bench forkbench_loads forkbench_common CLI11::CLI11)

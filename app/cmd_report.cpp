@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <memory>
+#include "forkbench_revision.h"
 
 namespace forkbench::app {
 

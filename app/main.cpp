@@ -2,6 +2,7 @@
 #include "common/errors.h"
 
 #include <iostream>
+#include "forkbench_revision.h"
 
 int main(int argc, char** argv) {
     using namespace forkbench;
