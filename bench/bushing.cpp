@@ -30,11 +30,25 @@ namespace {
 /// its gap, and is negligible in the dynamics.
 constexpr double kPlayStiffnessFraction = 1e-4;
 
+/// Width of the engagement at the end of the play, as a fraction of the play: the contact
+/// stiffness comes in over about a per cent of the gap instead of at once. A kink would stall
+/// the static solve of a joint resting just at its stop (the force jumps from 1e-4 k to k
+/// between two finite-difference probes), and it is no more physical than a smooth onset.
+constexpr double kEngagementWidthFraction = 0.01;
+
+/// w ln(1 + e^(x/w)), without overflow: ~0 for x << -w, ~x for x >> w.
+double softPlus(double x, double w) {
+    return x > 0 ? x + w * std::log1p(std::exp(-x / w)) : w * std::log1p(std::exp(x / w));
+}
+
 /// Spring with play: (almost) no force inside +-gap, linear beyond; damping while engaged.
 double deadBand(double d, double v, double k, double c, double gap) {
     const double inner = -kPlayStiffnessFraction * k * d;
-    if (std::abs(d) <= gap) return inner;
-    return inner - (k * (d - std::copysign(gap, d)) + c * v);
+    if (gap <= 0) return inner - (k * d + c * v);
+    const double w = kEngagementWidthFraction * gap;
+    const double e = std::abs(d) - gap;                  // engagement beyond the play
+    const double engaged = 1.0 / (1.0 + std::exp(-e / w));  // d softPlus / de
+    return inner - std::copysign(k * softPlus(e, w), d) - engaged * c * v;
 }
 }  // namespace
 

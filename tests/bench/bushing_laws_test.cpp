@@ -33,9 +33,10 @@ TEST(BushingLaws, DeadBandGivesNoForceInsideTheGap) {
     BushingLawSpec s = law("dead_band");
     s.gap_translation_m = {0.002, 0.002, 0.002};
     const auto l = makeBushingLaw(s);
-    // Inside the play: no damping and only the residual 1e-4 k of the stiffness.
-    const BushingLoad inside = l->calcLoad(deflection({0.0019, -0.0019, 0.001}, {1, 1, 1}));
-    EXPECT_NEAR(inside.force_A[0], -1e-4 * 1e6 * 0.0019, 1e-12);
+    // Inside the play: no damping and only the residual 1e-4 k of the stiffness (the stop
+    // comes in over 1 % of the gap: at 75 % of the gap it adds 1e-5 of the residual force).
+    const BushingLoad inside = l->calcLoad(deflection({0.0015, -0.0015, 0.001}, {1, 1, 1}));
+    EXPECT_NEAR(inside.force_A[0], -1e-4 * 1e6 * 0.0015, 1e-5 * 1e-4 * 1e6 * 0.0015);
     EXPECT_LT(inside.force_A.norm(), 1e-3 * 1e6 * 0.001);
     // Beyond the gap: the spring acts on the excess only.
     EXPECT_NEAR(l->calcLoad(deflection({0.003, 0, 0})).force_A[0], -1e6 * 0.001, 1e-4 * 1e6 * 0.003 + 1e-9);
@@ -49,6 +50,27 @@ TEST(BushingLaws, ProgressiveStiffnessDoublesAtTheReference) {
     // Secant stiffness k (1 + (d/d_ref)^2): 2 k at d = d_ref.
     EXPECT_NEAR(l->calcLoad(deflection({0, 0, 0.01})).force_A[2], -2 * 3e6 * 0.01, 1e-6);
     EXPECT_NEAR(l->calcLoad(deflection({0, 0, 1e-5})).force_A[2], -3e6 * 1e-5, 1e-5 * 3e6 * 1e-5);
+}
+
+// The stop engages smoothly: continuous stiffness from the residual to k across the end of
+// the play (a kink there stalls the static solve of a joint resting at its stop).
+TEST(BushingLaws, DeadBandStopEngagesWithoutAKink) {
+    BushingLawSpec s = law("dead_band");
+    s.gap_translation_m = {0.002, 0.002, 0.002};
+    const auto l = makeBushingLaw(s);
+    auto stiffness = [&](double d) {
+        const double h = 1e-7;
+        return -(l->calcLoad(deflection({d + h, 0, 0})).force_A[0] - l->calcLoad(deflection({d - h, 0, 0})).force_A[0]) / (2 * h);
+    };
+    double previous = stiffness(0.0015);
+    EXPECT_NEAR(previous, 1e-4 * 1e6, 1e-2 * 1e-4 * 1e6);
+    for (double d = 0.0015; d < 0.0025; d += 1e-6) {
+        const double k = stiffness(d);
+        EXPECT_GE(k, previous - 1e-3 * 1e6) << d;             // stiffens monotonically
+        EXPECT_LT(k - previous, 0.02 * 1e6) << d;             // never jumps by 2 % of k per micron
+        previous = k;
+    }
+    EXPECT_NEAR(previous, 1e6 * (1 + 1e-4), 1e-3 * 1e6);
 }
 
 TEST(BushingLaws, SupportPushesOnlyAndFrictionOpposesSliding) {
@@ -67,5 +89,5 @@ TEST(BushingLaws, SupportPushesOnlyAndFrictionOpposesSliding) {
     // Separating fast: the damping cannot pull it down.
     EXPECT_EQ(l->calcLoad(deflection({0, 0, -0.0001}, {0, 0, 10.0})).force_A[2], 0.0);
     // Against the wall: the wall spring acts on the excess beyond the play.
-    EXPECT_NEAR(l->calcLoad(deflection({-0.006, 0, 0.001})).force_A[0], 1e6 * 0.002, 1e-4 * 1e6 * 0.006 + 1e-9);
+    EXPECT_NEAR(l->calcLoad(deflection({-0.006, 0, 0.001})).force_A[0], 1e6 * 0.002, 1e-4 * 1e6 * 0.006 + 1e-6 * 1e6 * 0.002);
 }
