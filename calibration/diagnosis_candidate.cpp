@@ -29,7 +29,8 @@ std::string number(double x) {
 /// added parameter alone moved to the first and third quartile of its range (optimiser
 /// coordinates, so log-scaled ones at a geometric quartile). Around the typical effect, not
 /// the neutral point: from neutral, some parameters do nothing (play does not matter to a
-/// battery held by friction). 2 + 2k simulations for k added parameters.
+/// battery held by friction). Both again from the vehicle file's base values instead of the
+/// warm start. 4 + 2k simulations for k added parameters.
 std::vector<double> screenExtension(const CandidateModel& model, const std::vector<double>& lower,
                                     const std::vector<double>& upper,
                                     const std::function<PointValue(const std::vector<double>&)>& evaluate) {
@@ -48,6 +49,14 @@ std::vector<double> screenExtension(const CandidateModel& model, const std::vect
         if (model.parameters()[i].extension) typical[i] = model.parameters()[i].catalogueDefault;
     const std::vector<double> zTypical = model.toOptimiser(typical);
     consider(zTypical);
+    // The warm start's base values were bent to make up for the missing effect; the truck's
+    // nominal ones (the vehicle file's) are the other natural start, with the extension
+    // neutral and typical.
+    std::vector<double> nominal = model.initialPhysical(), nominalTypical = typical;
+    const std::vector<double> fileValues = model.baseMap().initialPhysical();
+    for (std::size_t i = 0; i < fileValues.size(); ++i) nominal[i] = nominalTypical[i] = fileValues[i];
+    consider(model.toOptimiser(nominal));
+    consider(model.toOptimiser(nominalTypical));
     for (std::size_t i = 0; i < lower.size(); ++i) {
         if (!model.parameters()[i].extension) continue;
         for (double quartile : {0.25, 0.75}) {
