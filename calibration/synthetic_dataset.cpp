@@ -87,16 +87,16 @@ SyntheticDataset makeSyntheticDataset(const VehicleSpec& base, const TestDefinit
     SyntheticDataset out;
     if (!o.hiddenExtension.empty()) {
         const ModelExtension& e = findExtension(o.hiddenExtension);
+        // The truck the effect is switched on in: tyre_liftoff's is the one with the road imposed.
         VehicleSpec without = truth;
-        if (o.hiddenExtension == "tyre_liftoff") without.excitation = "imposed";  // the truth can lift off
+        if (o.hiddenExtension == "tyre_liftoff") without.excitation = "imposed";
         const TimeHistory reference = simulateBumpTest(without, test, simOptions).run.channels;
         // Redraw until the effect shows in the record: an effect below the data's floor
         // is no test of a diagnosis (nobody could name it). The most visible draw wins
         // if none reaches the threshold.
         double bestVisibility = -1;
         for (int attempt = 0; attempt < kVisibilityAttempts && bestVisibility < o.minimumVisibility_mps2; ++attempt) {
-            VehicleSpec candidate = truth;
-            if (o.hiddenExtension == "tyre_liftoff") candidate.excitation = "imposed";
+            VehicleSpec candidate = without;
             const ExtensionSetting setting{e.id(), drawParameters(e, rng)};
             applyExtensions(candidate, {setting}, "synthetic truth");
             const double visibility = rmsDifference(simulateBumpTest(candidate, test, simOptions).run.channels, reference);
@@ -106,7 +106,7 @@ SyntheticDataset makeSyntheticDataset(const VehicleSpec& base, const TestDefinit
                 out.visibility_rms_mps2 = visibility;
             }
         }
-        if (o.hiddenExtension == "tyre_liftoff") truth.excitation = "imposed";
+        truth = without;
         applyExtensions(truth, {out.truth}, "synthetic truth");
     }
     out.folder = parentFolder + "/" + test.name;
