@@ -28,8 +28,9 @@ std::unique_ptr<Integrator> makeIntegrator(const MultibodySystem& system, const 
     return integ;
 }
 
-/// Steps to `t`, or throws with the simulated time and the integrator's reason.
-void advanceTo(TimeStepper& stepper, Integrator& integ, double t) {
+/// Steps to `t`, or throws with the simulated time and the integrator's reason, or when
+/// the run has taken more than `maxSteps` integrator steps (0: no limit).
+void advanceTo(TimeStepper& stepper, Integrator& integ, double t, long maxSteps) {
     Integrator::SuccessfulStepStatus status;
     try {
         status = stepper.stepTo(t);
@@ -42,6 +43,12 @@ void advanceTo(TimeStepper& stepper, Integrator& integ, double t) {
         std::ostringstream msg;
         msg << "integration stopped at t = " << integ.getTime() << " s: "
             << Integrator::getTerminationReasonString(integ.getTerminationReason());
+        throw ComputationError(msg.str());
+    }
+    if (maxSteps > 0 && integ.getNumStepsTaken() > maxSteps) {
+        std::ostringstream msg;
+        msg << "step budget exhausted at t = " << integ.getTime() << " s: " << integ.getNumStepsTaken()
+            << " integrator steps, the budget is " << maxSteps;
         throw ComputationError(msg.str());
     }
 }
@@ -143,8 +150,8 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     stepper.initialize(s);
     say("run-up to " + std::to_string(V * 3.6).substr(0, 5) + " km/h");
     // In chunks: CPodes gives up on one report interval after 500 internal steps.
-    for (double t = 0.1; t < tPlace; t += 0.1) advanceTo(stepper, *integ, t);
-    advanceTo(stepper, *integ, tPlace);
+    for (double t = 0.1; t < tPlace; t += 0.1) advanceTo(stepper, *integ, t, options.maxSteps);
+    advanceTo(stepper, *integ, tPlace, options.maxSteps);
 
     // Place the obstacle where the front axle will be x_position_m short of it at t0.
     State placed = integ->getState();
@@ -172,7 +179,7 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
             throw ComputationError("the front tyres did not touch the obstacle by t = " + std::to_string(latest) +
                                    " s (expected near " + std::to_string(t0 + test.front_impact_time_s) +
                                    " s): check obstacle.x_position_m and front_impact_time_s");
-        advanceTo(stepper, *integ, t);
+        advanceTo(stepper, *integ, t, options.maxSteps);
         const State& sample = integ->getState();
         model.system().realize(sample, Stage::Position);
         const double gap = -frontObstaclePenetration(model, sample);
@@ -205,7 +212,7 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     say("record");
     for (long k = 0; k < total; ++k) {
         const double t = recordStart + static_cast<double>(k - pad) * dt;
-        advanceTo(stepper, *integ, t);
+        advanceTo(stepper, *integ, t, options.maxSteps);
         const State& sample = integ->getState();  // realized in place: a copy costs as much as a step
         model.system().realize(sample, Stage::Acceleration);
         checkSane(model, sample, model.contacts().calcContacts(sample));

@@ -26,6 +26,10 @@ struct BumpTestOptions {
     double padding_s = 0.1;
     /// Order of the single-pass Butterworth design of the rig's zero-phase low-pass.
     int lowpassOrder = 4;
+    /// Integrator steps the whole run may take before it fails as a ComputationError
+    /// (0: no limit). Steps are deterministic, unlike wall time, so a budget gives the same
+    /// verdict on every machine: a model driven into chatter fails instead of crawling.
+    long maxSteps = 0;
     /// Progress messages for long work (stderr in the command line).
     std::function<void(const std::string&)> progress;
     /// Called with every record sample's state, realized to Acceleration (tests, probes).

@@ -159,12 +159,13 @@ VehicleSpec CandidateModel::vehicle(const std::vector<double>& physical) const {
 }
 
 Evaluation evaluateCandidate(const CandidateModel& model, const DiagnosisData& data,
-                             const std::vector<double>& physical) {
+                             const std::vector<double>& physical, long stepBudget) {
     const auto start = std::chrono::steady_clock::now();
     Evaluation e;
     try {
         SimulationOptions options;
         options.computeModes = false;
+        options.bump.maxSteps = stepBudget;
         const SimulationOutcome o = simulateBumpTest(model.vehicle(physical), data.evalTest, options);
         e.objective = meanSquareResidual(data, o.run.channels, data.fitAverage);
         e.values.signalResidual = meanSquareResidual(data, o.run.channels, data.heldoutAverage);
@@ -203,7 +204,7 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
             row.stream = 0;
             row.step = step;
             row.physical = x;
-            row.evaluation = evaluateCandidate(model, data, x);
+            row.evaluation = evaluateCandidate(model, data, x, options.stepBudget);
             history.append(row);
             ++fit.simulated;
         }
@@ -211,6 +212,7 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
         const Evaluation& e = row.evaluation;
         if (!e.ok) ++fit.failed;
         fit.steps += e.steps;
+        if (e.ok) fit.maxEvaluationSteps = std::max(fit.maxEvaluationSteps, e.steps);
         if (e.ok && (!haveBest || e.objective < best.evaluation.objective)) {
             best = row;
             haveBest = true;

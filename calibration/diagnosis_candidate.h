@@ -60,6 +60,9 @@ struct CandidateFitOptions {
     double initialStep = 0.5;
     double xTolerance = 1e-3;
     bool resume = false;
+    /// Integrator steps one evaluation may take (0: no limit); beyond it the evaluation
+    /// fails like a diverged one, so a candidate driven into chatter cannot hold up the run.
+    long stepBudget = 0;
     std::string historyFile;
     std::function<void(const std::string&)> progress;
 };
@@ -69,12 +72,14 @@ struct CandidateFit {
     double fitMeanSquare = 0;      ///< against the fit average, (m/s^2)^2
     int evaluations = 0, simulated = 0, reused = 0, failed = 0;
     long steps = 0;
+    long maxEvaluationSteps = 0;   ///< of one successful evaluation
     std::string status;
 };
 
-/// Simulates one point on data.evalTest (no modes); ComputationError -> ok = false.
+/// Simulates one point on data.evalTest (no modes); ComputationError (also an exhausted
+/// step budget, 0: none) -> ok = false.
 Evaluation evaluateCandidate(const CandidateModel& model, const DiagnosisData& data,
-                             const std::vector<double>& physical);
+                             const std::vector<double>& physical, long stepBudget = 0);
 
 /// Calibrates the model on the fit data. Deterministic (serial within one model).
 /// @throws ComputationError if no evaluation succeeded.

@@ -34,6 +34,10 @@ constexpr double kWindowEndAfterRear_s = 0.8;
 /// error), so a tiny gain can be "significant" and still explain nothing an engineer would
 /// act on: such a candidate is reported with its numbers, not named.
 constexpr double kMinimumGain_pct = 3.0;
+/// A candidate's evaluation may take this many times the integrator steps of the base
+/// model's costliest one before it fails: play and stops legitimately cost a few times
+/// more, a model chattering at a stop hundreds of times more (it held a run up for minutes).
+constexpr long kStepBudgetFactor = 10;
 
 struct Assessment {
     std::string id;  ///< "" for the base model
@@ -174,6 +178,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         assess(base, data);
         base.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
+    const long stepBudget = kStepBudgetFactor * base.fit.maxEvaluationSteps;
     const std::vector<double> warm(base.fit.physical.begin(), base.fit.physical.begin() + static_cast<long>(map.size()));
     const double nEff = effectiveSampleCount(data, base.outcome.run.channels, data.heldoutAverage);
     base.criterion = nEff * std::log(base.heldoutMs) + base.k * std::log(nEff);
@@ -212,6 +217,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
             try {
                 const auto t0 = std::chrono::steady_clock::now();
                 CandidateFitOptions f = fitOptions(out / "candidates" / a.id, a.id);
+                f.stepBudget = stepBudget;
                 f.progress = [&](const std::string& m) {
                     std::lock_guard<std::mutex> lock(sayMutex);
                     say(m);
@@ -417,6 +423,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
           {"criterion", "BIC = N ln(mean square held-out residual) + k ln(N)"},
           {"verdict_rule", "lowest BIC below the base model's, held-out gain >= minimum_gain_pct, mean per-run gain > 2 standard errors"},
           {"minimum_gain_pct", kMinimumGain_pct},
+          {"candidate_step_budget", stepBudget},
           {"fast", o.fast}}}};
     writeJsonFile((out / "vehicle.extended.json").string(), modelVehicle(chosen));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

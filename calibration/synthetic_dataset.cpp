@@ -152,7 +152,8 @@ SyntheticDataset makeSyntheticDataset(const VehicleSpec& base, const TestDefinit
                                {"x_position_m", test.obstacle.x_position_m}};
     if (test.obstacle.shape != "trapezoid") {  // a measured or meshed section: its points
         nlohmann::json x = nlohmann::json::array(), z = nlohmann::json::array();
-        for (const Point2& p : makeObstacleProfile(test.obstacle, 0.0).vertices()) {
+        const ObstacleProfile section = makeObstacleProfile(test.obstacle, 0.0);  // outlives the loop
+        for (const Point2& p : section.vertices()) {
             x.push_back(p.x);
             z.push_back(p.z);
         }

@@ -1,6 +1,7 @@
 // The full bump run of the bundled test: the pattern the study describes, checked
 // against the test's own geometry and timing (not against the program's output).
 #include "calibration/simulation.h"
+#include "common/errors.h"
 
 #include <gtest/gtest.h>
 
@@ -76,4 +77,23 @@ TEST(BumpRun, HubForceRisesSeveralTimesAboveStatic) {
     for (double f : hub) peak = std::max(peak, f);
     EXPECT_NEAR(hub.front(), stat, 0.05 * stat);  // rolling steadily before the obstacle
     EXPECT_GT(peak, 2.0 * stat);
+}
+
+TEST(BumpRun, StepBudgetFailsTheRunWithTimeAndCount) {
+    const VehicleSpec v = readVehicleSpec(kData + "/vehicles/traigo80/vehicle.json");
+    const TestDefinition t = readTestDefinition(kData + "/tests/traigo80-bump-11kmh");
+    // The full run takes thousands of steps (max step 2 ms over more than 5 s): 200 ends it
+    // in the run-up, long before the record.
+    SimulationOptions options;
+    options.computeModes = false;
+    options.bump.maxSteps = 200;
+    try {
+        simulateBumpTest(v, t, options);
+        FAIL() << "expected ComputationError";
+    } catch (const ComputationError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("step budget exhausted at t = "), std::string::npos) << m;
+        EXPECT_NE(m.find("the budget is 200"), std::string::npos) << m;
+    }
+    EXPECT_GT(outcome().run.steps, 2500);  // 5 s at <= 2 ms per step
 }
