@@ -45,6 +45,8 @@ find_package(assimp REQUIRED CONFIG)
 find_package(nlohmann_json REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
+# Boost.Math (header-only): Student t quantiles of the diagnosis's significance test.
+find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # FFTW, Ipopt, PLplot and cairo ship no usable CMake config on Debian 12.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

@@ -28,14 +28,18 @@ void addDiagnoseCommand(CLI::App& root, CommandAction& action) {
     auto args = std::make_shared<DiagnoseArgs>();
     CLI::App* cmd = root.add_subcommand(
         "diagnose",
-        "Diagnosis: calibrate the base model (ground-contact stiffness per axle, and damping per axle without "
-        "--fast) by least squares of every channel against the average of the odd runs; turn its residuals into "
-        "named symptoms (residual RMS, peak errors, high-frequency bursts after the impacts, free-fall plateaus, "
-        "spectral lines no linearised mode explains, run-to-run scatter); calibrate every applicable extension of "
-        "the catalogue with the same base parameters, warm-started from the base; measure each on the even runs, "
-        "which no fit sees. The verdict is the extension with the lowest BIC on the held-out residual if it beats "
-        "the base model's and its per-run gain exceeds twice its standard error; else none. The measured pitch "
-        "frequency in the targets is the damped-sine fit of the band-passed hub signals. Writes diagnosis.json, "
+        "Diagnosis: align the runs on both impacts (cross-correlation; the rig aligns them on the front one only); "
+        "calibrate the base model (ground-contact stiffness per axle, and damping per axle without --fast) by least "
+        "squares of every channel against the odd runs, below 40 Hz sample by sample against their average, above "
+        "it by the envelope of their high-band energy (knocks and rattle are compared by energy, not phase); turn "
+        "its residuals into named symptoms (residual RMS, peak errors, high-frequency bursts after the impacts, "
+        "free-fall plateaus, spectral lines no linearised mode explains, run-to-run scatter, impact timing "
+        "scatter); calibrate every applicable extension of the catalogue with the same base parameters, "
+        "warm-started from the base; measure each on the even runs, which no fit sees. The verdict is the "
+        "extension with the lowest BIC on the held-out residual if it beats the base model's, gains at least 3 % "
+        "and its mean per-run gain passes a one-sided t test at 5 % / (candidates) (Bonferroni); else none. The "
+        "measured pitch frequency in the "
+        "targets is the damped-sine fit of the band-passed hub signals. Writes diagnosis.json, "
         "vehicle.extended.json, timing.json, baseline/ and candidates/<id>/ (history.csv, calibration.json, "
         "vehicle.calibrated.json).");
     cmd->add_option("--vehicle", args->run.vehicleFile, "vehicle file (data/vehicles/<truck>/vehicle.json)")->required();

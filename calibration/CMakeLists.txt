@@ -29,7 +29,9 @@ add_library(forkbench_calibration
   mlsl_optimizer.cpp
   identifiability.cpp
   calibration_run.cpp
+  band_split_residual.cpp
   diagnosis_data.cpp
+  run_alignment.cpp
   diagnosis_symptoms.cpp
   diagnosis_candidate.cpp
   diagnosis_run.cpp
@@ -37,4 +39,4 @@ add_library(forkbench_calibration
 target_include_directories(forkbench_calibration PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(forkbench_calibration PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(forkbench_calibration PUBLIC forkbench_bench forkbench_loads forkbench_common Eigen3::Eigen
-  PRIVATE NLopt::nlopt PkgConfig::IPOPT Threads::Threads)
+  PRIVATE NLopt::nlopt PkgConfig::IPOPT Threads::Threads Boost::headers)

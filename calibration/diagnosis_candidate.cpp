@@ -167,8 +167,9 @@ Evaluation evaluateCandidate(const CandidateModel& model, const DiagnosisData& d
         options.computeModes = false;
         options.bump.maxSteps = stepBudget;
         const SimulationOutcome o = simulateBumpTest(model.vehicle(physical), data.evalTest, options);
-        e.objective = meanSquareResidual(data, o.run.channels, data.fitAverage);
-        e.values.signalResidual = meanSquareResidual(data, o.run.channels, data.heldoutAverage);
+        const BandSplit bands = modelBands(data, o.run.channels);
+        e.objective = bandResidualMeanSquare(data, bands, data.fitBands);
+        e.values.signalResidual = bandResidualMeanSquare(data, bands, data.heldoutBands);
         e.values.pk1_mps2 = o.pk1.value_mps2;
         e.values.pk2_mps2 = o.pk2.value_mps2;
         e.values.pitch_hz = o.pitchModal_hz;

@@ -1,4 +1,5 @@
 #include "calibration/diagnosis_data.h"
+#include "calibration/run_alignment.h"
 #include "common/errors.h"
 
 #include <algorithm>
@@ -7,20 +8,6 @@
 
 namespace forkbench {
 
-namespace {
-TimeHistory averageOf(const std::vector<const TimeHistory*>& runs) {
-    TimeHistory avg = *runs.front();
-    for (std::size_t c = 0; c < avg.channels.size(); ++c) {
-        std::vector<double>& v = avg.channels[c].values;
-        for (std::size_t k = 0; k < v.size(); ++k) {
-            double sum = 0;
-            for (const TimeHistory* r : runs) sum += r->channels[c].values[k];
-            v[k] = sum / static_cast<double>(runs.size());
-        }
-    }
-    return avg;
-}
-}  // namespace
 
 DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase_m, double evalRecord_s,
                                 double windowEndAfterRear_s) {
@@ -33,7 +20,6 @@ DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase
     DiagnosisData d;
     d.test = dataset.test;
     d.average = dataset.average;
-    d.runs = dataset.runs;
     const double step = 1.0 / d.test.sample_rate_hz;
     const double recordEnd_s = static_cast<double>(d.test.sampleCount()) * step;
     d.windows = calcFeatureWindows(d.test, wheelbase_m, recordEnd_s);
@@ -54,10 +40,19 @@ DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase
     while (d.end < avg.sampleCount() && avg.time_s[d.end] <= end_s + 1e-6 * step) ++d.end;
     for (const Channel& c : avg.channels) d.channels.push_back(c.name);
 
+    AlignedRuns aligned = alignRunsOnImpacts(dataset.runs, d.windows);
+    d.runs = std::move(aligned.runs);
+    d.runOffsets = std::move(aligned.offsets);
     std::vector<const TimeHistory*> odd, even;
-    for (std::size_t r = 0; r < dataset.runs.size(); ++r) (r % 2 == 0 ? odd : even).push_back(&dataset.runs[r]);
-    d.fitAverage = averageOf(odd);
-    d.heldoutAverage = averageOf(even);
+    for (std::size_t r = 0; r < d.runs.size(); ++r) (r % 2 == 0 ? odd : even).push_back(&d.runs[r]);
+    d.fitAverage = averageRuns(odd);
+    d.heldoutAverage = averageRuns(even);
+    d.split.samples = d.evalTest.sampleCount();
+    d.split.quietBegin_s = 0.05;
+    d.split.quietEnd_s = d.windows.frontImpact_s - 0.1;
+    d.fitBands = splitBands(odd, d.split);
+    d.heldoutBands = splitBands(even, d.split);
+    for (const TimeHistory* r : even) d.heldoutRunBands.push_back(splitBands({r}, d.split));
     for (const TimeHistory* r : even) d.heldoutRuns.push_back(*r);
     d.fitRunCount = static_cast<int>(odd.size());
     return d;
@@ -84,6 +79,21 @@ std::vector<double> channelRmsResidual(const DiagnosisData& d, const TimeHistory
         out.push_back(std::sqrt(sum / static_cast<double>(d.end - d.begin)));
     }
     return out;
+}
+
+BandSplit modelBands(const DiagnosisData& d, const TimeHistory& simulated) {
+    checkLength(d, simulated);
+    return splitBands({&simulated}, d.split);
+}
+
+std::vector<double> bandResidualChannelRms(const DiagnosisData& d, const BandSplit& model, const BandSplit& measured) {
+    return bandSplitChannelRms(model, measured, d.channels, d.begin, d.end);
+}
+
+double bandResidualMeanSquare(const DiagnosisData& d, const BandSplit& model, const BandSplit& measured) {
+    double sum = 0;
+    for (double r : bandResidualChannelRms(d, model, measured)) sum += r * r;
+    return sum / static_cast<double>(d.channels.size());
 }
 
 double meanSquareResidual(const DiagnosisData& d, const TimeHistory& s, const TimeHistory& m) {

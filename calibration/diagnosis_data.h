@@ -1,13 +1,19 @@
 #pragma once
 /// The data a diagnosis fits and the data it holds out.
 ///
-/// The runs are split by their number: the average of the odd runs (1, 3, 5, ...) is what
+/// The runs are first aligned on both impacts (run_alignment.h: the rig aligns them on the
+/// front impact only, and their speed scatter smears the rear one), then split by their
+/// number: the average of the odd runs (1, 3, 5, ...) is what
 /// every fit sees; the average of the even runs (2, 4, ...) and each even run on its own are
-/// held out: no objective reads them. Both are compared on one window of the record,
+/// held out: no objective reads them. A model is compared with them by the band-split
+/// residual (band_split_residual.h: low band sample by sample, high band by its energy
+/// envelope) on one window of the record,
 /// [t_f - 0.05 s, end], end = t_r + 0.8 s or the end of the evaluated record, over every
 /// acceleration channel of the dataset, in m/s^2 (no per-channel weights).
+#include "calibration/band_split_residual.h"
 #include "calibration/features.h"
 #include "calibration/measured_dataset.h"
+#include "calibration/run_alignment.h"
 #include "common/test_definition.h"
 #include "loads/time_history.h"
 
@@ -25,8 +31,13 @@ struct DiagnosisData {
     TimeHistory average;        ///< all runs (average.csv): symptoms and targets
     TimeHistory fitAverage;     ///< odd runs
     TimeHistory heldoutAverage; ///< even runs
-    std::vector<TimeHistory> heldoutRuns;
-    std::vector<TimeHistory> runs;
+    std::vector<TimeHistory> heldoutRuns;  ///< aligned
+    std::vector<TimeHistory> runs;         ///< every run, aligned
+    std::vector<RunOffsets> runOffsets;    ///< the alignment's offsets, per run
+    BandSplitSettings split;               ///< records cut to evalTest's length
+    BandSplit fitBands;                    ///< of the odd runs
+    BandSplit heldoutBands;                ///< of the even runs
+    std::vector<BandSplit> heldoutRunBands;  ///< of each even run
     int fitRunCount = 0;
 };
 
@@ -38,7 +49,16 @@ struct DiagnosisData {
 DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase_m, double evalRecord_s,
                                 double windowEndAfterRear_s);
 
-/// Mean over the window's samples and the channels of (s - m)^2, in (m/s^2)^2.
+/// A model's record split into bands like the measured runs (cut to evalTest's length).
+BandSplit modelBands(const DiagnosisData& data, const TimeHistory& simulated);
+
+/// The band-split residual per channel as RMS (m/s^2, data.channels order) and its mean
+/// square over the channels ((m/s^2)^2): what every fit minimises and the hold-out measures.
+std::vector<double> bandResidualChannelRms(const DiagnosisData& data, const BandSplit& model, const BandSplit& measured);
+double bandResidualMeanSquare(const DiagnosisData& data, const BandSplit& model, const BandSplit& measured);
+
+/// Plain time-domain residuals (the symptoms' residual_rms and the criterion's N):
+/// mean over the window's samples and the channels of (s - m)^2, in (m/s^2)^2.
 /// @throws ComputationError if the simulated record is shorter than the window.
 double meanSquareResidual(const DiagnosisData& data, const TimeHistory& simulated, const TimeHistory& measured);
 

@@ -8,6 +8,7 @@
 #include "common/errors.h"
 #include "common/file_output.h"
 
+#include <boost/math/distributions/students_t.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -34,6 +35,10 @@ constexpr double kWindowEndAfterRear_s = 0.8;
 /// error), so a tiny gain can be "significant" and still explain nothing an engineer would
 /// act on: such a candidate is reported with its numbers, not named.
 constexpr double kMinimumGain_pct = 3.0;
+/// The family-wise false-alarm rate of the per-run test: every candidate is one more
+/// chance to find a gain in noise, so each is tested at kFalseAlarm / (candidates), one
+/// sided, with Student's t on the held-out runs (Bonferroni).
+constexpr double kFalseAlarm = 0.05;
 /// A candidate's evaluation may take this many times the integrator steps of the base
 /// model's costliest one before it fails: play and stops legitimately cost a few times
 /// more, a model chattering at a stop hundreds of times more (it held a run up for minutes).
@@ -88,15 +93,28 @@ nlohmann::json parametersJson(const Assessment& a) {
     return p;
 }
 
+nlohmann::json alignmentJson(const DiagnosisData& d) {
+    nlohmann::json front = nlohmann::json::array(), rear = nlohmann::json::array();
+    for (const RunOffsets& o : d.runOffsets) {
+        front.push_back(1e3 * o.front_s);
+        rear.push_back(1e3 * o.rear_s);
+    }
+    return {{"method", "each run shifted onto the average of all runs by cross-correlation on the front and the rear "
+                       "impact window (offsets centred, sub-sample); fit and held-out averages are made of the shifted runs"},
+            {"front_offset_ms", front},
+            {"rear_offset_ms", rear}};
+}
+
 void assess(Assessment& a, const DiagnosisData& d) {
     SimulationOptions options;
     options.computeModes = true;
     options.maxModeFrequency_hz = 80.0;
     a.outcome = simulateBumpTest(a.model->vehicle(a.fit.physical), d.test, options);
     const TimeHistory& s = a.outcome.run.channels;
-    a.heldoutMs = meanSquareResidual(d, s, d.heldoutAverage);
-    a.heldoutChannelRms = channelRmsResidual(d, s, d.heldoutAverage);
-    for (const TimeHistory& r : d.heldoutRuns) a.runMs.push_back(meanSquareResidual(d, s, r));
+    const BandSplit bands = modelBands(d, s);
+    a.heldoutMs = bandResidualMeanSquare(d, bands, d.heldoutBands);
+    a.heldoutChannelRms = bandResidualChannelRms(d, bands, d.heldoutBands);
+    for (const BandSplit& r : d.heldoutRunBands) a.runMs.push_back(bandResidualMeanSquare(d, bands, r));
     a.symptoms = analyseResiduals(d, s, a.outcome.modes);
     a.k = static_cast<int>(a.model->parameters().size());
 }
@@ -251,6 +269,10 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
 
     // 3. Held-out gain, criterion, significance.
     const double baseRms = std::sqrt(base.heldoutMs);
+    const double runDof = static_cast<double>(data.heldoutRuns.size()) - 1;
+    const double alpha = kFalseAlarm / static_cast<double>(std::max<std::size_t>(1, done.size()));
+    const double tCritical = runDof >= 1 ? boost::math::quantile(boost::math::complement(boost::math::students_t(runDof), alpha))
+                                         : INFINITY;
     for (Assessment& a : done) {
         a.criterion = nEff * std::log(a.heldoutMs) + a.k * std::log(nEff);
         a.gain_pct = 100.0 * (baseRms - std::sqrt(a.heldoutMs)) / baseRms;
@@ -263,7 +285,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         const double se = g.size() > 1 ? std::sqrt(var / static_cast<double>(g.size() - 1) / static_cast<double>(g.size())) : INFINITY;
         a.runGainMean_pct = mean;
         a.runGainSe_pct = se;
-        a.significant = a.gain_pct >= kMinimumGain_pct && mean > 2.0 * se;
+        a.significant = a.gain_pct >= kMinimumGain_pct && mean > tCritical * se;
         say("candidate " + a.id + ": held-out gain " + fmt(a.gain_pct) + " %, per-run " + fmt(mean) + " +- " + fmt(se) +
             " %, BIC " + fmt(a.criterion, 6) + " (base " + fmt(base.criterion, 6) + ")");
     }
@@ -345,7 +367,9 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         }
         return nlohmann::json{{"model", a.id.empty() ? "base" : a.id},
                               {"algorithm", "cobyla"},
-                              {"objective", "mean square residual of every channel against the odd runs' average"},
+                              {"objective", "mean square band-split residual of every channel against the odd runs (below 40 Hz: "
+                                            "sample by sample against their aligned average; above: the envelope of their "
+                                            "mean high-band power, noise floor removed)"},
                               {"evaluations", a.fit.evaluations},
                               {"failed_evaluations", a.fit.failed},
                               {"status", a.fit.status},
@@ -420,9 +444,18 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
           {"window_s", {data.average.time_s[data.begin], data.average.time_s[data.end - 1]}},
           {"channels", data.channels},
           {"effective_sample_count", nEff},
+          {"run_alignment", alignmentJson(data)},
+          {"residual", "band-split: below " + fmt(data.split.split_hz) + " Hz sample by sample against the runs' average, above it "
+                       "the RMS envelope of the runs' mean high-band power (" + fmt(1e3 * data.split.smoothing_s) +
+                       " ms smoothing, noise floor of [" + fmt(data.split.quietBegin_s) + ", " + fmt(data.split.quietEnd_s) +
+                       "] s removed); a single run or model as one run"},
           {"criterion", "BIC = N ln(mean square held-out residual) + k ln(N)"},
-          {"verdict_rule", "lowest BIC below the base model's, held-out gain >= minimum_gain_pct, mean per-run gain > 2 standard errors"},
+          {"verdict_rule", "lowest BIC below the base model's, held-out gain >= minimum_gain_pct, mean per-run gain > "
+                           "t_critical standard errors (one-sided Student t over the held-out runs at false_alarm / "
+                           "candidates, Bonferroni)"},
           {"minimum_gain_pct", kMinimumGain_pct},
+          {"false_alarm", kFalseAlarm},
+          {"t_critical", tCritical},
           {"candidate_step_budget", stepBudget},
           {"fast", o.fast}}}};
     writeJsonFile((out / "vehicle.extended.json").string(), modelVehicle(chosen));

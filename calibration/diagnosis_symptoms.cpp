@@ -110,6 +110,15 @@ std::vector<Symptom> runScatterSymptoms(const DiagnosisData& d) {
     std::vector<Symptom> out;
     const RunRepeatability r = calcRunRepeatability(d.runs);
     for (const ChannelRepeatability& c : r.channels) out.push_back({"run_to_run_std", c.channel, c.stdDevRms_mps2, "m/s^2"});
+    // The alignment's offsets are centred, so their RMS is the runs' timing scatter.
+    double front = 0, rear = 0;
+    for (const RunOffsets& o : d.runOffsets) {
+        front += o.front_s * o.front_s;
+        rear += o.rear_s * o.rear_s;
+    }
+    const double n = static_cast<double>(std::max<std::size_t>(1, d.runOffsets.size()));
+    out.push_back({"front_impact_timing_std", "all", 1e3 * std::sqrt(front / n), "ms"});
+    out.push_back({"rear_impact_timing_std", "all", 1e3 * std::sqrt(rear / n), "ms"});
     return out;
 }
 

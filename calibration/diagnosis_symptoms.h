@@ -14,7 +14,8 @@
 ///   unexplained_spectral_line  frequency of a PSD line of the measured channel (1-60 Hz,
 ///                              1 s Hann segments on [t_f, end]) at least 10x the local median
 ///                              and within 10 % of no linearised mode of the model
-///   run_to_run_std             RMS over time of the across-run standard deviation
+///   run_to_run_std             RMS over time of the across-run standard deviation (aligned runs)
+///   front_/rear_impact_timing_std  RMS of the alignment's offsets of the runs (run_alignment.h)
 #include "bench/modal_analysis.h"
 #include "calibration/diagnosis_data.h"
 

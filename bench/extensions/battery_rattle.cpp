@@ -19,8 +19,11 @@ public:
                 {"friction_mu", 0.3, 0.0, 1.0, false, "sliding friction battery tray on steel flange"}};
     }
     std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
-        // No play, a stiff and well-damped flange that holds by friction: the welded battery.
-        return {{"gap_m", 0.0}, {"support_stiffness_N_per_m", 1e9}, {"support_damping_N_s_per_m", 1e6}, {"friction_mu", 1.0}};
+        // No play, a stiff and well-damped flange that holds by friction: the welded battery
+        // (67 Hz, 40 % damped on 5e8 N/m). Not the bound 1e9: there the static solve stalls
+        // (finite-difference Newton on a contact 3e5 s^-2 stiff with the flange's kink), so a
+        // candidate's neutral start would fail and its screening begin elsewhere.
+        return {{"gap_m", 0.0}, {"support_stiffness_N_per_m", 5e8}, {"support_damping_N_s_per_m", 1e6}, {"friction_mu", 1.0}};
     }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         JointSpec& seat = jointOf(spec, "battery", id());

@@ -16,7 +16,10 @@ public:
                 {"support_damping_N_s_per_m", 2e4, 1e2, 1e6, true, "carriage stop damping"}};
     }
     std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
-        return {{"support_stiffness_N_per_m", 1e9}};  // a stop that never lets go under -1 g
+        // A stiff stop, damped near critically so that it does not ring inside the record's
+        // band. It still lets the carriage go when the mast falls faster than g: that
+        // (physical) difference to a rigid carriage is what this extension adds.
+        return {{"support_stiffness_N_per_m", 1e9}, {"support_damping_N_s_per_m", 1e6}};
     }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         JointSpec& mount = jointOf(spec, "carriage", id());

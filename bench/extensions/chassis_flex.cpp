@@ -46,7 +46,9 @@ public:
                 {"bending_damping_N_m_s_per_rad", 5e4, 1e2, 1e7, true, "its damping"}};
     }
     std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
-        return {{"bending_stiffness_N_m_per_rad", 1e10}};  // bending far above the record's band
+        // Bending far above the record's band, and damped: undamped, a 1e10 N m/rad joint
+        // between two chassis halves rings near 160 Hz, inside it.
+        return {{"bending_stiffness_N_m_per_rad", 1e10}, {"bending_damping_N_m_s_per_rad", 1e7}};
     }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         BodySpec& chassis = spec.updBody("chassis");

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <iostream>
 
 using namespace forkbench;
 
@@ -89,5 +91,46 @@ TEST(ExtensionRuns, EquilibriumTakesUpThePlayOfDeadBandsAndSupports) {
         for (const auto& c : contacts) load += c.ground.normalForce_N;
         const double weight = spec.totalMass_kg() * spec.gravity_mps2;
         EXPECT_NEAR(load, weight, 1e-5 * weight) << setting;
+    }
+}
+
+TEST(ExtensionRuns, NeutralValuesReproduceTheBaseModel) {
+    // The diagnosis starts every candidate at its neutral values so that it never fits worse
+    // than the model it extends: there each extension must give the base model's record.
+    // A joint made stiff must also be damped, or it rings inside the record's band. The
+    // carriage stop is the exception physics makes: even infinitely stiff it lets go when
+    // the mast falls faster than g, which the base model's rigid carriage cannot.
+    const SimulationOutcome base = run(vehicleWith(""));
+    for (const auto& e : extensionCatalogue()) {
+        if (e->id() == "tyre_liftoff") continue;  // extends the imposed-road model, not this one
+        const VehicleSpec spec0 = vehicleWith("");
+        ExtensionSetting setting{e->id(), {}};
+        for (const ExtensionParameter& p : e->parameters()) setting.values[p.name] = p.defaultValue;
+        for (const auto& [key, value] : e->neutralValues(spec0)) setting.values[key] = value;
+        VehicleSpec spec = spec0;
+        applyExtensions(spec, {setting}, "test");
+        SimulationOutcome o;
+        try {
+            o = run(spec);
+        } catch (const std::exception& x) {
+            ADD_FAILURE() << e->id() << " at its neutral values: " << x.what();
+            continue;
+        }
+        double sum = 0, ref = 0;
+        std::size_t n = 0;
+        for (const Channel& c : base.run.channels.channels) {
+            const auto& a = c.values;
+            const auto& b = o.run.channels.get(c.name).values;
+            for (std::size_t k = 0; k < a.size(); ++k) {
+                sum += (a[k] - b[k]) * (a[k] - b[k]);
+                ref += a[k] * a[k];
+                ++n;
+            }
+        }
+        const double diff = std::sqrt(sum / static_cast<double>(n)), level = std::sqrt(ref / static_cast<double>(n));
+        std::cout << e->id() << ": neutral differs from the base by " << diff << " m/s^2 RMS (record " << level << ")\n";
+        if (e->id() != "carriage_rebound") {
+            EXPECT_LT(diff, 0.02 * level) << e->id();
+        }
     }
 }

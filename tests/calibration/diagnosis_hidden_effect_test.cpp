@@ -41,7 +41,11 @@ Diagnosed diagnoseHidden(const std::string& name, const std::string& hidden, std
     const SyntheticDataset d = makeSyntheticDataset(readVehicleSpec(kVehicle),
                                                     readTestDefinition(kData + "/tests/traigo80-bump-11kmh"),
                                                     dir + "/data", o);
-    if (!hidden.empty()) std::cout << name << ": hidden effect changes the record by " << d.visibility_rms_mps2 << " m/s^2 RMS\n";
+    if (!hidden.empty()) {
+        std::cout << name << ": hidden effect changes the record by " << d.visibility_rms_mps2 << " m/s^2 RMS; truth";
+        for (const auto& [key, value] : d.truth.values) std::cout << " " << key << " = " << value;
+        std::cout << "\n";
+    }
     std::vector<std::string> args = {"diagnose", "--vehicle", kVehicle, "--test", d.folder,
                                      "--out", dir + "/out", "--fast", "--jobs", "2"};
     for (const auto& a : extraArgs) args.push_back(a);

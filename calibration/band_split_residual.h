@@ -1,0 +1,47 @@
+#pragma once
+/// The residual the diagnosis fits and holds out: a record split at 40 Hz into a low band,
+/// compared sample by sample, and the short-time energy of the high band, compared as an
+/// envelope (phase-insensitive).
+///
+/// Why two measures: the low band (the bounce, pitch and impact pulses) repeats from run to
+/// run and survives averaging, so a model is compared with the runs' average there. Above a
+/// few tens of hertz the response is knocks and rattle (play, a loose battery, a stop): the
+/// knocks fall a few milliseconds apart from run to run, so the average cancels them, and a
+/// model that knocks, but not at the very instant of the average's mean, scores worse in the
+/// time domain than a model that does not knock at all. Least squares then can never name
+/// play. In the high band the model is therefore compared by energy: the mean over the runs
+/// of each run's high-band power, smoothed over 20 ms, less the sensor noise floor (the
+/// mean power before the front impact, where the truck rolls steadily), as an RMS envelope
+/// in m/s^2. A model's record is treated the same way as one run. Residual per channel:
+/// mean over the window of (low_model - low_measured)^2 + (env_model - env_measured)^2.
+#include "loads/time_history.h"
+
+#include <string>
+#include <vector>
+
+namespace forkbench {
+
+struct BandSplitSettings {
+    double split_hz = 40.0;     ///< low band below (zero-phase Butterworth), high band above
+    int order = 4;
+    double smoothing_s = 0.02;  ///< centred moving average of the high-band power
+    double quietBegin_s = 0, quietEnd_s = 0;  ///< the noise-floor segment (before the impact)
+    std::size_t samples = 0;    ///< records are cut to this length before filtering (0: as is)
+};
+
+struct BandSplit {
+    TimeHistory low;       ///< low band of the (average) record
+    TimeHistory envelope;  ///< sqrt(max(0, mean high-band power - floor)), m/s^2
+};
+
+/// Of several runs of one time base (the low band of their average, the envelope of their
+/// mean power), or of one record.
+/// @throws InputError if the records are shorter than settings.samples or the filter's padding.
+BandSplit splitBands(const std::vector<const TimeHistory*>& runs, const BandSplitSettings& settings);
+
+/// Per channel (in `channels` order) the RMS over samples [begin, end) of the two-part
+/// residual above, m/s^2. @throws ComputationError if a record is shorter than `end`.
+std::vector<double> bandSplitChannelRms(const BandSplit& model, const BandSplit& measured,
+                                        const std::vector<std::string>& channels, std::size_t begin, std::size_t end);
+
+}  // namespace forkbench
