@@ -76,7 +76,7 @@ BushingLoad NonlinearBushingLaw::calcLoad(const BushingDeflection& d) const {
         const double fz = dz < 0 ? std::max(0.0, -(p.stiffness_translation_N_per_m[2] * dz +
                                                    p.damping_translation_N_s_per_m[2] * d.translationRate_mps[2]))
                                  : 0.0;
-        load.force_A[2] = fz;
+        load.force_A[2] = fz - p.support_preload_N;  // the stop pushes, the strap pulls
         for (int i = 0; i < 2; ++i) {
             const double friction = -p.friction_mu * fz * std::tanh(d.translationRate_mps[i] / p.friction_velocity_mps);
             load.force_A[i] = friction + deadBand(d.translation_m[i], d.translationRate_mps[i],

@@ -176,6 +176,7 @@ BushingSpec readBushing(const JsonObject& o) {
     b.law.progressive_reference_m = o.getNumber("progressive_reference_m", 0.0, 0.0, 1.0);
     b.law.friction_mu = o.getNumber("friction_mu", 0.0, 0.0, 3.0);
     b.law.friction_velocity_mps = o.getNumber("friction_velocity_mps", 0.01, 1e-5, 1.0);
+    b.law.support_preload_N = o.getNumber("support_preload_N", 0.0, 0.0, 1e7);
     if (b.law.law == "progressive" && !(b.law.progressive_reference_m > 0))
         throw InputError(o.where("progressive_reference_m") + ": a progressive bushing needs a reference deflection > 0");
     b.load_name = o.getString("load_name", "");

@@ -47,6 +47,10 @@ struct BushingLawSpec {
     double progressive_reference_m = 0;        ///< progressive: k(d) = k (1 + (d/d_ref)^2)
     double friction_mu = 0;                    ///< support: sliding friction on the flange
     double friction_velocity_mps = 0.01;       ///< support: regularisation of the friction
+    /// support: a strap pulls the child onto its stop with this constant force (0: it
+    /// rests by its weight alone). It lifts off only once its inertia needs more than
+    /// weight + preload, and is pulled back with the preload while lifted.
+    double support_preload_N = 0;
 };
 
 /// A force element between a frame on `parent` and one on `child`, both at `location_m`

@@ -3,7 +3,7 @@
 // project's goal is 5 minutes.
 //
 // Run by hand:  diagnosis_benchmark [--runs N] [--jobs J] [--fast]
-// Every run starts from an empty output folder. Prints each run (wall time, evaluations, the
+// Every run starts from an empty output folder; the last one's stays. Prints each run (wall time, evaluations, the
 // verdict and its held-out gain) and the median wall time.
 #include "calibration/diagnosis_run.h"
 
@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
     std::sort(walls.begin(), walls.end());
     std::printf("median %.1f s wall over %d run(s), --jobs %d%s\n", walls[walls.size() / 2], runs, jobs,
                 fast ? ", --fast" : "");
-    std::filesystem::remove_all(out);
+    // The last run's files stay, to read its evidence (diagnosis.json).
+    std::printf("last run's output: %s\n", out.c_str());
     return 0;
 }

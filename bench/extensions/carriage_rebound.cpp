@@ -13,13 +13,17 @@ public:
     }
     std::vector<ExtensionParameter> parameters() const override {
         return {{"support_stiffness_N_per_m", 2e7, 1e5, 1e9, true, "carriage stop stiffness (vertical)"},
-                {"support_damping_N_s_per_m", 2e4, 1e2, 1e6, true, "carriage stop damping"}};
+                {"support_damping_N_s_per_m", 2e4, 1e2, 1e6, true, "carriage stop damping"},
+                {"strap_preload_N", 1e2, 1e2, 1e5, true,
+                 "force holding the carriage on its stop beyond its weight (straps, chain tension; 100 N: free)"}};
     }
     std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
         // A stiff stop, damped near critically so that it does not ring inside the record's
-        // band. It still lets the carriage go when the mast falls faster than g: that
-        // (physical) difference to a rigid carriage is what this extension adds.
-        return {{"support_stiffness_N_per_m", 1e9}, {"support_damping_N_s_per_m", 1e6}};
+        // band, strapped down with 100 kN (about 20 g for a carriage of half a tonne): the
+        // rigid carriage of the base model. Without the strap even an infinitely stiff stop
+        // lets the carriage go when the mast falls faster than g. (300 kN stalls the static
+        // solve: the stop must be compressed 0.3 mm from a start where it has no stiffness.)
+        return {{"support_stiffness_N_per_m", 1e9}, {"support_damping_N_s_per_m", 1e6}, {"strap_preload_N", 1e5}};
     }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         JointSpec& mount = jointOf(spec, "carriage", id());
@@ -31,6 +35,7 @@ public:
         law.damping_translation_N_s_per_m = {10 * c, 10 * c, c};
         law.stiffness_rotation_N_m_per_rad = {50 * k, 50 * k, 50 * k};
         law.damping_rotation_N_m_s_per_rad = {10 * c, 10 * c, 10 * c};
+        law.support_preload_N = v.at("strap_preload_N");
         mount.type = "translation";
         BushingSpec b;
         b.name = "carriage_support";

@@ -91,3 +91,14 @@ TEST(BushingLaws, SupportPushesOnlyAndFrictionOpposesSliding) {
     // Against the wall: the wall spring acts on the excess beyond the play.
     EXPECT_NEAR(l->calcLoad(deflection({-0.006, 0, 0.001})).force_A[0], 1e6 * 0.002, 1e-4 * 1e6 * 0.006 + 1e-6 * 1e6 * 0.002);
 }
+
+TEST(BushingLaws, StrappedSupportPullsWithItsPreload) {
+    // A strap of 5 kN: pressed 1 mm into the 3e6 N/m stop the child feels 3 kN - 5 kN
+    // = -2 kN (held down); lifted 1 mm, the stop gives nothing and the strap still pulls 5 kN.
+    BushingLawSpec s = law("support");
+    s.damping_translation_N_s_per_m = {0, 0, 0};
+    s.support_preload_N = 5000;
+    const auto l = makeBushingLaw(s);
+    EXPECT_NEAR(l->calcLoad(deflection({0, 0, -0.001})).force_A[2], -2000.0, 1e-9);
+    EXPECT_NEAR(l->calcLoad(deflection({0, 0, 0.001})).force_A[2], -5000.0, 1e-9);
+}

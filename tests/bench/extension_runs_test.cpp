@@ -97,9 +97,8 @@ TEST(ExtensionRuns, EquilibriumTakesUpThePlayOfDeadBandsAndSupports) {
 TEST(ExtensionRuns, NeutralValuesReproduceTheBaseModel) {
     // The diagnosis starts every candidate at its neutral values so that it never fits worse
     // than the model it extends: there each extension must give the base model's record.
-    // A joint made stiff must also be damped, or it rings inside the record's band. The
-    // carriage stop is the exception physics makes: even infinitely stiff it lets go when
-    // the mast falls faster than g, which the base model's rigid carriage cannot.
+    // A joint made stiff must also be damped, or it rings inside the record's band; a
+    // carriage stop must also be strapped, or it lets go when the mast falls faster than g.
     const SimulationOutcome base = run(vehicleWith(""));
     for (const auto& e : extensionCatalogue()) {
         if (e->id() == "tyre_liftoff") continue;  // extends the imposed-road model, not this one
@@ -129,8 +128,6 @@ TEST(ExtensionRuns, NeutralValuesReproduceTheBaseModel) {
         }
         const double diff = std::sqrt(sum / static_cast<double>(n)), level = std::sqrt(ref / static_cast<double>(n));
         std::cout << e->id() << ": neutral differs from the base by " << diff << " m/s^2 RMS (record " << level << ")\n";
-        if (e->id() != "carriage_rebound") {
-            EXPECT_LT(diff, 0.02 * level) << e->id();
-        }
+        EXPECT_LT(diff, 0.02 * level) << e->id();
     }
 }

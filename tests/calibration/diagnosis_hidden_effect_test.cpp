@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -61,7 +62,8 @@ Diagnosed diagnoseHidden(const std::string& name, const std::string& hidden, std
     std::cout << name << ": cause " << out.cause << ", gain " << out.gain_pct << " %\n"
               << out.diagnosis["candidates"].dump() << "\n"
               << out.diagnosis["verdict"].dump() << "\n";
-    std::filesystem::remove_all(dir);
+    // FORKBENCH_KEEP_TEST_OUTPUT set: the dataset and the diagnosis stay for inspection.
+    if (!std::getenv("FORKBENCH_KEEP_TEST_OUTPUT")) std::filesystem::remove_all(dir);
     return out;
 }
 
