@@ -6,6 +6,7 @@ add_library(forkbench_reports
   sha256.cpp
   run_manifest.cpp
   pdf_plot.cpp
+  pdf_axes.cpp
   report_inputs.cpp
   report_analysis.cpp
   report_series.cpp
