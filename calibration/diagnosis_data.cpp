@@ -96,12 +96,6 @@ double bandResidualMeanSquare(const DiagnosisData& d, const BandSplit& model, co
     return sum / static_cast<double>(d.channels.size());
 }
 
-double meanSquareResidual(const DiagnosisData& d, const TimeHistory& s, const TimeHistory& m) {
-    double sum = 0;
-    for (double r : channelRmsResidual(d, s, m)) sum += r * r;
-    return sum / static_cast<double>(d.channels.size());
-}
-
 double effectiveSampleCount(const DiagnosisData& d, const TimeHistory& s, const TimeHistory& m) {
     checkLength(d, s);
     const std::size_t n = d.end - d.begin;

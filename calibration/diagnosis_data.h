@@ -50,6 +50,7 @@ DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase
                                 double windowEndAfterRear_s);
 
 /// A model's record split into bands like the measured runs (cut to evalTest's length).
+/// @throws ComputationError if the simulated record is shorter than the window.
 BandSplit modelBands(const DiagnosisData& data, const TimeHistory& simulated);
 
 /// The band-split residual per channel as RMS (m/s^2, data.channels order) and its mean
@@ -57,12 +58,9 @@ BandSplit modelBands(const DiagnosisData& data, const TimeHistory& simulated);
 std::vector<double> bandResidualChannelRms(const DiagnosisData& data, const BandSplit& model, const BandSplit& measured);
 double bandResidualMeanSquare(const DiagnosisData& data, const BandSplit& model, const BandSplit& measured);
 
-/// Plain time-domain residuals (the symptoms' residual_rms and the criterion's N):
-/// mean over the window's samples and the channels of (s - m)^2, in (m/s^2)^2.
+/// The plain time-domain residual per channel (the symptoms' residual_rms): RMS over the
+/// window's samples of (s - m), m/s^2, in data.channels order.
 /// @throws ComputationError if the simulated record is shorter than the window.
-double meanSquareResidual(const DiagnosisData& data, const TimeHistory& simulated, const TimeHistory& measured);
-
-/// The same per channel, as RMS (m/s^2), in data.channels order.
 std::vector<double> channelRmsResidual(const DiagnosisData& data, const TimeHistory& simulated,
                                        const TimeHistory& measured);
 

@@ -64,11 +64,13 @@ TEST(DiagnosisData, ResidualsInMetresPerSecondSquared) {
     const std::vector<double> rms = channelRmsResidual(d, sim, d.heldoutAverage);
     EXPECT_NEAR(rms[0], 2.0, 1e-12);
     EXPECT_NEAR(rms[1], 0.0, 1e-12);
-    EXPECT_NEAR(meanSquareResidual(d, sim, d.heldoutAverage), 2.0, 1e-12);  // (4 + 0) / 2
+    // The fits' band-split measure: a constant offset is all low band, no high-band energy.
+    EXPECT_NEAR(bandResidualMeanSquare(d, modelBands(d, sim), d.heldoutBands), 2.0, 1e-12);  // (4 + 0) / 2
     TimeHistory shortSim = sim;
     for (Channel& c : shortSim.channels) c.values.resize(d.end - 1);
     shortSim.time_s.resize(d.end - 1);
-    EXPECT_THROW(meanSquareResidual(d, shortSim, d.heldoutAverage), ComputationError);
+    EXPECT_THROW(channelRmsResidual(d, shortSim, d.heldoutAverage), ComputationError);
+    EXPECT_THROW(modelBands(d, shortSim), ComputationError);
 }
 
 TEST(DiagnosisData, EffectiveSamplesCountCorrelatedResidualsOnce) {
