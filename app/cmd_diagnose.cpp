@@ -31,7 +31,8 @@ void addDiagnoseCommand(CLI::App& root, CommandAction& action) {
         "Diagnosis: align the runs on both impacts (cross-correlation; the rig aligns them on the front one only); "
         "calibrate the base model (ground-contact stiffness per axle, and damping per axle without --fast) by least "
         "squares of every channel against the odd runs, below 40 Hz sample by sample against their average, above "
-        "it by the envelope of their high-band energy (knocks and rattle are compared by energy, not phase); turn "
+        "it by the envelope of their high-band energy (knocks and rattle are compared by energy, not phase) and, "
+        "where the runs agree, by its waveform too (weighted by their coherence); turn "
         "its residuals into named symptoms (residual RMS, peak errors, high-frequency bursts after the impacts, "
         "free-fall plateaus, spectral lines no linearised mode explains, run-to-run scatter, impact timing "
         "scatter); calibrate every applicable extension of the catalogue with the same base parameters, "
@@ -49,7 +50,7 @@ void addDiagnoseCommand(CLI::App& root, CommandAction& action) {
     cmd->add_option("--jobs", args->run.jobs, "threads: candidates are calibrated in parallel; results do not depend on it")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--max-evals", args->maxEvals, "evaluations per model (default 45, 24 with --fast)")
+    cmd->add_option("--max-evals", args->maxEvals, "evaluations per model (default 45, 24 with --fast); the base model's fit then takes half as many more from its best point with a 1 % first step")
         ->check(CLI::PositiveNumber);
     cmd->add_flag("--fast", args->run.fast,
                   "2.6 s record (holds the pk1 and pk2 windows), two base parameters, coarser tolerance, fewer "

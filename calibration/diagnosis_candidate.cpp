@@ -15,6 +15,14 @@ namespace forkbench {
 namespace {
 // Objective of a failed simulation: far above any residual of a running model, (m/s^2)^2.
 constexpr double kFailureObjective = 1e6;
+/// A candidate's base parameters start at the base fit, which they need only follow, and
+/// the residual is sharp in them: the ground-contact stiffness sets when a lifted axle
+/// lands, and 5 % on it multiplied a candidate's residual mean square by 3 to 6 (its
+/// valley is about 2 % wide). At unit 1 (COBYLA's first step 0.5: 65 %) half of a
+/// candidate's evaluations went to such probes; at 0.02 the first step is 1 %, the
+/// extension's own parameters get those evaluations, and the base ones can still follow
+/// by 1 % per iteration.
+constexpr double kWarmBaseUnit = 0.02;
 
 std::string number(double x) {
     std::ostringstream s;
@@ -22,52 +30,6 @@ std::string number(double x) {
     s << x;
     return s.str();
 }
-/// Screening before the local fit. The candidate starts neutral (the base model's fit,
-/// z = 0), but a local optimiser from there cannot find an effect whose size lies decades
-/// away (a bending mode at 40 Hz, play of 1 mm). So the local fit starts from the best of:
-/// the neutral point, the catalogue's typical effect, and that typical effect with each
-/// added parameter alone moved to the first and third quartile of its range (optimiser
-/// coordinates, so log-scaled ones at a geometric quartile). Around the typical effect, not
-/// the neutral point: from neutral, some parameters do nothing (play does not matter to a
-/// battery held by friction). Both again from the vehicle file's base values instead of the
-/// warm start. 4 + 2k simulations for k added parameters.
-std::vector<double> screenExtension(const CandidateModel& model, const std::vector<double>& lower,
-                                    const std::vector<double>& upper,
-                                    const std::function<PointValue(const std::vector<double>&)>& evaluate) {
-    std::vector<double> best(lower.size(), 0.0);
-    if (model.addedParameterCount() == 0) return best;
-    double bestObjective = evaluate(best).objective;
-    auto consider = [&](const std::vector<double>& z) {
-        const double objective = evaluate(z).objective;
-        if (objective < bestObjective) {
-            bestObjective = objective;
-            best = z;
-        }
-    };
-    std::vector<double> typical = model.initialPhysical();
-    for (std::size_t i = 0; i < typical.size(); ++i)
-        if (model.parameters()[i].extension) typical[i] = model.parameters()[i].catalogueDefault;
-    const std::vector<double> zTypical = model.toOptimiser(typical);
-    consider(zTypical);
-    // The warm start's base values were bent to make up for the missing effect; the truck's
-    // nominal ones (the vehicle file's) are the other natural start, with the extension
-    // neutral and typical.
-    std::vector<double> nominal = model.initialPhysical(), nominalTypical = typical;
-    const std::vector<double> fileValues = model.baseMap().initialPhysical();
-    for (std::size_t i = 0; i < fileValues.size(); ++i) nominal[i] = nominalTypical[i] = fileValues[i];
-    consider(model.toOptimiser(nominal));
-    consider(model.toOptimiser(nominalTypical));
-    for (std::size_t i = 0; i < lower.size(); ++i) {
-        if (!model.parameters()[i].extension) continue;
-        for (double quartile : {0.25, 0.75}) {
-            std::vector<double> z = zTypical;
-            z[i] = lower[i] + quartile * (upper[i] - lower[i]);
-            consider(z);
-        }
-    }
-    return best;
-}
-
 }  // namespace
 
 CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& baseMap, std::vector<double> warmStart,
@@ -81,6 +43,7 @@ CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& base
         p.lower = b.lower;
         p.upper = b.upper;
         p.logScale = b.scale == ParameterScale::Log;
+        if (!extension_.empty()) p.unit = kWarmBaseUnit;
         parameters_.push_back(p);
     }
     if (!extension_.empty()) {
@@ -125,7 +88,7 @@ std::vector<double> CandidateModel::toPhysical(const std::vector<double>& z) con
     std::vector<double> x(z.size());
     for (std::size_t i = 0; i < z.size(); ++i) {
         const DiagnosisParameter& p = parameters_[i];
-        const double v = p.logScale ? p.initial * std::exp(z[i]) : p.initial + z[i] * (p.upper - p.lower) / 4.0;
+        const double v = p.logScale ? p.initial * std::exp(z[i] * p.unit) : p.initial + z[i] * p.unit * (p.upper - p.lower) / 4.0;
         x[i] = std::min(p.upper, std::max(p.lower, v));
     }
     return x;
@@ -135,9 +98,47 @@ std::vector<double> CandidateModel::toOptimiser(const std::vector<double>& x) co
     std::vector<double> z(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
         const DiagnosisParameter& p = parameters_[i];
-        z[i] = p.logScale ? std::log(x[i] / p.initial) : (x[i] - p.initial) / ((p.upper - p.lower) / 4.0);
+        z[i] = (p.logScale ? std::log(x[i] / p.initial) : (x[i] - p.initial) / ((p.upper - p.lower) / 4.0)) / p.unit;
     }
     return z;
+}
+
+std::vector<double> CandidateModel::lowerBounds() const {
+    std::vector<double> x;
+    for (const auto& p : parameters_) x.push_back(p.lower);
+    return toOptimiser(x);
+}
+
+std::vector<double> CandidateModel::upperBounds() const {
+    std::vector<double> x;
+    for (const auto& p : parameters_) x.push_back(p.upper);
+    return toOptimiser(x);
+}
+
+std::vector<std::vector<double>> screeningDesign(const CandidateModel& model) {
+    std::vector<std::vector<double>> design = {std::vector<double>(model.parameters().size(), 0.0)};
+    if (model.addedParameterCount() == 0) return design;
+    const std::vector<double> lower = model.lowerBounds(), upper = model.upperBounds();
+    std::vector<double> nominalNeutral = model.initialPhysical();
+    const std::vector<double> fileValues = model.baseMap().initialPhysical();
+    std::copy(fileValues.begin(), fileValues.end(), nominalNeutral.begin());
+    for (int start = 0; start < 2; ++start) {
+        std::vector<double> typical = start == 0 ? model.initialPhysical() : nominalNeutral;
+        if (start == 1) design.push_back(model.toOptimiser(nominalNeutral));  // the warm neutral is z = 0
+        for (std::size_t i = 0; i < typical.size(); ++i)
+            if (model.parameters()[i].extension) typical[i] = model.parameters()[i].catalogueDefault;
+        const std::vector<double> zTypical = model.toOptimiser(typical);
+        design.push_back(zTypical);
+        for (std::size_t i = 0; i < zTypical.size(); ++i) {
+            if (!model.parameters()[i].extension) continue;
+            for (double quartile : {0.25, 0.75}) {
+                std::vector<double> z = zTypical;
+                z[i] = lower[i] + quartile * (upper[i] - lower[i]);
+                design.push_back(z);
+            }
+        }
+    }
+    return design;
 }
 
 ExtensionSetting CandidateModel::setting(const std::vector<double>& physical) const {
@@ -231,16 +232,17 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
 
     OptimizerProblem problem;
     const std::vector<double> x0 = model.initialPhysical();
-    for (const auto& p : model.parameters()) {
-        if (p.logScale) {
-            problem.lower.push_back(std::log(p.lower / p.initial));
-            problem.upper.push_back(std::log(p.upper / p.initial));
-        } else {
-            problem.lower.push_back((p.lower - p.initial) / ((p.upper - p.lower) / 4.0));
-            problem.upper.push_back((p.upper - p.initial) / ((p.upper - p.lower) / 4.0));
+    problem.lower = model.lowerBounds();
+    problem.upper = model.upperBounds();
+    // The local fit starts from the best point of the screening (the first of equals).
+    double bestScreened = INFINITY;
+    for (const std::vector<double>& z : x0.empty() ? std::vector<std::vector<double>>{} : screeningDesign(model)) {
+        const double objective = evaluateOne(z).objective;
+        if (objective < bestScreened) {
+            bestScreened = objective;
+            problem.start = z;
         }
     }
-    problem.start = screenExtension(model, problem.lower, problem.upper, evaluateOne);
     problem.constraintCount = 0;
     problem.jobs = 1;
     problem.evaluate = [&](int, const std::vector<std::vector<double>>& points) {
@@ -258,6 +260,15 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
         settings.xTolerance = options.xTolerance;
         const OptimizerOutcome outcome = makeOptimizer("cobyla")->minimize(problem, settings);
         fit.status = outcome.status;
+        if (options.polishEvaluations > 0 && haveBest) {
+            // From its best point with a warm start's first step: in the residual's narrow
+            // valleys (kWarmBaseUnit), a first step of 0.5 ends before it has found their floor.
+            problem.start = model.toOptimiser(best.physical);
+            settings.maxEvaluations = options.polishEvaluations;
+            settings.initialStep = options.initialStep * kWarmBaseUnit;
+            settings.xTolerance = options.xTolerance * kWarmBaseUnit;
+            fit.status += "; polish: " + makeOptimizer("cobyla")->minimize(problem, settings).status;
+        }
     }
     history.rewriteSorted();
     if (!haveBest)

@@ -3,8 +3,9 @@
 /// the few base parameters of the diagnosis together with the extension's own, calibrated
 /// by least squares of every channel against the fit data (diagnosis_data.h), with NLopt
 /// COBYLA through the calibration's Optimizer, and history.csv / --resume through its
-/// EvaluationHistory. Optimiser coordinates: ln(x / x0) for log-scaled parameters,
-/// (x - x0) / (range / 4) for linear ones, so every coordinate moves by order one.
+/// EvaluationHistory. Optimiser coordinates: ln(x / x0) / unit for log-scaled parameters,
+/// (x - x0) / (unit range / 4) for linear ones, so every coordinate moves by order one
+/// (unit 1), except a candidate's warm-started base parameters (unit kWarmBaseUnit).
 #include "bench/vehicle_spec.h"
 #include "calibration/diagnosis_data.h"
 #include "calibration/evaluation_cache.h"
@@ -23,6 +24,7 @@ struct DiagnosisParameter {
     bool logScale = true;
     bool extension = false; ///< an extension parameter (counts as added)
     std::string key;        ///< the extension's key
+    double unit = 1.0;      ///< the parameter change per optimiser unit (see above)
 };
 
 class CandidateModel {
@@ -42,6 +44,9 @@ public:
     std::vector<double> initialPhysical() const;
     std::vector<double> toPhysical(const std::vector<double>& z) const;
     std::vector<double> toOptimiser(const std::vector<double>& x) const;
+    /// The parameters' bounds in optimiser coordinates.
+    std::vector<double> lowerBounds() const;
+    std::vector<double> upperBounds() const;
     /// The base vehicle with the values written in and the extension switched on.
     VehicleSpec vehicle(const std::vector<double>& physical) const;
     /// The extension setting for these values (id empty for the base model).
@@ -60,6 +65,11 @@ struct CandidateFitOptions {
     double initialStep = 0.5;
     double xTolerance = 1e-3;
     bool resume = false;
+    /// After the fit, a second COBYLA run of this many evaluations from its best point with
+    /// the first step of a warm start (1 % in ln K): the base model's fit, which starts at
+    /// the vehicle file's values with the full step, so that every candidate is compared
+    /// with a base model at the floor of its valley, not credited for finishing its fit.
+    int polishEvaluations = 0;
     /// Integrator steps one evaluation may take (0: no limit); beyond it the evaluation
     /// fails like a diverged one, so a candidate driven into chatter cannot hold up the run.
     long stepBudget = 0;
@@ -75,6 +85,23 @@ struct CandidateFit {
     long maxEvaluationSteps = 0;   ///< of one successful evaluation
     std::string status;
 };
+
+/// The screening before the local fit, in optimiser coordinates; the local fit starts
+/// from its best point. The candidate starts neutral (the base model's fit, z = 0), but a
+/// local optimiser from there cannot find an effect whose size lies decades away (a
+/// bending mode at 40 Hz, play of 1 mm). So the design spans two base starts: the warm
+/// start (the base fit) and the truck's nominal values (the vehicle file's). The warm
+/// start's base values were bent to make up for the missing effect, and the residual is
+/// sharp in them (the contact stiffness sets when a lifted axle lands), so an effect can
+/// fit worse than none at the warm start's stiffness and far better at the nominal one
+/// (a soft battery: 0.59 vs 0.32 at the base fit's, 0.15 at the file's, (m/s^2)^2). At
+/// each base start: the extension neutral, at the catalogue's typical effect, and that
+/// typical effect with each added parameter alone moved to the first and third quartile
+/// of its range (so log-scaled ones at a geometric quartile). Around the typical effect,
+/// not the neutral point: from neutral, some parameters do nothing (play does not matter
+/// to a battery held by friction). 4 + 4k points for k added parameters, the first z = 0;
+/// the base model's design is that one point.
+std::vector<std::vector<double>> screeningDesign(const CandidateModel& model);
 
 /// Simulates one point on data.evalTest (no modes); ComputationError (also an exhausted
 /// step budget, 0: none) -> ok = false.

@@ -192,7 +192,9 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
     base.model = std::make_unique<CandidateModel>(vehicle, map, map.initialPhysical(), "");
     {
         const auto t0 = std::chrono::steady_clock::now();
-        base.fit = fitCandidate(*base.model, data, fitOptions(out / "baseline", "base"));
+        CandidateFitOptions f = fitOptions(out / "baseline", "base");
+        f.polishEvaluations = maxEvals / 2;
+        base.fit = fitCandidate(*base.model, data, f);
         assess(base, data);
         base.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
@@ -369,7 +371,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
                               {"algorithm", "cobyla"},
                               {"objective", "mean square band-split residual of every channel against the odd runs (below 40 Hz: "
                                             "sample by sample against their aligned average; above: the envelope of their "
-                                            "mean high-band power, noise floor removed)"},
+                                            "mean high-band power, noise floor removed, plus the waveform weighted by the "
+                                            "runs' coherence)"},
                               {"evaluations", a.fit.evaluations},
                               {"failed_evaluations", a.fit.failed},
                               {"status", a.fit.status},
@@ -448,7 +451,9 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
           {"residual", "band-split: below " + fmt(data.split.split_hz) + " Hz sample by sample against the runs' average, above it "
                        "the RMS envelope of the runs' mean high-band power (" + fmt(1e3 * data.split.smoothing_s) +
                        " ms smoothing, noise floor of [" + fmt(data.split.quietBegin_s) + ", " + fmt(data.split.quietEnd_s) +
-                       "] s removed); a single run or model as one run"},
+                       "] s removed) plus the high band sample by sample weighted by the runs' coherence (the share of "
+                       "their mean high-band power their average keeps); a model as one run, a held-out run with the "
+                       "held-out runs' coherence"},
           {"criterion", "BIC = N ln(mean square held-out residual) + k ln(N)"},
           {"verdict_rule", "lowest BIC below the base model's, held-out gain >= minimum_gain_pct, mean per-run gain > "
                            "t_critical standard errors (one-sided Student t over the held-out runs at false_alarm / "

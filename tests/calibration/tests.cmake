@@ -33,6 +33,7 @@ add_dependencies(calibration_long_tests forkbench)
 forkbench_add_test_executable(diagnosis_tests
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_data_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/diagnosis_candidate_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/run_alignment_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/band_split_residual_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_command_test.cpp
