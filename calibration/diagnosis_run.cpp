@@ -371,8 +371,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
                               {"algorithm", "cobyla"},
                               {"objective", "mean square band-split residual of every channel against the odd runs (below 40 Hz: "
                                             "sample by sample against their aligned average; above: the envelope of their "
-                                            "mean high-band power, noise floor removed, plus the waveform weighted by the "
-                                            "runs' coherence)"},
+                                            "mean high-band power, noise floor removed)"},
                               {"evaluations", a.fit.evaluations},
                               {"failed_evaluations", a.fit.failed},
                               {"status", a.fit.status},
@@ -451,9 +450,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
           {"residual", "band-split: below " + fmt(data.split.split_hz) + " Hz sample by sample against the runs' average, above it "
                        "the RMS envelope of the runs' mean high-band power (" + fmt(1e3 * data.split.smoothing_s) +
                        " ms smoothing, noise floor of [" + fmt(data.split.quietBegin_s) + ", " + fmt(data.split.quietEnd_s) +
-                       "] s removed) plus the high band sample by sample weighted by the runs' coherence (the share of "
-                       "their mean high-band power their average keeps); a model as one run, a held-out run with the "
-                       "held-out runs' coherence"},
+                       "] s removed); a single run or model as one run"},
           {"criterion", "BIC = N ln(mean square held-out residual) + k ln(N)"},
           {"verdict_rule", "lowest BIC below the base model's, held-out gain >= minimum_gain_pct, mean per-run gain > "
                            "t_critical standard errors (one-sided Student t over the held-out runs at false_alarm / "

@@ -10,7 +10,7 @@
 ///    same base parameters, warm-started from the calibrated base model with the extension
 ///    at its neutral values (so it fits at least as well as the base), after a screening of
 ///    the extension's typical effect and each parameter's quartiles, at the warm start's
-///    base values and at the vehicle file's (diagnosis_candidate.cpp).
+///    base values and at the vehicle file's (screeningDesign, diagnosis_candidate.h).
 ///    Candidates run in parallel on --jobs threads; each is serial and deterministic, so
 ///    the result does not depend on --jobs.
 /// 4. Every model is measured on the held-out data (the even runs): the residual RMS on their
