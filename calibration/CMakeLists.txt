@@ -34,6 +34,7 @@ add_library(forkbench_calibration
   run_alignment.cpp
   diagnosis_symptoms.cpp
   diagnosis_candidate.cpp
+  heldout_comparison.cpp
   diagnosis_run.cpp
 )
 target_include_directories(forkbench_calibration PUBLIC ${PROJECT_SOURCE_DIR})

@@ -38,60 +38,80 @@ TimeHistory cut(const TimeHistory& h, std::size_t n) {
 
 }  // namespace
 
+std::vector<double> highBandEdges(const BandSplitSettings& s) {
+    std::vector<double> edges = {s.split_hz};
+    while (2.0 * edges.back() <= 0.5 * s.top_hz) edges.push_back(2.0 * edges.back());
+    return edges;
+}
+
 BandSplit splitBands(const std::vector<const TimeHistory*>& runs, const BandSplitSettings& s) {
+    if (runs.empty()) throw InputError("band split: no records to split");
     std::vector<TimeHistory> records;
     for (const TimeHistory* r : runs) records.push_back(cut(*r, s.samples));
     const TimeHistory& first = records.front();
+    const std::size_t n = first.sampleCount();
     const double fs = 1.0 / first.sampleStep();
     const std::size_t h = static_cast<std::size_t>(std::lround(0.5 * s.smoothing_s * fs));
+    const std::vector<double> edges = highBandEdges(s);
+    const double share = 1.0 / static_cast<double>(records.size());
     BandSplit out;
     out.low = first;
-    out.envelope = first;
+    out.envelopes.assign(edges.size(), first);
     for (std::size_t c = 0; c < first.channels.size(); ++c) {
-        std::vector<double> sum(first.sampleCount(), 0.0), power(first.sampleCount(), 0.0);
+        // The filters are linear, so the low band of the average is the average of the runs'.
+        std::vector<double> low(n, 0.0);
+        std::vector<std::vector<double>> power(edges.size(), std::vector<double>(n, 0.0));
         for (const TimeHistory& r : records) {
             const std::vector<double>& x = r.channels[c].values;
-            const std::vector<double> low = lowpassZeroPhase(x, fs, s.split_hz, s.order);
-            std::vector<double> p(x.size());
-            for (std::size_t k = 0; k < x.size(); ++k) {
-                sum[k] += x[k];
-                p[k] = (x[k] - low[k]) * (x[k] - low[k]);
+            std::vector<std::vector<double>> below;  // x low-passed at each edge
+            for (double edge : edges) below.push_back(lowpassZeroPhase(x, fs, edge, s.order));
+            for (std::size_t k = 0; k < n; ++k) low[k] += share * below[0][k];
+            for (std::size_t b = 0; b < edges.size(); ++b) {
+                const std::vector<double>& upper = b + 1 < edges.size() ? below[b + 1] : x;
+                std::vector<double> p(n);
+                for (std::size_t k = 0; k < n; ++k) p[k] = (upper[k] - below[b][k]) * (upper[k] - below[b][k]);
+                p = movingAverage(p, h);
+                for (std::size_t k = 0; k < n; ++k) power[b][k] += share * p[k];
             }
-            p = movingAverage(p, h);
-            for (std::size_t k = 0; k < x.size(); ++k) power[k] += p[k] / static_cast<double>(records.size());
         }
-        for (double& v : sum) v /= static_cast<double>(records.size());
-        out.low.channels[c].values = lowpassZeroPhase(sum, fs, s.split_hz, s.order);
-        double floor = 0;
-        std::size_t n = 0;
-        for (std::size_t k = 0; k < power.size(); ++k)
-            if (first.time_s[k] >= s.quietBegin_s && first.time_s[k] < s.quietEnd_s) {
-                floor += power[k];
-                ++n;
-            }
-        floor = n ? floor / static_cast<double>(n) : 0.0;
-        std::vector<double>& env = out.envelope.channels[c].values;
-        for (std::size_t k = 0; k < power.size(); ++k) env[k] = std::sqrt(std::max(0.0, power[k] - floor));
+        out.low.channels[c].values = std::move(low);
+        for (std::size_t b = 0; b < edges.size(); ++b) {
+            double floor = 0;
+            std::size_t quiet = 0;
+            for (std::size_t k = 0; k < n; ++k)
+                if (first.time_s[k] >= s.quietBegin_s && first.time_s[k] < s.quietEnd_s) {
+                    floor += power[b][k];
+                    ++quiet;
+                }
+            floor = quiet ? floor / static_cast<double>(quiet) : 0.0;
+            std::vector<double>& env = out.envelopes[b].channels[c].values;
+            for (std::size_t k = 0; k < n; ++k) env[k] = std::sqrt(std::max(0.0, power[b][k] - floor));
+        }
     }
     return out;
 }
 
 std::vector<double> bandSplitChannelRms(const BandSplit& model, const BandSplit& measured,
                                         const std::vector<std::string>& channels, std::size_t begin, std::size_t end) {
-    if (model.low.sampleCount() < end || measured.low.sampleCount() < end) {
+    if (model.low.sampleCount() < end || measured.low.sampleCount() < end ||
+        model.envelopes.size() != measured.envelopes.size()) {
         std::ostringstream msg;
         msg << "band split residual: records of " << model.low.sampleCount() << " and " << measured.low.sampleCount()
-            << " samples, the window needs " << end;
+            << " samples (the window needs " << end << ") and " << model.envelopes.size() << " and "
+            << measured.envelopes.size() << " high bands";
         throw ComputationError(msg.str());
     }
     std::vector<double> out;
     for (const std::string& name : channels) {
         const auto& ls = model.low.get(name).values;
         const auto& lm = measured.low.get(name).values;
-        const auto& es = model.envelope.get(name).values;
-        const auto& em = measured.envelope.get(name).values;
         double sum = 0;
-        for (std::size_t k = begin; k < end; ++k) sum += (ls[k] - lm[k]) * (ls[k] - lm[k]) + (es[k] - em[k]) * (es[k] - em[k]);
+        for (std::size_t k = begin; k < end; ++k) sum += (ls[k] - lm[k]) * (ls[k] - lm[k]);
+        for (std::size_t b = 0; b < model.envelopes.size(); ++b) {
+            const auto& es = model.envelopes[b].get(name).values;
+            const auto& em = measured.envelopes[b].get(name).values;
+            for (std::size_t k = begin; k < end; ++k) sum += (es[k] - em[k]) * (es[k] - em[k]);
+        }
         out.push_back(std::sqrt(sum / static_cast<double>(end - begin)));
     }
     return out;

@@ -131,9 +131,9 @@ std::vector<std::vector<double>> screeningDesign(const CandidateModel& model) {
         design.push_back(zTypical);
         for (std::size_t i = 0; i < zTypical.size(); ++i) {
             if (!model.parameters()[i].extension) continue;
-            for (double quartile : {0.25, 0.75}) {
+            for (double level : kScreeningLevels) {
                 std::vector<double> z = zTypical;
-                z[i] = lower[i] + quartile * (upper[i] - lower[i]);
+                z[i] = lower[i] + level * (upper[i] - lower[i]);
                 design.push_back(z);
             }
         }

@@ -96,11 +96,21 @@ struct CandidateFit {
 /// fit worse than none at the warm start's stiffness and far better at the nominal one
 /// (a soft battery: 0.59 vs 0.32 at the base fit's, 0.15 at the file's, (m/s^2)^2). At
 /// each base start: the extension neutral, at the catalogue's typical effect, and that
-/// typical effect with each added parameter alone moved to the first and third quartile
-/// of its range (so log-scaled ones at a geometric quartile). Around the typical effect,
-/// not the neutral point: from neutral, some parameters do nothing (play does not matter
-/// to a battery held by friction). 4 + 4k points for k added parameters, the first z = 0;
-/// the base model's design is that one point.
+/// typical effect with each added parameter alone moved to 1/8, 1/4, 3/8, 5/8, 3/4 and 7/8
+/// of its range (kScreeningLevels; log-scaled ones geometrically). Around the typical
+/// effect, not the neutral point: from neutral, some parameters do nothing (play does not
+/// matter to a battery held by friction). Why so dense: where a parameter sets when a body
+/// lands, its valley is a tenth to a sixth of the range wide, and a local fit started
+/// outside it does not cross the ridge. Two measured cases (mean square residual): the
+/// obstacle contact's full-damping depth (0.1..20 mm) at 2.7 mm (5/8) fits 6 % better than
+/// at the file's 1 mm, at 0.7 mm (3/8) and 10 mm (7/8) worse; a battery flange (1e6..1e9
+/// N/m) of 5.6e6 N/m (1/4) fits six times better than a rigid battery, at 2.4e6 (1/8) and
+/// 1.3e7 (3/8) it leaves 15 and 2.6 times as much. The middle is left out for the
+/// evaluations it costs (the typical effect is another level in the inner half for most
+/// parameters).
+/// 4 + 12k points for k added parameters, the first z = 0; the base model's design is
+/// that one point.
+inline constexpr double kScreeningLevels[] = {0.125, 0.25, 0.375, 0.625, 0.75, 0.875};
 std::vector<std::vector<double>> screeningDesign(const CandidateModel& model);
 
 /// Simulates one point on data.evalTest (no modes); ComputationError (also an exhausted

@@ -48,6 +48,7 @@ DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase
     d.fitAverage = averageRuns(odd);
     d.heldoutAverage = averageRuns(even);
     d.split.samples = d.evalTest.sampleCount();
+    d.split.top_hz = d.test.lowpass_hz;  // above it the rig's filter leaves no signal to compare
     d.split.quietBegin_s = 0.05;
     d.split.quietEnd_s = d.windows.frontImpact_s - 0.1;
     d.fitBands = splitBands(odd, d.split);

@@ -6,8 +6,8 @@
 /// number: the average of the odd runs (1, 3, 5, ...) is what
 /// every fit sees; the average of the even runs (2, 4, ...) and each even run on its own are
 /// held out: no objective reads them. A model is compared with them by the band-split
-/// residual (band_split_residual.h: low band sample by sample, high band by its energy
-/// envelope) on one window of the record,
+/// residual (band_split_residual.h: low band sample by sample, each octave of the high band
+/// up to the rig's low-pass by its energy envelope) on one window of the record,
 /// [t_f - 0.05 s, end], end = t_r + 0.8 s or the end of the evaluated record, over every
 /// acceleration channel of the dataset, in m/s^2 (no per-channel weights).
 #include "calibration/band_split_residual.h"

@@ -4,6 +4,7 @@
 #include "calibration/diagnosis_candidate.h"
 #include "calibration/diagnosis_data.h"
 #include "calibration/diagnosis_symptoms.h"
+#include "calibration/heldout_comparison.h"
 #include "calibration/simulation.h"
 #include "common/errors.h"
 #include "common/file_output.h"
@@ -39,6 +40,13 @@ constexpr double kMinimumGain_pct = 3.0;
 /// chance to find a gain in noise, so each is tested at kFalseAlarm / (candidates), one
 /// sided, with Student's t on the held-out runs (Bonferroni).
 constexpr double kFalseAlarm = 0.05;
+/// The integrator accuracy of every simulation of the diagnosis (the vehicle file's, if
+/// finer). The fits compare records in their high band, where a variable-step integrator's
+/// step sequence shows: at 1e-4, changing a contact stiffness by 4e-10 of itself changed
+/// the fit residual by 2.6 %, as much as the effects to be found, so the optimisers chased
+/// that noise and the per-run test drowned in it. At 1e-5 the same scatter is 0.5 %, for
+/// about 15 % more steps. Calibrate and simulate keep the file's accuracy.
+constexpr double kEvaluationAccuracy = 1e-5;
 /// A candidate's evaluation may take this many times the integrator steps of the base
 /// model's costliest one before it fails: play and stops legitimately cost a few times
 /// more, a model chattering at a stop hundreds of times more (it held a run up for minutes).
@@ -55,7 +63,9 @@ struct Assessment {
     std::vector<Symptom> symptoms;
     int k = 0;                     ///< fitted parameters
     double criterion = 0;
-    double gain_pct = 0, runGainMean_pct = 0, runGainSe_pct = 0;
+    double gain_pct = 0;
+    HeldoutRunComparison runs;     ///< against the base model, run by run
+
     bool significant = false;
     double wall_s = 0;
 };
@@ -65,6 +75,20 @@ std::string fmt(double x, int precision = 3) {
     s.precision(precision);
     s << x;
     return s.str();
+}
+
+/// "40-80 Hz, 80-160 Hz, 160-400 Hz" (or "40 Hz and above" with no top): the high bands
+/// whose envelopes the residual compares.
+std::string highBandsText(const BandSplitSettings& split) {
+    const std::vector<double> edges = highBandEdges(split);
+    std::string text;
+    for (std::size_t b = 0; b < edges.size(); ++b) {
+        const bool top = b + 1 == edges.size();
+        text += (b ? ", " : "") + fmt(edges[b]);
+        if (!top) text += "-" + fmt(edges[b + 1]) + " Hz";
+        else text += split.top_hz > 0 ? "-" + fmt(split.top_hz) + " Hz" : " Hz and above";
+    }
+    return text;
 }
 
 nlohmann::json targetsJson(const DiagnosisData& d, const SignalFeatures* measured, const SimulationOutcome& o) {
@@ -131,6 +155,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         throw InputError("--excitation: \"" + o.excitation + "\" (expected contact or imposed)");
 
     VehicleSpec vehicle = readVehicleSpec(o.vehicleFile);
+    vehicle.solver.accuracy = std::min(vehicle.solver.accuracy, kEvaluationAccuracy);  // vehicleJson keeps the file's
     nlohmann::json vehicleJson = readVehicleJsonInlined(o.vehicleFile);
     if (!o.excitation.empty()) {
         vehicle.excitation = o.excitation;
@@ -278,18 +303,12 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
     for (Assessment& a : done) {
         a.criterion = nEff * std::log(a.heldoutMs) + a.k * std::log(nEff);
         a.gain_pct = 100.0 * (baseRms - std::sqrt(a.heldoutMs)) / baseRms;
-        std::vector<double> g;
-        for (std::size_t r = 0; r < a.runMs.size(); ++r) g.push_back(100.0 * (1.0 - std::sqrt(a.runMs[r] / base.runMs[r])));
-        double mean = 0, var = 0;
-        for (double x : g) mean += x;
-        mean /= static_cast<double>(g.size());
-        for (double x : g) var += (x - mean) * (x - mean);
-        const double se = g.size() > 1 ? std::sqrt(var / static_cast<double>(g.size() - 1) / static_cast<double>(g.size())) : INFINITY;
-        a.runGainMean_pct = mean;
-        a.runGainSe_pct = se;
-        a.significant = a.gain_pct >= kMinimumGain_pct && mean > tCritical * se;
-        say("candidate " + a.id + ": held-out gain " + fmt(a.gain_pct) + " %, per-run " + fmt(mean) + " +- " + fmt(se) +
-            " %, BIC " + fmt(a.criterion, 6) + " (base " + fmt(base.criterion, 6) + ")");
+        a.runs = compareHeldoutRuns(base.runMs, a.runMs);
+        a.significant = a.gain_pct >= kMinimumGain_pct && a.runs.t > tCritical;
+        say("candidate " + a.id + ": held-out gain " + fmt(a.gain_pct) + " %, per-run " + fmt(a.runs.gain_pct.mean) +
+            " +- " + fmt(a.runs.gain_pct.standardError) + " % (mean square " + fmt(a.runs.reduction.mean) + " +- " +
+            fmt(a.runs.reduction.standardError) + " lower, t = " + fmt(a.runs.t) + "), BIC " + fmt(a.criterion, 6) +
+            " (base " + fmt(base.criterion, 6) + ")");
     }
     const Assessment* verdict = nullptr;
     for (const Assessment& a : done)
@@ -314,8 +333,11 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         evidence.push_back("held-out residual (average of the " + std::to_string(data.heldoutRuns.size()) +
                            " even runs, not fitted): " + fmt(baseRms) + " -> " + fmt(std::sqrt(v.heldoutMs)) +
                            " m/s^2 RMS, gain " + fmt(v.gain_pct) + " %");
-        evidence.push_back("per held-out run gain " + fmt(v.runGainMean_pct) + " +- " + fmt(v.runGainSe_pct) +
-                           " % (mean +- standard error over " + std::to_string(v.runMs.size()) + " runs)");
+        evidence.push_back("per held-out run gain " + fmt(v.runs.gain_pct.mean) + " +- " +
+                           fmt(v.runs.gain_pct.standardError) + " % (mean +- standard error over " +
+                           std::to_string(v.runMs.size()) + " runs); mean square lowered by " +
+                           fmt(v.runs.reduction.mean) + " +- " + fmt(v.runs.reduction.standardError) +
+                           " (m/s^2)^2, t = " + fmt(v.runs.t) + " > " + fmt(tCritical));
         evidence.push_back("BIC " + fmt(v.criterion, 6) + " vs base " + fmt(base.criterion, 6) + " with " +
                            std::to_string(v.model->addedParameterCount()) + " added parameter(s), N = " + fmt(nEff));
         // Channels the extension improves most on held-out data.
@@ -347,8 +369,9 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         }
     } else if (bestOther) {
         evidence.push_back("no candidate earns its parameters on the held-out even runs: the best, " + bestOther->id +
-                           ", gains " + fmt(bestOther->gain_pct) + " % (per run " + fmt(bestOther->runGainMean_pct) +
-                           " +- " + fmt(bestOther->runGainSe_pct) + " %), BIC " + fmt(bestOther->criterion, 6) +
+                           ", gains " + fmt(bestOther->gain_pct) + " % (per run " + fmt(bestOther->runs.gain_pct.mean) +
+                           " +- " + fmt(bestOther->runs.gain_pct.standardError) + " %, t = " + fmt(bestOther->runs.t) +
+                           "), BIC " + fmt(bestOther->criterion, 6) +
                            " vs base " + fmt(base.criterion, 6));
     } else {
         evidence.push_back("no candidate extension could be evaluated");
@@ -369,9 +392,10 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         }
         return nlohmann::json{{"model", a.id.empty() ? "base" : a.id},
                               {"algorithm", "cobyla"},
-                              {"objective", "mean square band-split residual of every channel against the odd runs (below 40 Hz: "
-                                            "sample by sample against their aligned average; above: the envelope of their "
-                                            "mean high-band power, noise floor removed)"},
+                              {"objective", "mean square band-split residual of every channel against the odd runs (below " +
+                                                fmt(data.split.split_hz) + " Hz: sample by sample against their aligned "
+                                                "average; in each band of " + highBandsText(data.split) +
+                                                ": the envelope of their mean band power, noise floor removed)"},
                               {"evaluations", a.fit.evaluations},
                               {"failed_evaluations", a.fit.failed},
                               {"status", a.fit.status},
@@ -413,7 +437,12 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
                             {"added_parameters", a.model->addedParameterCount()},
                             {"heldout_residual_rms_mps2", std::sqrt(a.heldoutMs)},
                             {"fit_residual_rms_mps2", std::sqrt(a.fit.fitMeanSquare)},
-                            {"heldout_run_gain_pct", {{"mean", a.runGainMean_pct}, {"standard_error", a.runGainSe_pct}}},
+                            {"heldout_run_gain_pct",
+                             {{"mean", a.runs.gain_pct.mean}, {"standard_error", a.runs.gain_pct.standardError}}},
+                            {"heldout_run_ms_reduction_mps2_sq",
+                             {{"mean", a.runs.reduction.mean},
+                              {"standard_error", a.runs.reduction.standardError},
+                              {"t", a.runs.t}}},
                             {"significant", a.significant},
                             {"evaluations", a.fit.evaluations},
                             {"description", findExtension(a.id).description()}});
@@ -446,15 +475,17 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
           {"window_s", {data.average.time_s[data.begin], data.average.time_s[data.end - 1]}},
           {"channels", data.channels},
           {"effective_sample_count", nEff},
+          {"integrator_accuracy", vehicle.solver.accuracy},
           {"run_alignment", alignmentJson(data)},
-          {"residual", "band-split: below " + fmt(data.split.split_hz) + " Hz sample by sample against the runs' average, above it "
-                       "the RMS envelope of the runs' mean high-band power (" + fmt(1e3 * data.split.smoothing_s) +
+          {"residual", "band-split: below " + fmt(data.split.split_hz) + " Hz sample by sample against the runs' average, in "
+                       "each band of " + highBandsText(data.split) + " the RMS envelope of the runs' mean band power (" +
+                       fmt(1e3 * data.split.smoothing_s) +
                        " ms smoothing, noise floor of [" + fmt(data.split.quietBegin_s) + ", " + fmt(data.split.quietEnd_s) +
                        "] s removed); a single run or model as one run"},
           {"criterion", "BIC = N ln(mean square held-out residual) + k ln(N)"},
-          {"verdict_rule", "lowest BIC below the base model's, held-out gain >= minimum_gain_pct, mean per-run gain > "
-                           "t_critical standard errors (one-sided Student t over the held-out runs at false_alarm / "
-                           "candidates, Bonferroni)"},
+          {"verdict_rule", "lowest BIC below the base model's, held-out gain >= minimum_gain_pct, and the mean over the "
+                           "held-out runs of the reduction of each run's mean square residual > t_critical standard errors "
+                           "(paired, one-sided Student t at false_alarm / candidates, Bonferroni)"},
           {"minimum_gain_pct", kMinimumGain_pct},
           {"false_alarm", kFalseAlarm},
           {"t_critical", tCritical},

@@ -9,7 +9,7 @@
 ///    imposed excitation; none the vehicle already has) is calibrated together with the
 ///    same base parameters, warm-started from the calibrated base model with the extension
 ///    at its neutral values (so it fits at least as well as the base), after a screening of
-///    the extension's typical effect and each parameter's quartiles, at the warm start's
+///    the extension's typical effect and each parameter at four levels, at the warm start's
 ///    base values and at the vehicle file's (screeningDesign, diagnosis_candidate.h).
 ///    Candidates run in parallel on --jobs threads; each is serial and deterministic, so
 ///    the result does not depend on --jobs.
@@ -19,8 +19,9 @@
 ///    with k the fitted parameters and N the effective number of independent samples of the
 ///    base model's held-out residual (its correlation length per channel). The verdict is the
 ///    candidate with the lowest BIC if that is below the base model's, its held-out gain is
-///    at least 3 % and its mean per-run gain passes a one-sided Student t test across the
-///    held-out runs (the run-to-run noise) at 5 % / (number of candidates); otherwise "none".
+///    at least 3 % and the reduction of each held-out run's mean square residual passes a
+///    paired, one-sided Student t test across the held-out runs (the run-to-run noise) at
+///    5 % / (number of candidates); otherwise "none".
 /// 5. Files: diagnosis.json, vehicle.extended.json (the vehicle file standalone, with the
 ///    calibrated base values and the verdict's extension, or none), timing.json,
 ///    baseline/ and candidates/<id>/ (history.csv, calibration.json, vehicle.calibrated.json).

@@ -63,7 +63,7 @@ TEST(DiagnosisCandidate, WarmBaseCoordinatesMoveByAFiftiethOfTheExtensionsOwn) {
     EXPECT_NEAR(battery.toPhysical({-1e4, 0, 0, 0, 0, 0})[0], 0.1 * K0, 1e-6 * K0);  // clamped
 }
 
-TEST(DiagnosisCandidate, ScreeningTriesEachQuartileAtTheWarmAndAtTheFilesBaseValues) {
+TEST(DiagnosisCandidate, ScreeningTriesEachEighthAtTheWarmAndAtTheFilesBaseValues) {
     const VehicleSpec v = readVehicleSpec(kVehicle);
     const ParameterMap map(groundStiffness(), v);
     const std::vector<double> file = map.initialPhysical();
@@ -72,7 +72,7 @@ TEST(DiagnosisCandidate, ScreeningTriesEachQuartileAtTheWarmAndAtTheFilesBaseVal
 
     const CandidateModel battery(v, map, warm, "battery_rattle");
     const std::vector<std::vector<double>> design = screeningDesign(battery);
-    ASSERT_EQ(design.size(), 4u + 4u * 4u);
+    ASSERT_EQ(design.size(), 4u + 12u * 4u);
     for (double zi : design[0]) EXPECT_EQ(zi, 0.0);  // the neutral warm start first
     const std::size_t k = indexOf(battery, "battery_rattle.support_stiffness_N_per_m");
     int atWarm = 0, atFile = 0;
@@ -94,7 +94,7 @@ TEST(DiagnosisCandidate, ScreeningTriesEachQuartileAtTheWarmAndAtTheFilesBaseVal
         // The soft flange (geometric first quartile of 1e6..1e9 N/m: 5.6e6) on the file's tyres.
         softAtFile = softAtFile || (isFile && std::abs(x[k] / (1e6 * std::pow(1e3, 0.25)) - 1) < 1e-9);
     }
-    EXPECT_EQ(atWarm, 10);
-    EXPECT_EQ(atFile, 10);
+    EXPECT_EQ(atWarm, 26);
+    EXPECT_EQ(atFile, 26);
     EXPECT_TRUE(softAtFile);
 }
