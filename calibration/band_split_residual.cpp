@@ -54,6 +54,9 @@ BandSplit splitBands(const std::vector<const TimeHistory*>& runs, const BandSpli
     const std::size_t h = static_cast<std::size_t>(std::lround(0.5 * s.smoothing_s * fs));
     const std::vector<double> edges = highBandEdges(s);
     const double share = 1.0 / static_cast<double>(records.size());
+    std::vector<std::size_t> quiet;  // the noise-floor segment's samples
+    for (std::size_t k = 0; k < n; ++k)
+        if (first.time_s[k] >= s.quietBegin_s && first.time_s[k] < s.quietEnd_s) quiet.push_back(k);
     BandSplit out;
     out.low = first;
     out.envelopes.assign(edges.size(), first);
@@ -77,13 +80,8 @@ BandSplit splitBands(const std::vector<const TimeHistory*>& runs, const BandSpli
         out.low.channels[c].values = std::move(low);
         for (std::size_t b = 0; b < edges.size(); ++b) {
             double floor = 0;
-            std::size_t quiet = 0;
-            for (std::size_t k = 0; k < n; ++k)
-                if (first.time_s[k] >= s.quietBegin_s && first.time_s[k] < s.quietEnd_s) {
-                    floor += power[b][k];
-                    ++quiet;
-                }
-            floor = quiet ? floor / static_cast<double>(quiet) : 0.0;
+            for (std::size_t k : quiet) floor += power[b][k];
+            floor = quiet.empty() ? 0.0 : floor / static_cast<double>(quiet.size());
             std::vector<double>& env = out.envelopes[b].channels[c].values;
             for (std::size_t k = 0; k < n; ++k) env[k] = std::sqrt(std::max(0.0, power[b][k] - floor));
         }

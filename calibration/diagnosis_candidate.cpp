@@ -116,15 +116,12 @@ std::vector<double> CandidateModel::upperBounds() const {
 }
 
 std::vector<std::vector<double>> screeningDesign(const CandidateModel& model) {
-    std::vector<std::vector<double>> design = {std::vector<double>(model.parameters().size(), 0.0)};
+    const std::vector<double> warmNeutral = model.initialPhysical();  // z = 0
+    std::vector<std::vector<double>> design = {model.toOptimiser(warmNeutral)};
     if (model.addedParameterCount() == 0) return design;
     const std::vector<double> lower = model.lowerBounds(), upper = model.upperBounds();
-    std::vector<double> nominalNeutral = model.initialPhysical();
-    const std::vector<double> fileValues = model.baseMap().initialPhysical();
-    std::copy(fileValues.begin(), fileValues.end(), nominalNeutral.begin());
-    for (int start = 0; start < 2; ++start) {
-        std::vector<double> typical = start == 0 ? model.initialPhysical() : nominalNeutral;
-        if (start == 1) design.push_back(model.toOptimiser(nominalNeutral));  // the warm neutral is z = 0
+    // At one base start: the typical effect, then each added parameter alone at each level.
+    auto addAroundTypical = [&](std::vector<double> typical) {
         for (std::size_t i = 0; i < typical.size(); ++i)
             if (model.parameters()[i].extension) typical[i] = model.parameters()[i].catalogueDefault;
         const std::vector<double> zTypical = model.toOptimiser(typical);
@@ -137,7 +134,13 @@ std::vector<std::vector<double>> screeningDesign(const CandidateModel& model) {
                 design.push_back(z);
             }
         }
-    }
+    };
+    addAroundTypical(warmNeutral);
+    std::vector<double> fileNeutral = warmNeutral;
+    const std::vector<double> fileValues = model.baseMap().initialPhysical();
+    std::copy(fileValues.begin(), fileValues.end(), fileNeutral.begin());
+    design.push_back(model.toOptimiser(fileNeutral));
+    addAroundTypical(fileNeutral);
     return design;
 }
 
@@ -236,7 +239,7 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
     problem.upper = model.upperBounds();
     // The local fit starts from the best point of the screening (the first of equals).
     double bestScreened = INFINITY;
-    for (const std::vector<double>& z : x0.empty() ? std::vector<std::vector<double>>{} : screeningDesign(model)) {
+    for (const std::vector<double>& z : screeningDesign(model)) {
         const double objective = evaluateOne(z).objective;
         if (objective < bestScreened) {
             bestScreened = objective;
@@ -251,8 +254,7 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
         return out;
     };
     if (x0.empty()) {
-        evaluateOne({});
-        fit.status = "no parameters";
+        fit.status = "no parameters";  // its one point was the screening
     } else {
         OptimizerSettings settings;
         settings.maxEvaluations = options.maxEvaluations;

@@ -65,7 +65,6 @@ struct Assessment {
     double criterion = 0;
     double gain_pct = 0;
     HeldoutRunComparison runs;     ///< against the base model, run by run
-
     bool significant = false;
     double wall_s = 0;
 };
