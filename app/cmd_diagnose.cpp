@@ -1,5 +1,5 @@
 #include "app/commands.h"
-#include "calibration/diagnosis_run.h"
+#include "diagnosis/diagnosis_run.h"
 
 #include <iostream>
 #include <memory>

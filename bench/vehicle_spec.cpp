@@ -5,6 +5,7 @@
 #include "common/json_input.h"
 #include "bench/mesh_mass_properties.h"
 #include "bench/tmeasy_vertical.h"
+#include "bench/vehicle_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -275,7 +276,7 @@ WheelStationSpec readStation(const JsonObject& o) {
     return s;
 }
 
-/// A section given as a string is a subsystem file beside the entry file.
+/// A section given as a string is a subsystem file beside the entry file (vehicle_file.h).
 struct Section {
     nlohmann::json value;
     std::string file;
@@ -285,8 +286,7 @@ Section loadSection(const JsonObject& root, const std::string& key, const std::s
     const nlohmann::json& v = root.raw().at(key);
     root.allow(key);
     if (!v.is_string()) return {v, entryFile};
-    const std::filesystem::path sub =
-        std::filesystem::path(entryFile).parent_path() / v.get<std::string>();
+    const std::filesystem::path sub = subsystemFilePath(entryFile, v.get<std::string>());
     return {readJsonFile(sub.string()), sub.string()};
 }
 

@@ -3,7 +3,7 @@
 // tight-tolerance reference run (accuracy 1e-6, maximum step 0.25 ms).
 //
 //   ./build/benchmarks/bump_run_benchmark [vehicle.json] [test folder] [runs]
-#include "calibration/simulation.h"
+#include "measurement/simulation.h"
 
 #include <algorithm>
 #include <chrono>

@@ -9,10 +9,10 @@
 // (the shortened record with modes) and the measured-data pitch estimator that
 // simulateBumpTest also runs on the simulated hubs.
 #include "calibration/calibration_run.h"
-#include "calibration/measured_dataset.h"
+#include "measurement/measured_dataset.h"
 #include "calibration/objective.h"
 #include "calibration/parameter_map.h"
-#include "calibration/pitch_identification.h"
+#include "measurement/pitch_identification.h"
 #include "common/errors.h"
 
 #include <algorithm>

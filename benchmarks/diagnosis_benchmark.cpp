@@ -5,7 +5,7 @@
 // Run by hand:  diagnosis_benchmark [--runs N] [--jobs J] [--fast]
 // Every run starts from an empty output folder; the last one's stays. Prints each run (wall time, evaluations, the
 // verdict and its held-out gain) and the median wall time.
-#include "calibration/diagnosis_run.h"
+#include "diagnosis/diagnosis_run.h"
 
 #include <algorithm>
 #include <chrono>

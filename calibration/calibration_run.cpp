@@ -1,15 +1,17 @@
 #include "calibration/run_limits.h"
 #include "calibration/calibration_run.h"
+#include "bench/vehicle_file.h"
 
 #include "calibration/calibration_evaluator.h"
 #include "calibration/evaluation_cache.h"
 #include "calibration/identifiability.h"
-#include "calibration/measured_dataset.h"
+#include "measurement/measured_dataset.h"
 #include "calibration/objective.h"
 #include "calibration/optimizer.h"
 #include "calibration/parameter_map.h"
 #include "common/errors.h"
 #include "common/file_output.h"
+#include "common/number_format.h"
 #include "common/json_input.h"
 
 #include <atomic>

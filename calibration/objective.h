@@ -16,10 +16,10 @@
 /// reported initial and calibrated targets come from the whole record.
 #include "bench/vehicle_spec.h"
 #include "calibration/calibration_spec.h"
-#include "calibration/features.h"
-#include "calibration/measured_dataset.h"
+#include "measurement/features.h"
+#include "measurement/measured_dataset.h"
 #include "calibration/parameter_map.h"
-#include "calibration/simulation.h"
+#include "measurement/simulation.h"
 
 #include <string>
 #include <vector>

@@ -52,9 +52,4 @@ private:
     std::vector<BoundParameter> parameters_;
 };
 
-/// The whole vehicle file as one JSON document: sections that name subsystem files are
-/// replaced by those files' content, so the result stands alone in any folder.
-/// @throws InputError naming the file.
-nlohmann::json readVehicleJsonInlined(const std::string& path);
-
 }  // namespace forkbench

@@ -1,7 +1,9 @@
 add_library(forkbench_common
   json_input.cpp
   file_output.cpp
+  number_format.cpp
+  parallel_for.cpp
   test_definition.cpp
 )
 target_include_directories(forkbench_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(forkbench_common PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(forkbench_common PUBLIC nlohmann_json::nlohmann_json Threads::Threads)

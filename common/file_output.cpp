@@ -2,7 +2,6 @@
 
 #include "common/errors.h"
 
-#include <charconv>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -43,10 +42,18 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd < 0) throw InputError(tmp + ": cannot open for writing (" + std::strerror(errno) + ")");
     writeAll(fd, content, tmp);
-    ::fsync(fd);
     ::close(fd);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-        throw InputError(path + ": cannot rename from " + tmp + " (" + std::strerror(errno) + ")");
+    replaceFileDurably(tmp, path);
+}
+
+void replaceFileDurably(const std::string& tmpPath, const std::string& path) {
+    const int fd = ::open(tmpPath.c_str(), O_RDONLY);
+    if (fd >= 0) {
+        ::fsync(fd);
+        ::close(fd);
+    }
+    if (std::rename(tmpPath.c_str(), path.c_str()) != 0)
+        throw InputError(path + ": cannot rename from " + tmpPath + " (" + std::strerror(errno) + ")");
 }
 
 void writeJsonFile(const std::string& path, const nlohmann::json& value) {
@@ -63,10 +70,5 @@ void appendLineDurably(const std::string& path, const std::string& line) {
     ::close(fd);
 }
 
-std::string formatNumber(double value) {
-    char buf[40];
-    const auto result = std::to_chars(buf, buf + sizeof buf, value);
-    return std::string(buf, result.ptr);
-}
 
 }  // namespace forkbench

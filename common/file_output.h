@@ -15,14 +15,15 @@ void writeFileAtomically(const std::string& path, const std::string& content);
 /// Pretty JSON with a trailing newline, written atomically.
 void writeJsonFile(const std::string& path, const nlohmann::json& value);
 
+/// Makes a finished file durable under its final name: fsyncs `tmpPath`, then renames it
+/// over `path`, so `path` is either the old file or the whole new one.
+/// @throws InputError naming both paths when the rename fails.
+void replaceFileDurably(const std::string& tmpPath, const std::string& path);
+
 /// Appends one whole line and fsyncs, for logs that must survive SIGKILL (history.csv).
 void appendLineDurably(const std::string& path, const std::string& line);
 
 /// Creates a folder and its parents. @throws InputError naming the folder.
 void makeDirectories(const std::string& path);
-
-/// Shortest round-trip decimal text of a double ("%.17g" trimmed to the shortest form
-/// that reads back identically); deterministic across runs.
-std::string formatNumber(double value);
 
 }  // namespace forkbench

@@ -1,6 +1,6 @@
 // A measured acceleration CSV (calibration/measured_dataset.h) on arbitrary text, checked
 // against a small test.json: sensors FL and CH, 4 samples at 1 kHz, channels declared.
-#include "calibration/measured_dataset.h"
+#include "measurement/measured_dataset.h"
 #include "expected_errors.h"
 
 #include <sstream>

@@ -1,6 +1,7 @@
 #include "loads/durability_csv.h"
 
 #include "common/file_output.h"
+#include "common/number_format.h"
 
 namespace forkbench {
 

@@ -14,6 +14,7 @@
 /// | level_crossings.csv | channel,unit,level,up_crossings                           |
 /// range_mean.csv lists the non-empty cells of each channel's matrix only.
 #include "loads/durability_analysis.h"
+#include "common/number_format.h"
 
 #include <string>
 #include <vector>

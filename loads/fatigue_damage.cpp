@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 #include "common/file_output.h"
+#include "common/number_format.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 #include "common/file_output.h"
+#include "common/number_format.h"
 #include "loads/durability_csv.h"
 #include "loads/rpc3.h"
 #include "loads/time_history.h"

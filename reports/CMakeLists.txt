@@ -21,5 +21,5 @@ add_library(forkbench_reports
 )
 target_include_directories(forkbench_reports PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forkbench_reports
-  PUBLIC forkbench_calibration forkbench_bench forkbench_loads forkbench_common
+  PUBLIC forkbench_diagnosis forkbench_calibration forkbench_measurement forkbench_bench forkbench_loads forkbench_common
   PRIVATE PkgConfig::PLPLOT OpenSSL::Crypto)

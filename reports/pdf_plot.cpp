@@ -128,12 +128,6 @@ std::string takeGlyphs(const std::string& s, std::size_t count) {
     return s.substr(0, k);
 }
 
-void fsyncFile(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY);
-    if (fd < 0) return;
-    ::fsync(fd);
-    ::close(fd);
-}
 
 }  // namespace
 
@@ -317,10 +311,7 @@ void PdfDocument::finish() {
     plsstrm(previousStream_);
     plsabort(nullptr);
     open_ = false;
-    fsyncFile(tmpPath_);
-    std::error_code ec;
-    std::filesystem::rename(tmpPath_, path_, ec);
-    if (ec) throw InputError(path_ + ": cannot rename from " + tmpPath_ + " (" + ec.message() + ")");
+    replaceFileDurably(tmpPath_, path_);
 }
 
 }  // namespace forkbench::plot

@@ -3,7 +3,7 @@
 /// measured average and of the simulated channels (the contract's definitions, the same
 /// code on both), the measured-vs-simulated feature table with the study's tolerances, and
 /// the verdict in one sentence.
-#include "calibration/features.h"
+#include "measurement/features.h"
 #include "reports/report_inputs.h"
 
 #include <optional>

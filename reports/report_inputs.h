@@ -11,7 +11,7 @@
 /// | calibrate/           | calibration.json (or calibration.infeasible.json), history.csv |
 /// | diagnose/            | diagnosis.json                                       |
 #include "bench/vehicle_spec.h"
-#include "calibration/measured_dataset.h"
+#include "measurement/measured_dataset.h"
 #include "loads/time_history.h"
 #include "reports/run_manifest.h"
 

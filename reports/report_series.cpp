@@ -1,8 +1,9 @@
 #include "reports/report_series.h"
 
-#include "calibration/feature_spectra.h"
+#include "measurement/feature_spectra.h"
 #include "common/errors.h"
 #include "common/file_output.h"
+#include "common/number_format.h"
 #include "loads/butterworth.h"
 #include "loads/fir_filter.h"
 

@@ -1,9 +1,9 @@
 #include "reports/run_job.h"
 
 #include "calibration/calibration_run.h"
-#include "calibration/diagnosis_run.h"
-#include "calibration/measured_dataset.h"
-#include "calibration/simulation.h"
+#include "diagnosis/diagnosis_run.h"
+#include "measurement/measured_dataset.h"
+#include "measurement/simulation.h"
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "common/test_definition.h"

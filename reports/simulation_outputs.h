@@ -3,7 +3,7 @@
 /// layout, loads.csv, summary.json, timing.json and modes.json. Every result file is
 /// written atomically; wall-clock figures go to timing.json only, so results are
 /// byte-identical for the same inputs.
-#include "calibration/simulation.h"
+#include "measurement/simulation.h"
 
 #include <nlohmann/json.hpp>
 

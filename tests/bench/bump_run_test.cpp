@@ -1,6 +1,6 @@
 // The full bump run of the bundled test: the pattern the study describes, checked
 // against the test's own geometry and timing (not against the program's output).
-#include "calibration/simulation.h"
+#include "measurement/simulation.h"
 #include "common/errors.h"
 
 #include <gtest/gtest.h>

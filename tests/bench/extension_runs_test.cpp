@@ -2,7 +2,7 @@
 #include "bench/extensions/model_extension.h"
 #include "bench/interface_loads.h"
 #include "bench/static_equilibrium.h"
-#include "calibration/simulation.h"
+#include "measurement/simulation.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Obstacle geometry from data: a measured section ("profile") or the section of a CAD mesh
 // ("mesh"), against the analytic trapezoid of the same obstacle, down to the bump run.
 #include "bench/obstacle_section.h"
-#include "calibration/simulation.h"
+#include "measurement/simulation.h"
 #include "common/errors.h"
 
 #include <gtest/gtest.h>

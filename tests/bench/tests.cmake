@@ -17,5 +17,5 @@ forkbench_add_test_executable(bench_tests
     ${CMAKE_CURRENT_LIST_DIR}/bushing_laws_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/extensions_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/extension_runs_test.cpp
-  LIBRARIES forkbench_calibration forkbench_bench)
+  LIBRARIES forkbench_measurement forkbench_bench)
 add_dependencies(bench_tests forkbench)

@@ -3,7 +3,7 @@
 // variant, read through the vehicle file like a user's truck. Whatever the law, the run
 // keeps the physics the study describes: steady rolling on the static hub load, the front
 // axle lifting off after the impact, a rebound above 1 g, hub peaks several times static.
-#include "calibration/simulation.h"
+#include "measurement/simulation.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // `forkbench calibrate` rejects bad input with exit code 2 and a message naming file and field,
 // before any simulation.
 #include "common/file_output.h"
-#include "process.h"
+#include "tests/support/process.h"
 #include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>

@@ -2,8 +2,8 @@
 // evaluation and ends with the same files as an uninterrupted run, whatever --jobs.
 #include "common/file_output.h"
 #include "common/json_input.h"
-#include "process.h"
-#include "synthetic_dataset.h"
+#include "tests/support/process.h"
+#include "tests/support/model_dataset.h"
 #include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 #include "calibration/parameter_map.h"
 #include "common/file_output.h"
 #include "common/json_input.h"
-#include "synthetic_dataset.h"
+#include "tests/support/model_dataset.h"
 #include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>

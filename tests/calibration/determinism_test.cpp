@@ -3,9 +3,9 @@
 // live only in timing.json, which is left out of the comparison.
 #include "common/file_output.h"
 #include "common/json_input.h"
-#include "process.h"
-#include "result_files.h"
-#include "synthetic_dataset.h"
+#include "tests/support/process.h"
+#include "tests/support/result_files.h"
+#include "tests/support/model_dataset.h"
 #include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>

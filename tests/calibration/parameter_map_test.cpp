@@ -1,4 +1,5 @@
 #include "calibration/parameter_map.h"
+#include "bench/vehicle_file.h"
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "tests/scratch_dir.h"

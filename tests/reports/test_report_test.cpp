@@ -1,6 +1,6 @@
 #include "bench/vehicle_spec.h"
-#include "calibration/measured_dataset.h"
-#include "calibration/simulation.h"
+#include "measurement/measured_dataset.h"
+#include "measurement/simulation.h"
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "common/json_input.h"

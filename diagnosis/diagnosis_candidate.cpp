@@ -1,0 +1,284 @@
+#include "diagnosis/diagnosis_candidate.h"
+#include "bench/extensions/model_extension.h"
+#include "calibration/optimizer.h"
+#include "measurement/simulation.h"
+#include "common/errors.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+namespace forkbench {
+
+namespace {
+// Objective of a failed simulation: far above any residual of a running model, (m/s^2)^2.
+constexpr double kFailureObjective = 1e6;
+/// A candidate's base parameters start at the base fit, which they need only follow, and
+/// the residual is sharp in them: the ground-contact stiffness sets when a lifted axle
+/// lands, and 5 % on it multiplied a candidate's residual mean square by 3 to 6 (its
+/// valley is about 2 % wide). At unit 1 (COBYLA's first step 0.5: 65 %) half of a
+/// candidate's evaluations went to such probes; at 0.02 the first step is 1 %, the
+/// extension's own parameters get those evaluations, and the base ones can still follow
+/// by 1 % per iteration.
+constexpr double kWarmBaseUnit = 0.02;
+
+std::string number(double x) {
+    std::ostringstream s;
+    s.precision(6);
+    s << x;
+    return s.str();
+}
+}  // namespace
+
+CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& baseMap, std::vector<double> warmStart,
+                               std::string extension)
+    : base_(base), baseMap_(baseMap), extension_(std::move(extension)) {
+    for (std::size_t i = 0; i < baseMap.size(); ++i) {
+        const BoundParameter& b = baseMap.parameters()[i];
+        DiagnosisParameter p;
+        p.name = b.name;
+        p.initial = warmStart.at(i);
+        p.lower = b.lower;
+        p.upper = b.upper;
+        p.logScale = b.scale == ParameterScale::Log;
+        if (!extension_.empty()) p.unit = kWarmBaseUnit;
+        parameters_.push_back(p);
+    }
+    if (!extension_.empty()) {
+        const ModelExtension& ext = findExtension(extension_);
+        const std::map<std::string, double> neutral = ext.neutralValues(base);
+        for (const ExtensionParameter& e : ext.parameters()) {
+            DiagnosisParameter p;
+            p.name = extension_ + "." + e.name;
+            p.key = e.name;
+            p.catalogueDefault = e.defaultValue;
+            const auto n = neutral.find(e.name);
+            p.initial = n == neutral.end() ? e.defaultValue : std::clamp(n->second, e.lower, e.upper);
+            p.lower = e.lower;
+            p.upper = e.upper;
+            p.logScale = e.logScale;
+            p.extension = true;
+            parameters_.push_back(p);
+        }
+    }
+    vehicle(initialPhysical());  // throws InputError if the extension does not apply
+}
+
+std::vector<std::string> CandidateModel::names() const {
+    std::vector<std::string> n;
+    for (const auto& p : parameters_) n.push_back(p.name);
+    return n;
+}
+
+int CandidateModel::addedParameterCount() const {
+    int n = 0;
+    for (const auto& p : parameters_) n += p.extension ? 1 : 0;
+    return n;
+}
+
+std::vector<double> CandidateModel::initialPhysical() const {
+    std::vector<double> x;
+    for (const auto& p : parameters_) x.push_back(p.initial);
+    return x;
+}
+
+std::vector<double> CandidateModel::toPhysical(const std::vector<double>& z) const {
+    std::vector<double> x(z.size());
+    for (std::size_t i = 0; i < z.size(); ++i) {
+        const DiagnosisParameter& p = parameters_[i];
+        const double v = p.logScale ? p.initial * std::exp(z[i] * p.unit) : p.initial + z[i] * p.unit * (p.upper - p.lower) / 4.0;
+        x[i] = std::min(p.upper, std::max(p.lower, v));
+    }
+    return x;
+}
+
+std::vector<double> CandidateModel::toOptimiser(const std::vector<double>& x) const {
+    std::vector<double> z(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const DiagnosisParameter& p = parameters_[i];
+        z[i] = (p.logScale ? std::log(x[i] / p.initial) : (x[i] - p.initial) / ((p.upper - p.lower) / 4.0)) / p.unit;
+    }
+    return z;
+}
+
+std::vector<double> CandidateModel::lowerBounds() const {
+    std::vector<double> x;
+    for (const auto& p : parameters_) x.push_back(p.lower);
+    return toOptimiser(x);
+}
+
+std::vector<double> CandidateModel::upperBounds() const {
+    std::vector<double> x;
+    for (const auto& p : parameters_) x.push_back(p.upper);
+    return toOptimiser(x);
+}
+
+std::vector<std::vector<double>> screeningDesign(const CandidateModel& model) {
+    const std::vector<double> warmNeutral = model.initialPhysical();  // z = 0
+    std::vector<std::vector<double>> design = {model.toOptimiser(warmNeutral)};
+    if (model.addedParameterCount() == 0) return design;
+    const std::vector<double> lower = model.lowerBounds(), upper = model.upperBounds();
+    // At one base start: the typical effect, then each added parameter alone at each level.
+    auto addAroundTypical = [&](std::vector<double> typical) {
+        for (std::size_t i = 0; i < typical.size(); ++i)
+            if (model.parameters()[i].extension) typical[i] = model.parameters()[i].catalogueDefault;
+        const std::vector<double> zTypical = model.toOptimiser(typical);
+        design.push_back(zTypical);
+        for (std::size_t i = 0; i < zTypical.size(); ++i) {
+            if (!model.parameters()[i].extension) continue;
+            for (double level : kScreeningLevels) {
+                std::vector<double> z = zTypical;
+                z[i] = lower[i] + level * (upper[i] - lower[i]);
+                design.push_back(z);
+            }
+        }
+    };
+    addAroundTypical(warmNeutral);
+    std::vector<double> fileNeutral = warmNeutral;
+    const std::vector<double> fileValues = model.baseMap().initialPhysical();
+    std::copy(fileValues.begin(), fileValues.end(), fileNeutral.begin());
+    design.push_back(model.toOptimiser(fileNeutral));
+    addAroundTypical(fileNeutral);
+    return design;
+}
+
+ExtensionSetting CandidateModel::setting(const std::vector<double>& physical) const {
+    ExtensionSetting s;
+    s.id = extension_;
+    for (std::size_t i = 0; i < parameters_.size(); ++i)
+        if (parameters_[i].extension) s.values[parameters_[i].key] = physical[i];
+    return s;
+}
+
+VehicleSpec CandidateModel::vehicle(const std::vector<double>& physical) const {
+    const std::vector<double> basePart(physical.begin(), physical.begin() + static_cast<long>(baseMap_.size()));
+    VehicleSpec v = baseMap_.apply(base_, basePart);
+    if (!extension_.empty()) {
+        std::vector<ExtensionSetting> settings = {setting(physical)};
+        applyExtensions(v, settings, "diagnosis candidate " + extension_);
+    }
+    return v;
+}
+
+Evaluation evaluateCandidate(const CandidateModel& model, const DiagnosisData& data,
+                             const std::vector<double>& physical, long stepBudget) {
+    const auto start = std::chrono::steady_clock::now();
+    Evaluation e;
+    try {
+        SimulationOptions options;
+        options.computeModes = false;
+        options.bump.maxSteps = stepBudget;
+        const SimulationOutcome o = simulateBumpTest(model.vehicle(physical), data.evalTest, options);
+        const BandSplit bands = modelBands(data, o.run.channels);
+        e.objective = bandResidualMeanSquare(data, bands, data.fitBands);
+        e.values.signalResidual = bandResidualMeanSquare(data, bands, data.heldoutBands);
+        e.values.pk1_mps2 = o.pk1.value_mps2;
+        e.values.pk2_mps2 = o.pk2.value_mps2;
+        e.values.pitch_hz = o.pitchModal_hz;
+        e.steps = o.run.steps;
+        e.ok = std::isfinite(e.objective);
+        if (!e.ok) e.failure = "the residual is not finite";
+    } catch (const ComputationError& err) {
+        e.ok = false;
+        e.failure = err.what();
+    }
+    if (!e.ok) e.objective = kFailureObjective;
+    // The diagnosis fit has no constraints: both constraint columns of history.csv hold 0.
+    e.constraints = {0.0, 0.0};
+    e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return e;
+}
+
+CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data, const CandidateFitOptions& options) {
+    EvaluationHistory history(options.historyFile, model.names(), options.resume);
+    CandidateFit fit;
+    bool haveBest = false;
+    HistoryRow best;
+    long step = 0;
+    const std::string label = model.extension().empty() ? "base" : model.extension();
+
+    std::function<PointValue(const std::vector<double>&)> evaluateOne = [&](const std::vector<double>& z) {
+        const std::vector<double> x = model.toPhysical(z);
+        HistoryRow row;
+        if (auto found = history.find(x)) {
+            row = *found;
+            ++fit.reused;
+        } else {
+            row.stream = 0;
+            row.step = step;
+            row.physical = x;
+            row.evaluation = evaluateCandidate(model, data, x, options.stepBudget);
+            history.append(row);
+            ++fit.simulated;
+        }
+        ++step;
+        const Evaluation& e = row.evaluation;
+        if (!e.ok) ++fit.failed;
+        fit.steps += e.steps;
+        if (e.ok) fit.maxEvaluationSteps = std::max(fit.maxEvaluationSteps, e.steps);
+        if (e.ok && (!haveBest || e.objective < best.evaluation.objective)) {
+            best = row;
+            haveBest = true;
+        }
+        if (options.progress) {
+            std::ostringstream msg;
+            msg << label << " #" << step << ": fit rms " << number(std::sqrt(e.objective)) << " m/s^2"
+                << (e.ok ? "" : " (failed: " + e.failure + ")") << ", best " << number(std::sqrt(best.evaluation.objective));
+            options.progress(msg.str());
+        }
+        PointValue v;
+        v.objective = e.objective;
+        return v;
+    };
+
+    OptimizerProblem problem;
+    const std::vector<double> x0 = model.initialPhysical();
+    problem.lower = model.lowerBounds();
+    problem.upper = model.upperBounds();
+    // The local fit starts from the best point of the screening (the first of equals).
+    double bestScreened = INFINITY;
+    for (const std::vector<double>& z : screeningDesign(model)) {
+        const double objective = evaluateOne(z).objective;
+        if (objective < bestScreened) {
+            bestScreened = objective;
+            problem.start = z;
+        }
+    }
+    problem.constraintCount = 0;
+    problem.jobs = 1;
+    problem.evaluate = [&](int, const std::vector<std::vector<double>>& points) {
+        std::vector<PointValue> out;
+        for (const auto& z : points) out.push_back(evaluateOne(z));
+        return out;
+    };
+    if (x0.empty()) {
+        fit.status = "no parameters";  // its one point was the screening
+    } else {
+        OptimizerSettings settings;
+        settings.maxEvaluations = options.maxEvaluations;
+        settings.initialStep = options.initialStep;
+        settings.xTolerance = options.xTolerance;
+        const OptimizerOutcome outcome = makeOptimizer("cobyla")->minimize(problem, settings);
+        fit.status = outcome.status;
+        if (options.polishEvaluations > 0 && haveBest) {
+            // From its best point with a warm start's first step: in the residual's narrow
+            // valleys (kWarmBaseUnit), a first step of 0.5 ends before it has found their floor.
+            problem.start = model.toOptimiser(best.physical);
+            settings.maxEvaluations = options.polishEvaluations;
+            settings.initialStep = options.initialStep * kWarmBaseUnit;
+            settings.xTolerance = options.xTolerance * kWarmBaseUnit;
+            fit.status += "; polish: " + makeOptimizer("cobyla")->minimize(problem, settings).status;
+        }
+    }
+    history.rewriteSorted();
+    if (!haveBest)
+        throw ComputationError("diagnosis: every simulation of " + label + " failed (see " + options.historyFile + ")");
+    fit.physical = best.physical;
+    fit.fitMeanSquare = best.evaluation.objective;
+    fit.evaluations = static_cast<int>(step);
+    return fit;
+}
+
+}  // namespace forkbench

@@ -1,0 +1,130 @@
+#include "diagnosis/diagnosis_data.h"
+#include "measurement/run_alignment.h"
+#include "common/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace forkbench {
+
+
+DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase_m, double evalRecord_s,
+                                double windowEndAfterRear_s) {
+    if (dataset.runs.size() < 2) {
+        std::ostringstream msg;
+        msg << dataset.test.folder << "/runs: " << dataset.runs.size()
+            << " run(s); the diagnosis needs at least two, to hold the even runs out of every fit";
+        throw InputError(msg.str());
+    }
+    DiagnosisData d;
+    d.test = dataset.test;
+    d.average = dataset.average;
+    const double step = 1.0 / d.test.sample_rate_hz;
+    const double recordEnd_s = static_cast<double>(d.test.sampleCount()) * step;
+    d.windows = calcFeatureWindows(d.test, wheelbase_m, recordEnd_s);
+    d.evalTest = d.test;
+    if (evalRecord_s > 0 && evalRecord_s < d.test.record_length_s)
+        d.evalTest.record_length_s = std::round(evalRecord_s * d.test.sample_rate_hz) / d.test.sample_rate_hz;
+    const double begin_s = d.windows.frontImpact_s - 0.05;
+    const double end_s = std::min(d.windows.rearImpact_s + windowEndAfterRear_s, d.evalTest.record_length_s - 0.05);
+    if (!(begin_s >= 0 && end_s > d.windows.rearImpact_s + 0.2)) {
+        std::ostringstream msg;
+        msg << d.test.folder << "/test.json: the diagnosis window [" << begin_s << ", " << end_s
+            << "] s needs the record to reach past t_r + 0.25 s = " << d.windows.rearImpact_s + 0.25 << " s";
+        throw InputError(msg.str());
+    }
+    const TimeHistory& avg = d.average;
+    while (d.begin < avg.sampleCount() && avg.time_s[d.begin] < begin_s - 1e-6 * step) ++d.begin;
+    d.end = d.begin;
+    while (d.end < avg.sampleCount() && avg.time_s[d.end] <= end_s + 1e-6 * step) ++d.end;
+    for (const Channel& c : avg.channels) d.channels.push_back(c.name);
+
+    AlignedRuns aligned = alignRunsOnImpacts(dataset.runs, d.windows);
+    d.runs = std::move(aligned.runs);
+    d.runOffsets = std::move(aligned.offsets);
+    std::vector<const TimeHistory*> odd, even;
+    for (std::size_t r = 0; r < d.runs.size(); ++r) (r % 2 == 0 ? odd : even).push_back(&d.runs[r]);
+    d.fitAverage = averageRuns(odd);
+    d.heldoutAverage = averageRuns(even);
+    d.split.samples = d.evalTest.sampleCount();
+    d.split.top_hz = d.test.lowpass_hz;  // above it the rig's filter leaves no signal to compare
+    d.split.quietBegin_s = 0.05;
+    d.split.quietEnd_s = d.windows.frontImpact_s - 0.1;
+    d.fitBands = splitBands(odd, d.split);
+    d.heldoutBands = splitBands(even, d.split);
+    for (const TimeHistory* r : even) d.heldoutRunBands.push_back(splitBands({r}, d.split));
+    for (const TimeHistory* r : even) d.heldoutRuns.push_back(*r);
+    d.fitRunCount = static_cast<int>(odd.size());
+    return d;
+}
+
+namespace {
+void checkLength(const DiagnosisData& d, const TimeHistory& s) {
+    if (s.sampleCount() < d.end) {
+        std::ostringstream msg;
+        msg << "diagnosis: the simulated record has " << s.sampleCount() << " samples, the window needs " << d.end;
+        throw ComputationError(msg.str());
+    }
+}
+}  // namespace
+
+std::vector<double> channelRmsResidual(const DiagnosisData& d, const TimeHistory& s, const TimeHistory& m) {
+    checkLength(d, s);
+    std::vector<double> out;
+    for (const std::string& name : d.channels) {
+        const auto& sv = s.get(name).values;
+        const auto& mv = m.get(name).values;
+        double sum = 0;
+        for (std::size_t k = d.begin; k < d.end; ++k) sum += (sv[k] - mv[k]) * (sv[k] - mv[k]);
+        out.push_back(std::sqrt(sum / static_cast<double>(d.end - d.begin)));
+    }
+    return out;
+}
+
+BandSplit modelBands(const DiagnosisData& d, const TimeHistory& simulated) {
+    checkLength(d, simulated);
+    return splitBands({&simulated}, d.split);
+}
+
+std::vector<double> bandResidualChannelRms(const DiagnosisData& d, const BandSplit& model, const BandSplit& measured) {
+    return bandSplitChannelRms(model, measured, d.channels, d.begin, d.end);
+}
+
+double bandResidualMeanSquare(const DiagnosisData& d, const BandSplit& model, const BandSplit& measured) {
+    double sum = 0;
+    for (double r : bandResidualChannelRms(d, model, measured)) sum += r * r;
+    return sum / static_cast<double>(d.channels.size());
+}
+
+double effectiveSampleCount(const DiagnosisData& d, const TimeHistory& s, const TimeHistory& m) {
+    checkLength(d, s);
+    const std::size_t n = d.end - d.begin;
+    double total = 0;
+    for (const std::string& name : d.channels) {
+        const auto& sv = s.get(name).values;
+        const auto& mv = m.get(name).values;
+        std::vector<double> r(n);
+        double mean = 0;
+        for (std::size_t k = 0; k < n; ++k) mean += (r[k] = sv[d.begin + k] - mv[d.begin + k]);
+        mean /= static_cast<double>(n);
+        double c0 = 0;
+        for (double& x : r) {
+            x -= mean;
+            c0 += x * x;
+        }
+        if (!(c0 > 0)) continue;
+        double length = 1;
+        for (std::size_t lag = 1; lag < n / 2; ++lag) {
+            double c = 0;
+            for (std::size_t k = 0; k + lag < n; ++k) c += r[k] * r[k + lag];
+            const double rho = c / c0;
+            if (rho <= 0) break;
+            length += 2 * rho;
+        }
+        total += static_cast<double>(n) / length;
+    }
+    return std::max(total, 1.0);
+}
+
+}  // namespace forkbench

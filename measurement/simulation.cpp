@@ -1,0 +1,81 @@
+#include "measurement/simulation.h"
+
+#include "bench/forklift_model.h"
+#include "measurement/obstacle_clearance.h"
+#include "bench/static_equilibrium.h"
+#include "common/errors.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace forkbench {
+
+namespace {
+double pitchOf(const std::vector<Mode>& modes) {
+    for (const auto& m : modes)
+        if (m.label == "pitch") return m.frequency_hz;
+    return std::numeric_limits<double>::quiet_NaN();
+}
+}  // namespace
+
+SimulationOutcome simulateBumpTest(const VehicleSpec& vehicle, const TestDefinition& test,
+                                   const SimulationOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    checkObstacleBelowTyreRadii(vehicle, test);
+    const ForkliftModel model(vehicle, test.obstacle);
+    SimulationOutcome out;
+    out.run = runBumpTest(model, test, options.bump);
+    if (options.computeModes) {
+        out.modes = calcModes(linearise(model, out.run.equilibrium), options.maxModeFrequency_hz);
+        out.pitchModal_hz = pitchOf(out.modes);
+    } else {
+        out.pitchModal_hz = std::numeric_limits<double>::quiet_NaN();
+    }
+    const TimeHistory& ch = out.run.channels;
+    const FeatureDefinition definition;
+    out.windows = calcFeatureWindows(test, vehicle.wheelbase_m(), ch.time_s.back() + ch.sampleStep(), definition);
+    const auto& fl = ch.get(definition.peakChannel).values;
+    out.pk1 = findMaximum(ch.time_s, fl, out.windows.pk1Begin_s, out.windows.pk1End_s, false);
+    out.pk2 = findMaximum(ch.time_s, fl, out.windows.pk2Begin_s, out.windows.pk2End_s, true);
+    out.freeFall = findFreeFallPlateaus(ch.time_s, fl, definition.freeFall);
+    if (options.identifyPitchSignal) {
+        try {
+            std::vector<double> onsets{out.windows.frontImpact_s};
+            if (out.windows.rearImpact_s < out.windows.recordEnd_s) onsets.push_back(out.windows.rearImpact_s);
+            out.pitchSignal = identifyPitchAndBounce(ch, out.windows.frontImpact_s, onsets, definition.pitch);
+        } catch (const ComputationError& e) {
+            out.pitchSignalError = e.what();
+        }
+    } else {
+        out.pitchSignalError = "not requested (SimulationOptions::identifyPitchSignal)";
+    }
+    out.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+std::vector<Mode> calcVehicleModes(const VehicleSpec& vehicle, double maxFrequency_hz) {
+    const ForkliftModel model(vehicle, ObstacleDefinition{});
+    const EquilibriumResult eq = calcStaticEquilibrium(model);
+    return calcModes(linearise(model, eq.state), maxFrequency_hz);
+}
+
+std::vector<std::pair<double, double>> findLiftoffIntervals(const TimeHistory& loads,
+                                                            const WheelStationSpec& station) {
+    std::vector<const Channel*> normals;
+    for (const auto& t : station.tyres)
+        for (const char* surface : {"ground", "obstacle"})
+            normals.push_back(&loads.get("tyre_" + t.name + "_" + surface + "_Fn"));
+    std::vector<std::pair<double, double>> intervals;
+    bool inAir = false;
+    for (std::size_t k = 0; k < loads.sampleCount(); ++k) {
+        bool airborne = true;
+        for (const Channel* c : normals) airborne = airborne && c->values[k] <= 0.0;
+        if (airborne && !inAir) intervals.push_back({loads.time_s[k], loads.time_s[k]});
+        if (airborne) intervals.back().second = loads.time_s[k];
+        inAir = airborne;
+    }
+    return intervals;
+}
+
+}  // namespace forkbench

@@ -1,0 +1,20 @@
+# The diagnosis: data split, residual, candidates, held-out comparison and the command's
+# errors (quick); every hidden effect of the catalogue end to end and a diagnosis killed
+# and resumed (minutes each: "long").
+forkbench_add_test_executable(diagnosis_tests
+  SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/diagnosis_data_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/diagnosis_candidate_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/band_split_residual_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/heldout_comparison_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/synthetic_dataset_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/diagnosis_command_test.cpp
+  LIBRARIES forkbench_diagnosis forkbench_test_support)
+forkbench_add_test_executable(diagnosis_long_tests
+  LABEL long
+  SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/diagnosis_hidden_effect_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/diagnose_resume_test.cpp
+  LIBRARIES forkbench_diagnosis forkbench_test_support)
+add_dependencies(diagnosis_tests forkbench)
+add_dependencies(diagnosis_long_tests forkbench)
