@@ -1,5 +1,5 @@
 #pragma once
-/// The CSV result files of `forkbench loads` (../shared/cli-contract.md), one function per
+/// The CSV result files of `forkbench loads` (docs/interface.md), one function per
 /// file, each returning the whole text with its header line. Numbers are written in their
 /// shortest round-trip form (formatNumber). Ranges, means, levels, values and DELs are in
 /// the channel's unit.

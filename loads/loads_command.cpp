@@ -142,7 +142,7 @@ std::string runLoadsCommand(const LoadsCommandArguments& a) {
     if (trim(a.out).empty()) throw InputError("--out: the output folder must not be empty");
 
     CsvReadOptions csv;
-    csv.defaultUnit = "m/s^2";  // data-format.md: bare acceleration columns are in m/s^2
+    csv.defaultUnit = "m/s^2";  // docs/data-format.md: bare acceleration columns are in m/s^2
     const TimeHistory history = readTimeHistoryCsv(a.input, csv);
     const std::vector<const Channel*> chosen = selectChannels(history, a);
 

@@ -13,7 +13,7 @@
 
 namespace forkbench {
 
-/// The option values as typed on the command line; defaults as in cli-contract.md.
+/// The option values as typed on the command line; defaults as in docs/interface.md.
 struct LoadsCommandArguments {
     std::string input;                 ///< --input CSV
     std::string out = "forkbench-out/loads";

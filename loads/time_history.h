@@ -2,7 +2,7 @@
 /// A set of channels sampled on one uniform time base, the unit of exchange between the
 /// bench (simulated sensors and loads), the measured datasets and the durability tools.
 ///
-/// CSV layout (../shared/data-format.md): header line, comma separated, first column
+/// CSV layout (docs/data-format.md): header line, comma separated, first column
 /// `time_s`, then one column per channel. A column name may carry its unit in brackets,
 /// `hub_FL_Fz [N]`; measured acceleration columns carry none (their unit is m/s^2).
 #include <istream>

@@ -1,5 +1,5 @@
 #pragma once
-/// The features model updating compares (cli-contract.md, "Feature definitions"), computed
+/// The features model updating compares (docs/interface.md, "Feature definitions"), computed
 /// the same way from the measured average.csv and a simulated channels.csv.
 ///
 /// With t_f = front_impact_time_s, L the wheelbase and v = speed_kmh / 3.6, the rear impact is

@@ -1,6 +1,6 @@
 #pragma once
 /// The "-1 g" plateaus of a hub's vertical acceleration: intervals in which the wheel station
-/// flies (no tyre force), so its gravity-removed z channel reads about -g (data-format.md:
+/// flies (no tyre force), so its gravity-removed z channel reads about -g (docs/data-format.md:
 /// a body in free fall reads -9.81 m/s^2 on its z channel).
 #include <vector>
 

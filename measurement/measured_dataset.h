@@ -1,5 +1,5 @@
 #pragma once
-/// A measured test as a folder (../shared/data-format.md): test.json, the run average and
+/// A measured test as a folder (docs/data-format.md): test.json, the run average and
 /// every single run, validated against each other.
 ///
 /// Every acceleration column is `<SENSOR>_a<axis>` of a sensor listed in test.json (axis x, y

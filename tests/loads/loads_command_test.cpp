@@ -130,7 +130,7 @@ TEST(LoadsCommand, MeasuredRunInTheDataLayout) {
     const std::string summary = runLoadsCommand(a);
     EXPECT_NE(summary.find("12 channel(s) x 10000 samples"), std::string::npos) << summary;
     const std::string levels = readText(dir / "out" / "level_crossings.csv");
-    EXPECT_NE(levels.find("FL_az,m/s^2,"), std::string::npos) << "bare columns are m/s^2 (data-format.md)";
+    EXPECT_NE(levels.find("FL_az,m/s^2,"), std::string::npos) << "bare columns are m/s^2 (docs/data-format.md)";
 }
 
 TEST(LoadsCommand, BadOptionValuesExitWithCodeTwoAndNameTheValue) {

@@ -95,7 +95,7 @@ TEST(Features, WindowEndsFollowTheContract) {
 
 TEST(Features, BundledDatasetShowsTheStudysPattern) {
     const MeasuredDataset data = readMeasuredDataset(std::string(FORKBENCH_DATA_DIR) + "/tests/traigo80-bump-11kmh");
-    const double wheelbase = 2.300;  // reference-study.md, section 1
+    const double wheelbase = 2.300;  // docs/reference-figures.md: the truck
     const SignalFeatures f = extractFeatures(data.average, data.test, wheelbase);
     const FeatureWindows& w = f.windows;
     EXPECT_GE(f.pk1.time_s, w.frontImpact_s);
