@@ -5,6 +5,12 @@
 
 namespace forkbench {
 
+bool isSubsystemSection(const std::string& key) {
+    for (const char* section : kSubsystemSections)
+        if (key == section) return true;
+    return false;
+}
+
 std::filesystem::path subsystemFilePath(const std::string& entryFile, const std::string& reference) {
     return std::filesystem::path(entryFile).parent_path() / reference;
 }
@@ -13,8 +19,7 @@ nlohmann::json readVehicleJsonInlined(const std::string& path) {
     nlohmann::json doc = readJsonFile(path);
     if (!doc.is_object()) throw InputError(path + ": expected a JSON object");
     for (auto it = doc.begin(); it != doc.end(); ++it) {
-        if (it.key() == "name" || it.key() == "description" || it.key() == "source" || !it.value().is_string())
-            continue;
+        if (!isSubsystemSection(it.key()) || !it.value().is_string()) continue;
         it.value() = readJsonFile(subsystemFilePath(path, it.value().get<std::string>()).string());
     }
     // Mesh files named by bodies (or their parts) are relative to the file that names them:

@@ -13,6 +13,7 @@ forkbench_add_test_executable(bench_tests
     ${CMAKE_CURRENT_LIST_DIR}/obstacle_section_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/tyre_law_bump_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/vehicle_file_errors_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/vehicle_file_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/interface_loads_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/bushing_laws_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/extensions_test.cpp
