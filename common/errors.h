@@ -1,7 +1,7 @@
 #pragma once
 /// Error types shared by every forkbench module.
 ///
-/// The command line maps them onto the exit codes of the CLI contract:
+/// The command line maps them onto the exit codes of docs/interface.md:
 /// InputError -> 2 (bad usage or bad input), ComputationError -> 1 (the computation failed).
 #include <stdexcept>
 #include <string>
