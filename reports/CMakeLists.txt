@@ -15,7 +15,8 @@ add_library(forkbench_reports
   page_time_histories.cpp
   page_spectra.cpp
   page_loads.cpp
-  page_updating.cpp
+  page_calibration.cpp
+  page_diagnosis.cpp
   test_report.cpp
   run_job.cpp
 )
