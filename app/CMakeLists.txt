@@ -1,5 +1,6 @@
 add_executable(forkbench
   main.cpp
+  cli_options.cpp
   cmd_simulate.cpp
   cmd_modes.cpp
   cmd_extensions.cpp

@@ -1,3 +1,4 @@
+#include "app/cli_options.h"
 #include "app/commands.h"
 #include "calibration/calibration_run.h"
 
@@ -7,25 +8,19 @@
 namespace forkbench::app {
 
 namespace {
-struct CalibrateArgs {
-    CalibrationRunOptions run;
-    int maxEvals = 0;
-};
-
-int runCalibrate(CalibrateArgs a) {
-    if (a.maxEvals != 0) a.run.maxEvaluations = a.maxEvals;
-    a.run.progress = [](const std::string& m) { std::cerr << "calibrate: " << m << "\n"; };
-    const CalibrationRunSummary s = runCalibration(a.run);
-    std::cout << "calibrate: " << a.run.algorithm << " / " << a.run.objective << ": pk1 " << s.pk1Error_pct
+int runCalibrate(CalibrationRunOptions run) {
+    run.progress = [](const std::string& m) { std::cerr << "calibrate: " << m << "\n"; };
+    const CalibrationRunSummary s = runCalibration(run);
+    std::cout << "calibrate: " << run.algorithm << " / " << run.objective << ": pk1 " << s.pk1Error_pct
               << " %, pk2 " << s.pk2Error_pct << " %, pitch " << s.pitchError_pct << " % after " << s.evaluations
               << " evaluations (" << s.reused << " from history.csv) in " << s.wallTime_s << " s -> "
-              << a.run.outFolder << "\n";
+              << run.outFolder << "\n";
     return 0;
 }
 }  // namespace
 
 void addCalibrateCommand(CLI::App& root, CommandAction& action) {
-    auto args = std::make_shared<CalibrateArgs>();
+    auto args = std::make_shared<CalibrationRunOptions>();
     CLI::App* cmd = root.add_subcommand(
         "calibrate",
         "Model updating as in the study (eq. 3-4): minimise |pk1_measured - pk1_simulated| subject to the pitch "
@@ -35,34 +30,28 @@ void addCalibrateCommand(CLI::App& root, CommandAction& action) {
         "calibration.json, history.csv (one row per finished evaluation), vehicle.calibrated.json, timing.json and "
         "resume.json; an infeasible result writes calibration.infeasible.json and exits 1. The published problem has "
         "3 targets for 20 unknowns: calibration.json says which parameters the data can fix.");
-    cmd->add_option("--vehicle", args->run.vehicleFile, "vehicle file (data/vehicles/<truck>/vehicle.json)")->required();
-    cmd->add_option("--test", args->run.testFolder, "measured dataset folder (test.json, average.csv, runs/)")
-        ->required();
-    cmd->add_option("--out", args->run.outFolder, "output folder")->capture_default_str();
-    cmd->add_option("--spec", args->run.specFile,
+    addVehicleOption(*cmd, args->vehicleFile);
+    addTestOption(*cmd, args->testFolder);
+    addOutFolderOption(*cmd, args->outFolder);
+    cmd->add_option("--spec", args->specFile,
                     "calibration spec (JSON); default: the bundled data/calibration/published.json");
-    cmd->add_option("--algorithm", args->run.algorithm,
+    cmd->add_option("--algorithm", args->algorithm,
                     "cobyla (NLopt COBYLA), auglag (NLopt AUGLAG + LD_MMA, finite-difference gradients), isres "
                     "(stochastic ranking evolution strategy, parallel generations), mlsl (multistart of COBYLA "
                     "searches from a low-discrepancy sample), ipopt (Ipopt, finite-difference gradients)")
         ->capture_default_str()
         ->check(CLI::IsMember({"cobyla", "auglag", "isres", "mlsl", "ipopt"}));
-    cmd->add_option("--objective", args->run.objective,
+    cmd->add_option("--objective", args->objective,
                     "published (the study's pk1 objective) or signal (least squares of the spec's channels, FL_az, "
                     "RL_az, CH_az by default, against average.csv on [t_f - 0.05 s, t_r + 0.8 s]) with pk1 as a "
                     "constraint too; the published constraints on pk2 and pitch hold for both")
         ->capture_default_str()
         ->check(CLI::IsMember({"published", "signal"}));
-    cmd->add_option("--jobs", args->run.jobs,
-                    "threads for parallel evaluations (finite-difference gradients, ISRES generations, MLSL samples "
-                    "and searches); results do not depend on it")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--max-evals", args->maxEvals, "evaluation budget (default: the spec's optimiser.max_evaluations)")
-        ->check(CLI::PositiveNumber);
-    cmd->add_flag("--resume", args->run.resume,
-                  "continue a killed run in the same --out: finished evaluations are read from history.csv, not "
-                  "repeated");
+    addJobsOption(*cmd, args->jobs,
+                  "threads for parallel evaluations (finite-difference gradients, ISRES generations, MLSL samples "
+                  "and searches)");
+    addMaxEvalsOption(*cmd, args->maxEvaluations, "evaluation budget (default: the spec's optimiser.max_evaluations)");
+    addResumeFlag(*cmd, args->resume, "history.csv");
     cmd->callback([args, &action] { action = [args] { return runCalibrate(*args); }; });
 }
 

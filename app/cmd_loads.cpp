@@ -1,3 +1,4 @@
+#include "app/cli_options.h"
 #include "app/commands.h"
 #include "loads/loads_command.h"
 
@@ -19,7 +20,7 @@ void addLoadsCommand(CLI::App& root, CommandAction& action) {
         "<input stem>.rsp (RPC III, with --rpc) to --out.");
     cmd->add_option("--input", args->input, "CSV file: time_s first, then one column per channel")
         ->required();
-    cmd->add_option("--out", args->out, "output folder")->capture_default_str();
+    addOutFolderOption(*cmd, args->out);
     CLI::Option* channels =
         cmd->add_option("--channels", args->channels, "channels to process, comma separated (default: all)");
     cmd->add_option("--sn-exponents", args->snExponents, "S-N exponents m of the DELs, comma separated")

@@ -1,3 +1,4 @@
+#include "app/cli_options.h"
 #include "app/commands.h"
 #include "common/file_output.h"
 #include "reports/simulation_outputs.h"
@@ -31,8 +32,8 @@ void addModesCommand(CLI::App& root, CommandAction& action) {
         "modes", "Static equilibrium and linearised modes below 30 Hz: damped and undamped frequency, damping "
                  "ratio, shape (hub vertical motion, chassis heave, roll, pitch) and label (bounce, pitch, roll, "
                  "other). Writes modes.json.");
-    cmd->add_option("--vehicle", args->vehicle, "vehicle file")->required();
-    cmd->add_option("--out", args->out, "output folder")->capture_default_str();
+    addVehicleOption(*cmd, args->vehicle);
+    addOutFolderOption(*cmd, args->out);
     cmd->callback([args, &action] { action = [args] { return runModes(*args); }; });
 }
 

@@ -1,3 +1,4 @@
+#include "app/cli_options.h"
 #include "app/commands.h"
 #include "reports/run_job.h"
 
@@ -19,9 +20,9 @@ void addRunCommand(CLI::App& root, CommandAction& action) {
         "marked failed in run.json and in the report, the other steps still run, and the exit code is 1. Previous "
         "results in the run folder are removed first. Default paths are relative to the working directory (the "
         "repository root).");
-    cmd->add_option("--vehicle", args->vehicle, "vehicle file")->capture_default_str();
-    cmd->add_option("--test", args->test, "measured dataset folder")->capture_default_str();
-    cmd->add_option("--out", args->out, "run folder")->capture_default_str();
+    addVehicleOption(*cmd, args->vehicle, Presence::defaulted);
+    addTestOption(*cmd, args->test, Presence::defaulted);
+    addOutFolderOption(*cmd, args->out, "run folder");
     cmd->callback([args, &action] {
         action = [args] {
             RunJobArguments a = *args;

@@ -1,3 +1,4 @@
+#include "app/cli_options.h"
 #include "app/commands.h"
 #include "common/file_output.h"
 #include "bench/extensions/model_extension.h"
@@ -43,15 +44,12 @@ void addSimulateCommand(CLI::App& root, CommandAction& action) {
         "run-up and the recorded crossing. Writes channels.csv (the rig's layout and conditioning), loads.csv, "
         "summary.json and timing.json. The pitch_signal_hz feature is the measured-data estimator (band-pass "
         "phase classification, damped-sine fit) applied to the simulated hub signals.");
-    cmd->add_option("--vehicle", args->vehicle, "vehicle file (data/vehicles/<truck>/vehicle.json)")->required();
-    cmd->add_option("--test", args->test, "measured dataset folder; only its test.json is used")->required();
-    cmd->add_option("--out", args->out, "output folder")->capture_default_str();
+    addVehicleOption(*cmd, args->vehicle);
+    addTestOption(*cmd, args->test, Presence::required, DatasetUse::testJsonOnly);
+    addOutFolderOption(*cmd, args->out);
     cmd->add_option("--extension", args->extensions,
                     "switch on a model extension, ID[:key=value,...] (see `forkbench extensions`); repeatable");
-    cmd->add_option("--excitation", args->excitation,
-                    "contact: unilateral tyre contacts (default); imposed: the road profile imposed on the tyres "
-                    "through bilateral springs (no lift-off)")
-        ->check(CLI::IsMember({"contact", "imposed"}));
+    addExcitationOption(*cmd, args->excitation);
     cmd->callback([args, &action] { action = [args] { return runSimulate(*args); }; });
 }
 
