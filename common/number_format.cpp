@@ -21,4 +21,12 @@ std::string formatSignificant(double value, int significant) {
     return s.str();
 }
 
+std::string formatFixed(double value, int decimals) {
+    std::ostringstream s;
+    s << std::fixed;
+    s.precision(decimals);
+    s << value;
+    return s.str();
+}
+
 }  // namespace forkbench

@@ -13,4 +13,8 @@ std::string formatNumber(double value);
 /// iostream default "%g" rule), e.g. formatSignificant(0.012345, 3) == "0.0123".
 std::string formatSignificant(double value, int significant);
 
+/// `decimals` digits after the point (iostream's std::fixed, "%.*f"), e.g.
+/// formatFixed(9.8765, 2) == "9.88"; "-0.00", "nan" and "inf" as iostream writes them.
+std::string formatFixed(double value, int decimals);
+
 }  // namespace forkbench

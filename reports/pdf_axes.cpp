@@ -1,4 +1,5 @@
 // Axes, legends and number formats of the plotting layer (pdf_plot.h).
+#include "common/number_format.h"
 #include "reports/pdf_plot.h"
 #include "reports/pdf_plot_detail.h"
 
@@ -338,31 +339,31 @@ double findTickStep(double span, double count) {
     return best;
 }
 
+// The report's number texts are the common rules (common/number_format.h) with a "-" for a
+// missing value; these add only what a page needs on top.
+
 std::string formatFixed(double x, int decimals) {
     if (!std::isfinite(x)) return "-";
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, x);
-    std::string s = text;
+    std::string s = forkbench::formatFixed(x, decimals);
     if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);  // "-0.00"
     return s;
 }
 
 std::string formatPercent(double x, int decimals) {
     if (!std::isfinite(x)) return "-";
-    char text[64];
-    std::snprintf(text, sizeof text, "%+.*f\u00a0%%", decimals, x);  // no line break before the %
-    return text;
+    const std::string s = forkbench::formatFixed(x, decimals);
+    return (s[0] == '-' ? s : "+" + s) + "\u00a0%";  // always signed; no line break before the %
 }
 
 std::string formatSignificant(double x, int digits) {
     if (!std::isfinite(x)) return "-";
     const double a = std::abs(x);
-    char text[64];
-    if (a != 0 && (a >= 1e3 || a < 1e-3))
+    if (a != 0 && (a >= 1e3 || a < 1e-3)) {
+        char text[64];
         std::snprintf(text, sizeof text, "%.*e", std::max(0, digits - 1), x);
-    else
-        std::snprintf(text, sizeof text, "%.*g", digits, x);
-    return text;
+        return text;
+    }
+    return forkbench::formatSignificant(x, digits);
 }
 
 }  // namespace forkbench::plot

@@ -6,14 +6,14 @@
 #include "measurement/simulation.h"
 #include "common/errors.h"
 #include "common/file_output.h"
+#include "common/number_format.h"
+#include "common/stopwatch.h"
 #include "common/test_definition.h"
 #include "loads/loads_command.h"
 #include "reports/run_manifest.h"
 #include "reports/simulation_outputs.h"
 
-#include <chrono>
 #include <filesystem>
-#include <iomanip>
 #include <sstream>
 #include <thread>
 
@@ -30,12 +30,9 @@ std::string simulateInto(const RunJobContext& c, const std::string& vehicleFile,
     options.bump.progress = [&](const std::string& m) { c.progress(folder + ": " + m); };
     const SimulationOutcome o = simulateBumpTest(vehicle, test, options);
     writeSimulationOutputs((fs::path(c.outFolder) / folder).string(), vehicle, test, o);
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(2) << vehicle.name << ": pk1 " << o.pk1.value_mps2 << " m/s^2 at "
-      << std::setprecision(3) << o.pk1.time_s << " s, pk2 " << std::setprecision(2) << o.pk2.value_mps2 << " m/s^2 at "
-      << std::setprecision(3) << o.pk2.time_s << " s, pitch " << o.pitchModal_hz << " Hz; " << std::setprecision(2)
-      << o.run.simulatedTime_s << " s simulated";
-    return s.str();
+    return vehicle.name + ": pk1 " + formatFixed(o.pk1.value_mps2, 2) + " m/s^2 at " + formatFixed(o.pk1.time_s, 3) +
+           " s, pk2 " + formatFixed(o.pk2.value_mps2, 2) + " m/s^2 at " + formatFixed(o.pk2.time_s, 3) + " s, pitch " +
+           formatFixed(o.pitchModal_hz, 3) + " Hz; " + formatFixed(o.run.simulatedTime_s, 2) + " s simulated";
 }
 
 RunStepOutcome runSimulateStep(const RunJobContext& c) { return {true, simulateInto(c, c.arguments.vehicle, "simulate")}; }
@@ -57,11 +54,9 @@ RunStepOutcome runCalibrateStep(const RunJobContext& c) {
     o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     o.progress = [&](const std::string& m) { c.progress("calibrate: " + m); };
     const CalibrationRunSummary s = runCalibration(o);
-    std::ostringstream text;
-    text << std::fixed << std::setprecision(2) << s.evaluations << " evaluations, " << (s.feasible ? "feasible" : "infeasible")
-         << ": pk1 " << s.pk1Error_pct << " %, pk2 " << s.pk2Error_pct << " %, pitch " << s.pitchError_pct << " % in "
-         << std::setprecision(1) << s.wallTime_s << " s";
-    return {true, text.str()};
+    return {true, std::to_string(s.evaluations) + " evaluations, " + (s.feasible ? "feasible" : "infeasible") +
+                      ": pk1 " + formatFixed(s.pk1Error_pct, 2) + " %, pk2 " + formatFixed(s.pk2Error_pct, 2) +
+                      " %, pitch " + formatFixed(s.pitchError_pct, 2) + " % in " + formatFixed(s.wallTime_s, 1) + " s"};
 }
 
 /// The diagnosis (the diagnose command's defaults: the full, not the fast, mode) on every core.
@@ -73,12 +68,10 @@ RunStepOutcome runDiagnoseStep(const RunJobContext& c) {
     o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     o.progress = [&](const std::string& m) { c.progress("diagnose: " + m); };
     const DiagnosisRunSummary s = runDiagnosis(o);
-    std::ostringstream text;
-    text << std::fixed << std::setprecision(3) << "cause " << s.cause << ", held-out residual "
-         << s.baselineHeldoutRms_mps2 << " -> " << s.extendedHeldoutRms_mps2 << " m/s^2 (gain " << std::setprecision(1)
-         << s.gain_pct << " %), " << s.candidates << " candidates, " << s.evaluations << " evaluations in "
-         << s.wallTime_s << " s";
-    return {true, text.str()};
+    return {true, "cause " + s.cause + ", held-out residual " + formatFixed(s.baselineHeldoutRms_mps2, 3) + " -> " +
+                      formatFixed(s.extendedHeldoutRms_mps2, 3) + " m/s^2 (gain " + formatFixed(s.gain_pct, 1) + " %), " +
+                      std::to_string(s.candidates) + " candidates, " + std::to_string(s.evaluations) +
+                      " evaluations in " + formatFixed(s.wallTime_s, 1) + " s"};
 }
 
 /// The calibrated vehicle through the same bump test, for the report's "after updating".
@@ -157,7 +150,7 @@ RunJobResult runMainJob(const RunJobArguments& arguments) {
         bool ran = false;
         if (step.execute) {
             progress(counter + step.name);
-            const auto begin = std::chrono::steady_clock::now();
+            const Stopwatch stopwatch;
             try {
                 const RunStepOutcome outcome = step.execute(context);
                 record.summary = outcome.summary;
@@ -171,7 +164,7 @@ RunJobResult runMainJob(const RunJobArguments& arguments) {
                 record.summary = e.what();
                 result.failures.push_back(step.name + ": " + e.what());
             }
-            record.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+            record.wallTime_s = stopwatch.elapsed_s();
         }
         std::string& list = record.status == "done" ? done : record.status == "failed" ? failed : unavailable;
         list += (list.empty() ? "" : ", ") + step.name;
