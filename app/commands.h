@@ -1,7 +1,7 @@
 #pragma once
 /// Each forkbench subcommand registers itself on the root CLI11 app. When the user picks
 /// it, its callback stores the action to run; main() runs it and maps the error types onto
-/// the exit codes of the CLI contract (0 ok, 2 bad usage or input, 1 computation failed).
+/// the exit codes of docs/interface.md (0 ok, 2 bad usage or input, 1 computation failed).
 #include <CLI/CLI.hpp>
 
 #include <functional>

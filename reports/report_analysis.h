@@ -1,7 +1,7 @@
 #pragma once
 /// What the report compares, computed once from the run folder's inputs: the features of the
-/// measured average and of the simulated channels (the contract's definitions, the same
-/// code on both), the measured-vs-simulated feature table with the study's tolerances, and
+/// measured average and of the simulated channels (the definitions of docs/interface.md, the
+/// same code on both), the measured-vs-simulated feature table with the study's tolerances, and
 /// the verdict in one sentence.
 #include "measurement/features.h"
 #include "reports/report_inputs.h"
@@ -12,7 +12,7 @@
 
 namespace forkbench {
 
-/// The study's acceptance tolerances (reference-study.md §4): pk1 and pk2 within 10 %, the
+/// The study's acceptance tolerances (docs/reference-figures.md): pk1 and pk2 within 10 %, the
 /// pitch frequency within 5 %. calibration.json's `tolerance_pct` overrides them when present.
 struct StudyTolerances {
     double pk1_pct = 10.0;

@@ -1,5 +1,5 @@
 #pragma once
-/// Everything a test report shows, read from a run folder (cli-contract.md): run.json, the
+/// Everything a test report shows, read from a run folder (docs/interface.md): run.json, the
 /// vehicle and measured dataset it names, and the step folders. simulate/ is required; the
 /// other steps are optional and their pages say "not run" when their files are absent.
 ///

@@ -1,7 +1,7 @@
 #pragma once
 /// `forkbench run`, the main job: simulate, loads (on simulate/loads.csv), calibrate, the
 /// calibrated vehicle's simulation, diagnose, then run.json and report.pdf, all in one run
-/// folder (cli-contract.md). Each step is one entry of `listRunSteps`, one library call; a
+/// folder (docs/interface.md). Each step is one entry of `listRunSteps`, one library call; a
 /// step without an entry point (empty `execute`) is recorded in run.json as `not_available`
 /// with the reason, never faked.
 ///

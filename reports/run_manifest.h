@@ -1,5 +1,5 @@
 #pragma once
-/// run.json, the record of one `forkbench run` (cli-contract.md): which forkbench made the
+/// run.json, the record of one `forkbench run` (docs/interface.md): which forkbench made the
 /// run folder, from which inputs (each with its SHA-256), and which steps produced which
 /// sub-folder. `forkbench report --from DIR` finds the vehicle and the dataset through it.
 ///

@@ -1,5 +1,5 @@
 #pragma once
-/// The files `simulate` and `modes` write (cli-contract.md): channels.csv in the rig's
+/// The files `simulate` and `modes` write (docs/interface.md): channels.csv in the rig's
 /// layout, loads.csv, summary.json, timing.json and modes.json. Every result file is
 /// written atomically; wall-clock figures go to timing.json only, so results are
 /// byte-identical for the same inputs.

@@ -154,7 +154,7 @@ TEST_F(ReportFromRunFolder, ShowsCalibrationAndDiagnosisFilesWhenTheyExist) {
     const fs::path full = root() / "run_full";
     fs::remove_all(full);
     fs::copy(run(), full, fs::copy_options::recursive);
-    // The layouts of cli-contract.md; the updated simulation is the same run here, so its
+    // The layouts of docs/interface.md; the updated simulation is the same run here, so its
     // curves coincide with the first one's: this checks that the pages read and show the files.
     fs::copy(full / "simulate", full / "simulate-calibrated", fs::copy_options::recursive);
     const nlohmann::json target = {{"measured", 19.86}, {"initial", 31.0}, {"calibrated", 20.47},
