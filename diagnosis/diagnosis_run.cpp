@@ -233,8 +233,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
     std::vector<Assessment> cands;
     for (const auto& ext : extensionCatalogue()) {
         const std::string id = ext->id();
-        if (id == "tyre_liftoff" && vehicle.excitation != "imposed") {
-            say("candidate tyre_liftoff skipped: the base model's excitation is contact (lift-off is possible already)");
+        if (const std::optional<std::string> why = ext->whyNotApplicable(vehicle, data.test)) {
+            say("candidate " + id + " skipped: " + *why);
             continue;
         }
         bool already = false;

@@ -5,9 +5,11 @@
 /// extension edits the VehicleSpec before the model is built, so everything downstream
 /// (equilibrium, modes, sensors, loads, calibration) sees an ordinary vehicle.
 #include "bench/vehicle_spec.h"
+#include "common/test_definition.h"
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,14 @@ public:
     /// Edits `spec`; `values` holds every parameter (defaults filled in, ranges checked).
     /// @throws InputError if the vehicle lacks what the extension acts on.
     virtual void apply(VehicleSpec& spec, const std::map<std::string, double>& values) const = 0;
+    /// Why the extension cannot change `base` on `test` (the diagnosis then skips it as a
+    /// candidate and says so), or nothing if it applies. Default: it applies.
+    virtual std::optional<std::string> whyNotApplicable(const VehicleSpec& base, const TestDefinition& test) const {
+        (void)base;
+        (void)test;
+        return std::nullopt;
+    }
+    bool appliesTo(const VehicleSpec& base, const TestDefinition& test) const { return !whyNotApplicable(base, test); }
 };
 
 /// Every extension, in a fixed order.

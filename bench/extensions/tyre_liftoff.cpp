@@ -14,6 +14,11 @@ public:
     }
     std::vector<ExtensionParameter> parameters() const override { return {}; }
     void apply(VehicleSpec& spec, const std::map<std::string, double>&) const override { spec.excitation = "contact"; }
+    /// Only a base model with imposed excitation lacks lift-off.
+    std::optional<std::string> whyNotApplicable(const VehicleSpec& base, const TestDefinition&) const override {
+        if (base.excitation == "imposed") return std::nullopt;
+        return "the base model's excitation is " + base.excitation + " (lift-off is possible already)";
+    }
 };
 
 }  // namespace
