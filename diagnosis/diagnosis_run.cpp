@@ -2,6 +2,7 @@
 #include "diagnosis/diagnosis_run.h"
 #include "bench/vehicle_file.h"
 #include "bench/extensions/model_extension.h"
+#include "diagnosis/diagnosis_base_parameters.h"
 #include "diagnosis/diagnosis_candidate.h"
 #include "diagnosis/diagnosis_data.h"
 #include "diagnosis/diagnosis_symptoms.h"
@@ -171,22 +172,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         say(std::string("measured pitch not identified (") + e.what() + "): pitch left out of the targets");
     }
 
-    CalibrationSpec spec;
-    spec.file = "diagnosis base parameters";
-    std::vector<std::string> baseNames = {"contact.front.ground.K", "contact.rear.ground.K"};
-    if (!o.fast) {
-        baseNames.push_back("contact.front.ground.Cmax");
-        baseNames.push_back("contact.rear.ground.Cmax");
-    }
-    for (const std::string& n : baseNames) {
-        ParameterSpec p;
-        p.name = n;
-        p.field = n;
-        p.lowerFactor = 0.1;
-        p.upperFactor = 10.0;
-        p.scale = ParameterScale::Log;
-        spec.parameters.push_back(p);
-    }
+    const CalibrationSpec spec = diagnosisBaseParameters(o.fast);
     const ParameterMap map(spec, vehicle);
     const int maxEvals = o.maxEvaluations ? *o.maxEvaluations : (o.fast ? 24 : 45);
 

@@ -7,6 +7,7 @@ forkbench_add_test_executable(diagnosis_tests
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_candidate_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/band_split_residual_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/heldout_comparison_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/diagnosis_base_parameters_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/synthetic_dataset_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_command_test.cpp
   LIBRARIES forkbench_diagnosis forkbench_test_support)
