@@ -17,10 +17,14 @@ add_library(forkbench_diagnosis
   diagnosis_candidate.cpp
   heldout_comparison.cpp
   diagnosis_base_parameters.cpp
+  diagnosis_verdict.cpp
+  diagnosis_assessment.cpp
+  diagnosis_evidence.cpp
+  diagnosis_result.cpp
   diagnosis_run.cpp
 )
 target_include_directories(forkbench_diagnosis PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(forkbench_diagnosis PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(forkbench_diagnosis PUBLIC forkbench_calibration forkbench_measurement
   forkbench_bench forkbench_loads forkbench_common
-  PRIVATE Threads::Threads Boost::headers)
+  PRIVATE Boost::headers)

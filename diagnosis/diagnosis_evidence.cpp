@@ -1,0 +1,96 @@
+#include "diagnosis/diagnosis_evidence.h"
+#include "diagnosis/diagnosis_settings.h"
+#include "common/number_format.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace forkbench {
+
+namespace {
+
+constexpr const DiagnosisSettings& kS = kDiagnosisSettings;
+
+std::string num(double x) { return formatSignificant(x, kS.textDigits); }
+std::string bic(double x) { return formatSignificant(x, kS.criterionDigits); }
+
+/// Channels the verdict improves most on held-out data.
+void channelLines(std::vector<std::string>& out, const DiagnosisData& data, const Assessment& base,
+                  const Assessment& v) {
+    std::vector<std::pair<double, std::size_t>> drops;
+    for (std::size_t c = 0; c < data.channels.size(); ++c)
+        drops.push_back({v.heldoutChannelRms[c] - base.heldoutChannelRms[c], c});
+    std::sort(drops.begin(), drops.end());
+    for (std::size_t i = 0; i < static_cast<std::size_t>(kS.evidenceChannels) && i < drops.size() && drops[i].first < 0;
+         ++i) {
+        const std::size_t c = drops[i].second;
+        out.push_back("held-out " + data.channels[c] + " residual " + num(base.heldoutChannelRms[c]) + " -> " +
+                      num(v.heldoutChannelRms[c]) + " m/s^2");
+    }
+}
+
+/// Symptoms of the base model the verdict removes (keeps at most explainedFraction of).
+void explainedLines(std::vector<std::string>& out, const Assessment& base, const Assessment& v) {
+    std::vector<std::pair<double, std::size_t>> explained;
+    for (std::size_t i = 0; i < base.symptoms.size() && i < v.symptoms.size(); ++i) {
+        const Symptom& b = base.symptoms[i];
+        const Symptom& e = v.symptoms[i];
+        if (b.name != e.name || b.channel != e.channel || b.unit != e.unit || b.name == "unexplained_spectral_line")
+            continue;
+        if (std::abs(e.value) <= kS.explainedFraction * std::abs(b.value) && std::abs(b.value) > 0)
+            explained.push_back({-(std::abs(b.value) - std::abs(e.value)), i});
+    }
+    std::sort(explained.begin(), explained.end());
+    for (std::size_t i = 0; i < static_cast<std::size_t>(kS.evidenceSymptoms) && i < explained.size(); ++i) {
+        const Symptom& b = base.symptoms[explained[i].second];
+        const Symptom& e = v.symptoms[explained[i].second];
+        out.push_back("explains " + b.name + " on " + b.channel + ": " + num(b.value) + " -> " + num(e.value) + " " +
+                      b.unit);
+    }
+}
+
+}  // namespace
+
+std::vector<Symptom> reportedSymptoms(const DiagnosisData& data, const Assessment& base,
+                                      const SignalFeatures* measured) {
+    std::vector<Symptom> symptoms = base.symptoms;
+    for (const Symptom& s : runScatterSymptoms(data)) symptoms.push_back(s);
+    if (measured) {
+        symptoms.push_back({"pk1_error", "FL_az", base.outcome.pk1.value_mps2 - measured->pk1.value_mps2, "m/s^2"});
+        symptoms.push_back({"pk2_error", "FL_az", base.outcome.pk2.value_mps2 - measured->pk2.value_mps2, "m/s^2"});
+        if (std::isfinite(base.outcome.pitchModal_hz))
+            symptoms.push_back({"pitch_error", "FL_az", base.outcome.pitchModal_hz - measured->pitch.pitch_hz, "Hz"});
+    }
+    return symptoms;
+}
+
+std::vector<std::string> evidenceLines(const DiagnosisData& data, const Assessment& base, const Assessment* verdict,
+                                       const Assessment* best, double tCritical, double nEff) {
+    std::vector<std::string> out;
+    const double baseRms = std::sqrt(base.heldoutMs);
+    if (verdict) {
+        const Assessment& v = *verdict;
+        out.push_back("held-out residual (average of the " + std::to_string(data.heldoutRuns.size()) +
+                      " even runs, not fitted): " + num(baseRms) + " -> " + num(std::sqrt(v.heldoutMs)) +
+                      " m/s^2 RMS, gain " + num(v.gain_pct) + " %");
+        out.push_back("per held-out run gain " + num(v.runs.gain_pct.mean) + " +- " + num(v.runs.gain_pct.standardError) +
+                      " % (mean +- standard error over " + std::to_string(v.runMs.size()) +
+                      " runs); mean square lowered by " + num(v.runs.reduction.mean) + " +- " +
+                      num(v.runs.reduction.standardError) + " (m/s^2)^2, t = " + num(v.runs.t) + " > " +
+                      num(tCritical));
+        out.push_back("BIC " + bic(v.criterion) + " vs base " + bic(base.criterion) + " with " +
+                      std::to_string(v.model->addedParameterCount()) + " added parameter(s), N = " + num(nEff));
+        channelLines(out, data, base, v);
+        explainedLines(out, base, v);
+    } else if (best) {
+        out.push_back("no candidate earns its parameters on the held-out even runs: the best, " + best->id + ", gains " +
+                      num(best->gain_pct) + " % (per run " + num(best->runs.gain_pct.mean) + " +- " +
+                      num(best->runs.gain_pct.standardError) + " %, t = " + num(best->runs.t) + "), BIC " +
+                      bic(best->criterion) + " vs base " + bic(base.criterion));
+    } else {
+        out.push_back("no candidate extension could be evaluated");
+    }
+    return out;
+}
+
+}  // namespace forkbench

@@ -1,0 +1,46 @@
+#pragma once
+/// The result files of a diagnosis (docs/data-format.md): diagnosis.json, vehicle.extended.json,
+/// timing.json, and per model (baseline/, candidates/<id>/) calibration.json and
+/// vehicle.calibrated.json. history.csv is written by the fit itself.
+#include "diagnosis/diagnosis_assessment.h"
+#include "calibration/parameter_map.h"
+#include "measurement/features.h"
+#include "common/stopwatch.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace forkbench {
+
+/// Everything the files describe.
+struct DiagnosisResult {
+    const DiagnosisData& data;
+    const SignalFeatures* measured;       ///< null if the features could not be extracted
+    const nlohmann::json& vehicleJson;    ///< the vehicle file, inlined (its own accuracy)
+    const ParameterMap& baseMap;
+    double integratorAccuracy;
+    const Assessment& base;
+    const std::vector<Assessment>& candidates;
+    const Assessment* verdict;            ///< null: none
+    std::vector<Symptom> symptoms;
+    std::vector<std::string> evidence;
+    double nEff, tCritical;
+    long stepBudget;
+    bool fast;
+};
+
+struct DiagnosisTotals {
+    int evaluations = 0;  ///< of every model
+    double wall_s = 0;    ///< when timing.json was written
+};
+
+/// Removes diagnosis.json, vehicle.extended.json and timing.json of an earlier run, so that
+/// they are present only after a run that finished.
+void removeDiagnosisResults(const std::string& outFolder);
+
+/// Writes every file, diagnosis.json last.
+DiagnosisTotals writeDiagnosisResults(const std::string& outFolder, const DiagnosisResult& r, const Stopwatch& clock);
+
+}  // namespace forkbench

@@ -1,0 +1,89 @@
+#pragma once
+/// The constants of the diagnosis method, each once, with its reason. The help text of
+/// `forkbench diagnose`, the method description in diagnosis.json and the progress lines
+/// are built from these values. The method itself: docs/design.md.
+///
+/// Lives elsewhere, with the code that uses it:
+///   - the screening levels of each added parameter (1/8, 1/4, 3/8, 5/8, 3/4, 7/8 of its
+///     range): kScreeningLevels, diagnosis_candidate.h;
+///   - the first step of a warm start and of the base model's polish (1 % in ln K):
+///     kWarmBaseUnit, diagnosis_candidate.cpp;
+///   - the band split (40 Hz, octaves up to the rig's low-pass): BandSplitSettings,
+///     band_split_residual.h;
+///   - the base parameters: data/diagnosis/base-parameters*.json (diagnosis_base_parameters.h).
+
+namespace forkbench {
+
+struct DiagnosisSettings {
+    /// The integrator accuracy of every simulation of the diagnosis (the vehicle file's, if
+    /// finer). The fits compare records in their high band, where a variable-step
+    /// integrator's step sequence shows: at 1e-4, changing a contact stiffness by 4e-10 of
+    /// itself changed the fit residual by 2.6 %, as much as the effects to be found, so the
+    /// optimisers chased that noise and the per-run test drowned in it. At 1e-5 the same
+    /// scatter is 0.5 %, for about 15 % more steps. Calibrate and simulate keep the file's
+    /// accuracy.
+    double evaluationAccuracy = 1e-5;
+
+    /// The smallest held-out gain named as a cause [% of the base model's residual RMS]. The
+    /// per-run standard error only measures the runs' noise (they share the truck's
+    /// systematic error), so a tiny gain can be "significant" and still explain nothing an
+    /// engineer would act on: such a candidate is reported with its numbers, not named.
+    double minimumGain_pct = 3.0;
+
+    /// The family-wise false-alarm rate of the per-run test: every candidate is one more
+    /// chance to find a gain in noise, so each is tested at falseAlarm / (candidates), one
+    /// sided, with Student's t on the held-out runs (Bonferroni).
+    double falseAlarm = 0.05;
+
+    /// Evaluations per model (the base model and each candidate) without --max-evals: a
+    /// budget, the run's time is about (1 + candidates) times this many simulations; --fast,
+    /// with two base parameters on a shorter record, takes fewer.
+    int fullEvaluations = 45;
+    int fastEvaluations = 24;
+
+    /// The base model's fit then takes maxEvaluations / polishDivisor more evaluations
+    /// from its best point with a warm start's first step, so every candidate
+    /// is compared with a base model at the floor of its valley (CandidateFitOptions).
+    int polishDivisor = 2;
+
+    /// COBYLA stops when its step in optimiser coordinates falls below this: 1e-3 in
+    /// ln(x / x0) is 0.1 % of a log-scaled parameter; --fast stops at 1 %.
+    double fullXTolerance = 1e-3;
+    double fastXTolerance = 1e-2;
+
+    /// A candidate's evaluation may take this many times the integrator steps of the base
+    /// model's costliest one before it fails: play and stops legitimately cost a few times
+    /// more, a model chattering at a stop hundreds of times more (it held a run up for
+    /// minutes).
+    long stepBudgetFactor = 10;
+
+    /// The record --fast simulates [s]: it holds the pk1 and pk2 windows of the bundled
+    /// tests; 0 (the full diagnosis) simulates the whole record.
+    double fastRecord_s = 2.6;
+
+    /// The compared window closes this long after the rear impact [s] (or earlier at the end
+    /// of the evaluated record), the same as the calibration's signal objective
+    /// (data/calibration/published.json "end_after_rear_impact_s").
+    double windowEndAfterRear_s = 0.8;
+
+    /// The highest linearised mode each assessed model reports [Hz]: the spectral-line
+    /// symptoms look for lines up to 60 Hz and call one explained within 10 % of a mode
+    /// (diagnosis_symptoms.cpp), so modes up to 66 Hz matter.
+    double maxModeFrequency_hz = 80.0;
+
+    /// Evidence of a verdict: the channels it improves most on held-out data, and the base
+    /// model's symptoms it explains (removes at least this fraction of).
+    int evidenceChannels = 3;
+    int evidenceSymptoms = 4;
+    double explainedFraction = 0.5;
+
+    /// Significant digits of the numbers in evidence, progress and method texts; BICs,
+    /// which differ in their last digits, with more.
+    int textDigits = 3;
+    int criterionDigits = 6;
+};
+
+/// The diagnosis's settings (there is one method; nothing reads them from a file).
+inline constexpr DiagnosisSettings kDiagnosisSettings{};
+
+}  // namespace forkbench

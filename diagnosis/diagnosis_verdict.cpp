@@ -1,0 +1,39 @@
+#include "diagnosis/diagnosis_verdict.h"
+
+#include <boost/math/distributions/students_t.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace forkbench {
+
+double heldoutCriterion(double meanSquare, int k, double nEff) {
+    return nEff * std::log(meanSquare) + k * std::log(nEff);
+}
+
+double heldoutGain_pct(double baseRms, double meanSquare) { return 100.0 * (baseRms - std::sqrt(meanSquare)) / baseRms; }
+
+double perRunTCritical(std::size_t heldoutRuns, std::size_t candidates, double falseAlarm) {
+    const double runDof = static_cast<double>(heldoutRuns) - 1;
+    const double alpha = falseAlarm / static_cast<double>(std::max<std::size_t>(1, candidates));
+    return runDof >= 1 ? boost::math::quantile(boost::math::complement(boost::math::students_t(runDof), alpha))
+                       : INFINITY;
+}
+
+bool isSignificant(const VerdictNumbers& c, const VerdictRule& rule) {
+    return c.gain_pct >= rule.minimumGain_pct && c.t > rule.tCritical;
+}
+
+Verdict chooseVerdict(double baseCriterion, const std::vector<VerdictNumbers>& candidates, const VerdictRule& rule) {
+    Verdict v;
+    for (const VerdictNumbers& c : candidates) v.significant.push_back(isSignificant(c, rule));
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const double criterion = candidates[i].criterion;
+        if (criterion < baseCriterion && v.significant[i] && (!v.cause || criterion < candidates[*v.cause].criterion))
+            v.cause = i;
+        if (!v.best || criterion < candidates[*v.best].criterion) v.best = i;
+    }
+    return v;
+}
+
+}  // namespace forkbench
