@@ -1,6 +1,6 @@
-# The diagnosis: data split, residual, symptoms, candidates, held-out comparison, the verdict
-# rule and the command's errors (quick); every hidden effect of the catalogue end to end and
-# a diagnosis killed and resumed (minutes each: "long").
+# The diagnosis: data split, residual, symptoms, which extensions apply, candidates, held-out
+# comparison, the verdict rule and the command's errors (quick); every hidden effect of the
+# catalogue end to end and a diagnosis killed and resumed (minutes each: "long").
 forkbench_add_test_executable(diagnosis_tests
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_data_test.cpp
@@ -10,6 +10,7 @@ forkbench_add_test_executable(diagnosis_tests
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_base_parameters_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_verdict_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_symptoms_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/extension_applicability_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/synthetic_dataset_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_command_test.cpp
   LIBRARIES forkbench_diagnosis forkbench_test_support)
