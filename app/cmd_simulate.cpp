@@ -19,7 +19,7 @@ struct SimulateArgs {
 
 int runSimulate(const SimulateArgs& a) {
     VehicleSpec vehicle = readVehicleSpec(a.vehicle);
-    if (!a.excitation.empty()) vehicle.excitation = a.excitation;
+    if (!a.excitation.empty()) vehicle.excitation = parseExcitation(a.excitation);
     std::vector<ExtensionSetting> settings;
     for (const auto& text : a.extensions) settings.push_back(parseExtensionSetting(text));
     applyExtensions(vehicle, settings, "--extension");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace forkbench {
 
@@ -60,18 +61,24 @@ BushingLoad NonlinearBushingLaw::calcLoad(const BushingDeflection& d) const {
         const double kr = p.stiffness_rotation_N_m_per_rad[i], cr = p.damping_rotation_N_m_s_per_rad[i];
         const double dt = d.translation_m[i], vt = d.translationRate_mps[i];
         const double dr = d.rotation_rad[i], vr = d.rotationRate_radps[i];
-        if (p.law == "dead_band") {
+        switch (p.law) {
+        case BushingLawType::DeadBand:
             load.force_A[i] = deadBand(dt, vt, kt, ct, p.gap_translation_m[i]);
             load.moment_A[i] = deadBand(dr, vr, kr, cr, p.gap_rotation_rad[i]);
-        } else if (p.law == "progressive") {
+            break;
+        case BushingLawType::Progressive: {
             const double r = dt / p.progressive_reference_m;
             load.force_A[i] = -(kt * dt * (1 + r * r) + ct * vt);
             load.moment_A[i] = -(kr * dr + cr * vr);
-        } else {  // support
+            break;
+        }
+        case BushingLawType::Support:  // the forces below
+        case BushingLawType::Linear:   // not a law of this class (makeBushingLaw)
             load.moment_A[i] = -(kr * dr + cr * vr);
+            break;
         }
     }
-    if (p.law == "support") {
+    if (p.law == BushingLawType::Support) {
         const double dz = d.translation_m[2];
         const double fz = dz < 0 ? std::max(0.0, -(p.stiffness_translation_N_per_m[2] * dz +
                                                    p.damping_translation_N_s_per_m[2] * d.translationRate_mps[2]))
@@ -89,10 +96,13 @@ BushingLoad NonlinearBushingLaw::calcLoad(const BushingDeflection& d) const {
 }
 
 std::shared_ptr<const BushingLaw> makeBushingLaw(const BushingLawSpec& spec) {
-    if (spec.law == "linear") return std::make_shared<LinearBushingLaw>(spec);
-    if (spec.law == "dead_band" || spec.law == "progressive" || spec.law == "support")
-        return std::make_shared<NonlinearBushingLaw>(spec);
-    throw InputError("unknown bushing law \"" + spec.law + "\"");
+    switch (spec.law) {
+    case BushingLawType::Linear: return std::make_shared<LinearBushingLaw>(spec);
+    case BushingLawType::DeadBand:
+    case BushingLawType::Progressive:
+    case BushingLawType::Support: return std::make_shared<NonlinearBushingLaw>(spec);
+    }
+    throw std::logic_error("BushingLawType out of range");
 }
 
 BushingForce::BushingForce(const MobilizedBody& parent, const Transform& X_PA, const MobilizedBody& child,

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 namespace forkbench {
 
@@ -44,16 +45,22 @@ ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacl
             const Body::Rigid body(toSimbody(spec_.body(j.child), j.location_m));
             const Vec3 inParent = toVec3(j.location_m) - toVec3(origin.at(j.parent));
             MobilizedBodyIndex index;
-            if (j.type == "free") {
+            switch (j.type) {
+            case JointType::Free:
                 index = MobilizedBody::Free(parent, Transform(inParent), body, Transform()).getMobilizedBodyIndex();
-            } else if (j.type == "weld") {
+                break;
+            case JointType::Weld:
                 index = MobilizedBody::Weld(parent, Transform(inParent), body, Transform()).getMobilizedBodyIndex();
-            } else if (j.type == "translation") {
+                break;
+            case JointType::Translation:
                 index = MobilizedBody::Translation(parent, Transform(inParent), body, Transform()).getMobilizedBodyIndex();
-            } else {  // pin: the mobilizer's z axis along the joint axis
+                break;
+            case JointType::Pin: {  // the mobilizer's z axis along the joint axis
                 const Rotation R(UnitVec3(toVec3(j.axis)), ZAxis);
                 index = MobilizedBody::Pin(parent, Transform(R, inParent), body, Transform(R, Vec3(0)))
                             .getMobilizedBodyIndex();
+                break;
+            }
             }
             if (j.parent == "ground") {
                 if (root_.isValid())
@@ -82,7 +89,7 @@ ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacl
 
     std::vector<TyreGeometry> tyres;
     std::vector<MobilizedBodyIndex> drivenWheels;
-    const bool prescribedSpin = spec_.drive.control == "prescribed_spin";
+    const bool prescribedSpin = spec_.drive.control == DriveControl::PrescribedSpin;
     for (const auto& s : spec_.stations) {
         ModelStation st;
         st.spec = &s;
@@ -98,13 +105,13 @@ ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacl
             g.radius_m = t.radius_m;
             g.ground = laws.ground;
             g.obstacle = laws.obstacle;
-            if (spec_.excitation == "imposed") {
+            if (spec_.excitation == Excitation::Imposed) {
                 g.imposed = true;
                 g.imposedLoad_N = spec_.estimateStaticTyreLoad_N(s);
                 g.imposedDeflection_m = std::pow(g.imposedLoad_N / laws.ground.stiffness_N_per_m_pow, 1.0 / laws.ground.exponent);
                 g.imposedStiffness_N_per_m = laws.ground.exponent * laws.ground.stiffness_N_per_m_pow *
                                              std::pow(g.imposedDeflection_m, laws.ground.exponent - 1);
-                if (laws.ground.normal_law == "tmeasy") {
+                if (laws.ground.normal_law == NormalLaw::Tmeasy) {
                     g.imposedDeflection_m = calcTmeasyDeflection(laws.ground.tmeasy, g.imposedLoad_N);
                     g.imposedStiffness_N_per_m = calcTmeasyStiffness(laws.ground.tmeasy, g.imposedLoad_N);
                 }

@@ -33,7 +33,7 @@ InterfaceLoads::InterfaceLoads(const ForkliftModel& model) : model_(model) {
     for (const auto& b : model_.bushings()) {
         bool adds = false;
         for (const auto& j : model_.joints())
-            if (j.child == b.child && j.spec->parent == b.spec->parent && j.spec->type != "free" &&
+            if (j.child == b.child && j.spec->parent == b.spec->parent && j.spec->type != JointType::Free &&
                 taken.insert({int(b.parent), int(b.child)}).second)
                 adds = true;
         addsJointReaction_.push_back(adds);

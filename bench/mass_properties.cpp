@@ -1,11 +1,33 @@
 #include "bench/mass_properties.h"
 
+#include "common/errors.h"
+#include "common/named_choice.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace forkbench {
+
+std::string toString(PartShape shape) {
+    switch (shape) {
+    case PartShape::Box: return "box";
+    case PartShape::Cylinder: return "cylinder";
+    case PartShape::Tube: return "tube";
+    case PartShape::Point: return "point";
+    case PartShape::Mesh: return "mesh";
+    }
+    throw std::logic_error("PartShape out of range");
+}
+
+PartShape parsePartShape(const std::string& name) {
+    const auto shape =
+        findNamed(name, {PartShape::Box, PartShape::Cylinder, PartShape::Tube, PartShape::Point, PartShape::Mesh});
+    if (!shape) throw InputError("unknown part shape \"" + name + "\"");
+    return *shape;
+}
 
 MassProperties calcSolidMassProperties(const SolidPart& part) {
     MassProperties mp;
@@ -13,21 +35,29 @@ MassProperties calcSolidMassProperties(const SolidPart& part) {
     mp.com_m = part.center_m;
     const double m = part.mass_kg;
     Vec3d principal{0, 0, 0};
-    if (part.shape == "box") {
+    switch (part.shape) {
+    case PartShape::Box: {
         const double a = part.size_m[0], b = part.size_m[1], c = part.size_m[2];
         principal = {m * (b * b + c * c) / 12, m * (a * a + c * c) / 12, m * (a * a + b * b) / 12};
-    } else if (part.shape == "cylinder" || part.shape == "tube") {
+        break;
+    }
+    case PartShape::Cylinder:
+    case PartShape::Tube: {
         const double ro = part.radius_m;
-        const double ri = part.shape == "tube" ? part.inner_radius_m : 0.0;
+        const double ri = part.shape == PartShape::Tube ? part.inner_radius_m : 0.0;
         const double h = part.length_m;
         const double axial = 0.5 * m * (ro * ro + ri * ri);
         const double transverse = m * (3 * (ro * ro + ri * ri) + h * h) / 12;
         principal = {transverse, transverse, transverse};
         principal[part.axis] = axial;
-    } else if (part.shape == "mesh") {
+        break;
+    }
+    case PartShape::Mesh:
         mp.inertia_kgm2 = part.mesh_inertia_kgm2;  // computed from the mesh (mesh_mass_properties.h)
         return mp;
-    }  // "point": a lumped mass without own inertia
+    case PartShape::Point:  // a lumped mass without own inertia
+        break;
+    }
     for (int i = 0; i < 3; ++i) mp.inertia_kgm2[i][i] = principal[i];
     return mp;
 }

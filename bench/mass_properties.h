@@ -17,11 +17,18 @@ struct MassProperties {
     Mat3d inertia_kgm2{};           ///< about the COM, vehicle-frame axes
 };
 
+/// A solid's shape, by its name in the vehicle file: "box", "cylinder", "tube", "point"
+/// (a lumped mass without own inertia) or "mesh" (a closed triangle mesh).
+enum class PartShape { Box, Cylinder, Tube, Point, Mesh };
+std::string toString(PartShape shape);
+/// @throws InputError for a name that is no part shape.
+PartShape parsePartShape(const std::string& name);
+
 /// A homogeneous solid with its own mass. `axis` (0, 1, 2 = x, y, z) is the symmetry
 /// axis of a cylinder or tube; a box's edges are along x, y, z.
 struct SolidPart {
     std::string name;
-    std::string shape;              ///< "box", "cylinder", "tube", "point", "mesh"
+    PartShape shape = PartShape::Point;
     double mass_kg = 0;
     Vec3d center_m{0, 0, 0};
     Vec3d size_m{0, 0, 0};          ///< box edge lengths

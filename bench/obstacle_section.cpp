@@ -77,44 +77,62 @@ std::vector<Point2> calcUpperSection(const TriangleMesh& mesh, double y0) {
     return out;
 }
 
-ObstacleProfile makeObstacleProfile(const ObstacleDefinition& o, double x0) {
-    if (o.shape == "trapezoid") return ObstacleProfile::trapezoid(o, x0);
+namespace {
+
+/// A measured section's points, from the leading bottom edge.
+std::vector<Point2> measuredSection(const ObstacleDefinition& o) {
     std::vector<Point2> section;
-    if (o.shape == "profile") {
-        for (std::size_t i = 0; i < o.section_x_m.size(); ++i) section.push_back({o.section_x_m[i], o.section_z_m[i]});
-    } else {
-        const TriangleMesh mesh = readTriangleMesh(o.mesh_file, getMeshUnitScale(o.mesh_unit));
-        double yMin = INFINITY, yMax = -INFINITY, zMin = INFINITY;
-        for (const Vec3d& v : mesh.vertices_m) {
-            yMin = std::min(yMin, v[1]);
-            yMax = std::max(yMax, v[1]);
-            zMin = std::min(zMin, v[2]);
-        }
-        section = calcUpperSection(mesh, 0.5 * (yMin + yMax));
-        if (section.size() < 2)
-            throw InputError(o.mesh_file + ": the obstacle mesh has no section at mid-width");
-        if (std::abs(zMin) > 1e-3) {
-            std::ostringstream msg;
-            msg << o.mesh_file << ": the obstacle mesh's lowest point is at z = " << zMin
-                << " m (expected the obstacle to stand on the ground, z = 0, within 1 mm)";
-            throw InputError(msg.str());
-        }
-        const double x0Mesh = section.front().x;
-        double top = 0;
-        for (Point2& p : section) {
-            p.x -= x0Mesh;
-            p.z = std::max(0.0, p.z);
-            top = std::max(top, p.z);
-        }
-        // Start and end on the ground (a mesh's vertical faces give the bottom corners).
-        if (section.front().z > 0) section.insert(section.begin(), {0.0, 0.0});
-        if (section.back().z > 0) section.push_back({section.back().x, 0.0});
-        if (std::abs(top - o.height_m) > 1e-3) {
-            std::ostringstream msg;
-            msg << o.mesh_file << ": the section's highest point is " << top << " m but test.json declares obstacle.height_m "
-                << o.height_m << " m (expected them to agree within 1 mm: is mesh_unit right?)";
-            throw InputError(msg.str());
-        }
+    for (std::size_t i = 0; i < o.section_x_m.size(); ++i) section.push_back({o.section_x_m[i], o.section_z_m[i]});
+    return section;
+}
+
+/// The upper section of the obstacle's mesh at mid-width, from its leading bottom edge,
+/// starting and ending on the ground. @throws InputError when it is no obstacle on the
+/// ground of the declared height.
+std::vector<Point2> meshSection(const ObstacleDefinition& o) {
+    const TriangleMesh mesh = readTriangleMesh(o.mesh_file, getMeshUnitScale(o.mesh_unit));
+    double yMin = INFINITY, yMax = -INFINITY, zMin = INFINITY;
+    for (const Vec3d& v : mesh.vertices_m) {
+        yMin = std::min(yMin, v[1]);
+        yMax = std::max(yMax, v[1]);
+        zMin = std::min(zMin, v[2]);
+    }
+    std::vector<Point2> section = calcUpperSection(mesh, 0.5 * (yMin + yMax));
+    if (section.size() < 2)
+        throw InputError(o.mesh_file + ": the obstacle mesh has no section at mid-width");
+    if (std::abs(zMin) > 1e-3) {
+        std::ostringstream msg;
+        msg << o.mesh_file << ": the obstacle mesh's lowest point is at z = " << zMin
+            << " m (expected the obstacle to stand on the ground, z = 0, within 1 mm)";
+        throw InputError(msg.str());
+    }
+    const double x0Mesh = section.front().x;
+    double top = 0;
+    for (Point2& p : section) {
+        p.x -= x0Mesh;
+        p.z = std::max(0.0, p.z);
+        top = std::max(top, p.z);
+    }
+    // Start and end on the ground (a mesh's vertical faces give the bottom corners).
+    if (section.front().z > 0) section.insert(section.begin(), {0.0, 0.0});
+    if (section.back().z > 0) section.push_back({section.back().x, 0.0});
+    if (std::abs(top - o.height_m) > 1e-3) {
+        std::ostringstream msg;
+        msg << o.mesh_file << ": the section's highest point is " << top << " m but test.json declares obstacle.height_m "
+            << o.height_m << " m (expected them to agree within 1 mm: is mesh_unit right?)";
+        throw InputError(msg.str());
+    }
+    return section;
+}
+
+}  // namespace
+
+ObstacleProfile makeObstacleProfile(const ObstacleDefinition& o, double x0) {
+    std::vector<Point2> section;
+    switch (o.shape) {
+    case ObstacleShape::Trapezoid: return ObstacleProfile::trapezoid(o, x0);
+    case ObstacleShape::Profile: section = measuredSection(o); break;
+    case ObstacleShape::Mesh: section = meshSection(o); break;
     }
     for (Point2& p : section) p.x += x0;
     return ObstacleProfile(section);

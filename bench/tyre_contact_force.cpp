@@ -3,9 +3,33 @@
 #include "bench/lugre_friction.h"
 #include "bench/tmeasy_vertical.h"
 
+#include <stdexcept>
+
 namespace forkbench {
 
 using namespace SimTK;
+
+namespace {
+
+/// The normal force of a contact function's law at a penetration and its rate.
+double calcNormalForce(const ContactLawSpec& law, double penetration_m, double penetrationRate_mps) {
+    switch (law.normal_law) {
+    case NormalLaw::Impact: return calcImpactNormalForce(law, penetration_m, penetrationRate_mps);
+    case NormalLaw::Tmeasy: return calcTmeasyNormalForce(law.tmeasy, penetration_m, penetrationRate_mps);
+    }
+    throw std::logic_error("NormalLaw out of range");
+}
+
+/// The damping of the imposed road spring: the ground law's.
+double imposedDamping_N_s_per_m(const ContactLawSpec& ground) {
+    switch (ground.normal_law) {
+    case NormalLaw::Impact: return ground.damping_max_N_s_per_m;
+    case NormalLaw::Tmeasy: return ground.tmeasy.damping_N_s_per_m;
+    }
+    throw std::logic_error("NormalLaw out of range");
+}
+
+}  // namespace
 
 TyreContactForce::TyreContactForce(const SimbodyMatterSubsystem& matter, const GeneralForceSubsystem& forces,
                                    std::vector<TyreGeometry> tyres, ObstacleProfile obstacle)
@@ -18,8 +42,8 @@ void TyreContactForce::realizeTopology(State& state) const {
     groundBristles_.assign(tyres_.size(), ZIndex());
     obstacleBristles_.assign(tyres_.size(), ZIndex());
     for (std::size_t i = 0; i < tyres_.size(); ++i) {
-        if (tyres_[i].ground.friction_law == "lugre") groundBristles_[i] = state.allocateZ(subsystem_, Vector(2, 0.0));
-        if (tyres_[i].obstacle.friction_law == "lugre" && !tyres_[i].imposed)
+        if (tyres_[i].ground.friction_law == FrictionLaw::Lugre) groundBristles_[i] = state.allocateZ(subsystem_, Vector(2, 0.0));
+        if (tyres_[i].obstacle.friction_law == FrictionLaw::Lugre && !tyres_[i].imposed)
             obstacleBristles_[i] = state.allocateZ(subsystem_, Vector(2, 0.0));
     }
 }
@@ -43,7 +67,8 @@ void TyreContactForce::realizeDynamics(const State& state) const {
 void TyreContactForce::addFriction(const ContactLawSpec& law, const Vec3& slip, const Vec3& t, double pressing,
                                    ZIndex bristles, const State& state, ContactSample& c) const {
     Vec3 friction(0);
-    if (law.friction_law == "lugre") {
+    switch (law.friction_law) {
+    case FrictionLaw::Lugre: {
         const Vector& z = state.getZ(subsystem_);
         c.bristle_m = Vec2(z[bristles], z[bristles + 1]);
         if (pressing > 0) {
@@ -54,10 +79,14 @@ void TyreContactForce::addFriction(const ContactLawSpec& law, const Vec3& slip, 
         } else {
             c.bristleRate_mps = -c.bristle_m / kLugreRelaxationTime_s;
         }
-    } else {
+        break;
+    }
+    case FrictionLaw::Coulomb: {
         const double slipSpeed = slip.norm();
         if (slipSpeed > 1e-12 && pressing > 0)
             friction = -(calcFrictionCoefficient(law, slipSpeed) * pressing / slipSpeed) * slip;
+        break;
+    }
     }
     c.force_G += friction;
     c.tangentialForce_N = dot(friction, t);
@@ -89,9 +118,7 @@ ContactSample TyreContactForce::evaluate(const MobilizedBody& wheel, const Vec3&
     const Vec3 v = wheel.findStationVelocityInGround(state, station_B);
     // d/dt |c - P| = n . v_c for a fixed surface (face or edge alike).
     const double penetrationRate = -dot(centreVelocity_G, n);
-    c.normalForce_N = law.normal_law == "tmeasy"
-                          ? calcTmeasyNormalForce(law.tmeasy, g.penetration_m, penetrationRate)
-                          : calcImpactNormalForce(law, g.penetration_m, penetrationRate);
+    c.normalForce_N = calcNormalForce(law, g.penetration_m, penetrationRate);
     c.force_G = c.normalForce_N * n;
     addFriction(law, v - dot(v, n) * n, t, c.normalForce_N, bristles, state, c);
     return c;
@@ -114,8 +141,7 @@ ContactSample TyreContactForce::evaluateImposed(const MobilizedBody& wheel, cons
     const double rate = slope * cv_G[0] - cv_G[2];
     // Bilateral: it pulls as well as pushes, so the wheel follows the road (no lift-off).
     c.normalForce_N = tyre.imposedLoad_N + tyre.imposedStiffness_N_per_m * (c.penetration_m - tyre.imposedDeflection_m) +
-                      (tyre.ground.normal_law == "tmeasy" ? tyre.ground.tmeasy.damping_N_s_per_m
-                                                          : tyre.ground.damping_max_N_s_per_m) * rate;
+                      imposedDamping_N_s_per_m(tyre.ground) * rate;
     const Vec3 v = wheel.findStationVelocityInGround(state, wheel.findStationAtGroundPoint(state, c.point_G));
     c.force_G = Vec3(0, 0, c.normalForce_N);
     addFriction(tyre.ground, Vec3(v[0], v[1], 0), Vec3(1, 0, 0), std::max(0.0, c.normalForce_N), bristles, state, c);

@@ -3,6 +3,7 @@
 #include "common/errors.h"
 #include "bench/extensions/model_extension.h"
 #include "common/json_input.h"
+#include "common/named_choice.h"
 #include "bench/mesh_mass_properties.h"
 #include "bench/tmeasy_vertical.h"
 #include "bench/vehicle_file.h"
@@ -11,8 +12,98 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <stdexcept>
 
 namespace forkbench {
+
+std::string toString(JointType type) {
+    switch (type) {
+    case JointType::Free: return "free";
+    case JointType::Weld: return "weld";
+    case JointType::Pin: return "pin";
+    case JointType::Translation: return "translation";
+    }
+    throw std::logic_error("JointType out of range");
+}
+
+JointType parseJointType(const std::string& name) {
+    const auto type = findNamed(name, {JointType::Free, JointType::Weld, JointType::Pin, JointType::Translation});
+    if (!type) throw InputError("unknown joint type \"" + name + "\"");
+    return *type;
+}
+
+std::string toString(BushingLawType law) {
+    switch (law) {
+    case BushingLawType::Linear: return "linear";
+    case BushingLawType::DeadBand: return "dead_band";
+    case BushingLawType::Progressive: return "progressive";
+    case BushingLawType::Support: return "support";
+    }
+    throw std::logic_error("BushingLawType out of range");
+}
+
+BushingLawType parseBushingLawType(const std::string& name) {
+    const auto law = findNamed(name, {BushingLawType::Linear, BushingLawType::DeadBand, BushingLawType::Progressive,
+                                      BushingLawType::Support});
+    if (!law) throw InputError("unknown bushing law \"" + name + "\"");
+    return *law;
+}
+
+std::string toString(NormalLaw law) {
+    switch (law) {
+    case NormalLaw::Impact: return "impact";
+    case NormalLaw::Tmeasy: return "tmeasy";
+    }
+    throw std::logic_error("NormalLaw out of range");
+}
+
+NormalLaw parseNormalLaw(const std::string& name) {
+    const auto law = findNamed(name, {NormalLaw::Impact, NormalLaw::Tmeasy});
+    if (!law) throw InputError("unknown normal law \"" + name + "\"");
+    return *law;
+}
+
+std::string toString(FrictionLaw law) {
+    switch (law) {
+    case FrictionLaw::Coulomb: return "coulomb";
+    case FrictionLaw::Lugre: return "lugre";
+    }
+    throw std::logic_error("FrictionLaw out of range");
+}
+
+FrictionLaw parseFrictionLaw(const std::string& name) {
+    const auto law = findNamed(name, {FrictionLaw::Coulomb, FrictionLaw::Lugre});
+    if (!law) throw InputError("unknown friction law \"" + name + "\"");
+    return *law;
+}
+
+std::string toString(DriveControl control) {
+    switch (control) {
+    case DriveControl::SpeedController: return "speed_controller";
+    case DriveControl::PrescribedSpin: return "prescribed_spin";
+    }
+    throw std::logic_error("DriveControl out of range");
+}
+
+DriveControl parseDriveControl(const std::string& name) {
+    const auto control = findNamed(name, {DriveControl::SpeedController, DriveControl::PrescribedSpin});
+    if (!control) throw InputError("unknown drive control \"" + name + "\"");
+    return *control;
+}
+
+std::string toString(Excitation excitation) {
+    switch (excitation) {
+    case Excitation::Contact: return "contact";
+    case Excitation::Imposed: return "imposed";
+    }
+    throw std::logic_error("Excitation out of range");
+}
+
+Excitation parseExcitation(const std::string& name) {
+    const auto excitation = findNamed(name, {Excitation::Contact, Excitation::Imposed});
+    if (!excitation) throw InputError("unknown excitation \"" + name + "\"");
+    return *excitation;
+}
 
 namespace {
 
@@ -41,7 +132,7 @@ Vec3d readNonNegativeVec3(const JsonObject& o, const std::string& key) {
 SolidPart readMeshSolid(const JsonObject& o, const std::string& name) {
     SolidPart p;
     p.name = name;
-    p.shape = "mesh";
+    p.shape = PartShape::Mesh;
     const std::string file = o.getString("mesh");
     const std::filesystem::path path = std::filesystem::path(o.file()).parent_path() / file;
     p.mesh_file = path.string();
@@ -66,7 +157,7 @@ SolidPart readMeshSolid(const JsonObject& o, const std::string& name) {
 }
 
 SolidPart readSolidPart(const JsonObject& o) {
-    if (o.has("shape") && o.raw().at("shape") == "mesh") {
+    if (o.has("shape") && o.raw().at("shape") == toString(PartShape::Mesh)) {
         o.getString("shape");
         o.allow("source");
         SolidPart p = readMeshSolid(o, o.getString("name", ""));
@@ -75,21 +166,27 @@ SolidPart readSolidPart(const JsonObject& o) {
     }
     SolidPart p;
     p.name = o.getString("name", "");
-    p.shape = o.getChoice("shape", {"box", "cylinder", "tube", "point"});
+    p.shape = getNamedChoice(o, "shape", {PartShape::Box, PartShape::Cylinder, PartShape::Tube, PartShape::Point});
     p.mass_kg = o.getPositive("mass_kg");
     p.center_m = o.getVec3("center_m");
     o.allow("source");
-    if (p.shape == "box") {
+    switch (p.shape) {
+    case PartShape::Box:
         p.size_m = o.getVec3("size_m");
         for (int i = 0; i < 3; ++i)
             if (!(p.size_m[i] > 0)) throw InputError(o.where("size_m") + ": box edges must be greater than zero");
-    } else if (p.shape == "cylinder" || p.shape == "tube") {
+        break;
+    case PartShape::Cylinder:
+    case PartShape::Tube:
         p.radius_m = o.getPositive("radius_m");
         p.length_m = o.getPositive("length_m");
         p.axis = static_cast<int>(std::string("xyz").find(o.getChoice("axis", {"x", "y", "z"})));
-        if (p.shape == "tube") {
-            p.inner_radius_m = o.getNumber("inner_radius_m", 0.0, p.radius_m * (1 - 1e-9));
-        }
+        if (p.shape == PartShape::Tube) p.inner_radius_m = o.getNumber("inner_radius_m", 0.0, p.radius_m * (1 - 1e-9));
+        break;
+    case PartShape::Point:
+        break;
+    case PartShape::Mesh:  // read above (readMeshSolid)
+        break;
     }
     o.rejectUnknownKeys();
     return p;
@@ -149,11 +246,11 @@ BodySpec readBody(const JsonObject& o) {
 JointSpec readJoint(const JsonObject& o) {
     JointSpec j;
     j.name = o.getString("name");
-    j.type = o.getChoice("type", {"free", "weld", "pin", "translation"});
+    j.type = getNamedChoice(o, "type", {JointType::Free, JointType::Weld, JointType::Pin, JointType::Translation});
     j.parent = o.getString("parent");
     j.child = o.getString("child");
     j.location_m = o.getVec3("location_m");
-    if (j.type == "pin") j.axis = readDirection(o, "axis");
+    if (j.type == JointType::Pin) j.axis = readDirection(o, "axis");
     j.load_name = o.getString("load_name", "");
     o.allow("source");
     o.allow("description");
@@ -167,7 +264,10 @@ BushingSpec readBushing(const JsonObject& o) {
     b.parent = o.getString("parent");
     b.child = o.getString("child");
     b.location_m = o.getVec3("location_m");
-    b.law.law = o.getChoice("law", {"linear", "dead_band", "progressive", "support"}, "linear");
+    b.law.law = getNamedChoice(o, "law",
+                               {BushingLawType::Linear, BushingLawType::DeadBand, BushingLawType::Progressive,
+                                BushingLawType::Support},
+                               BushingLawType::Linear);
     b.law.stiffness_translation_N_per_m = readNonNegativeVec3(o, "stiffness_translation_N_per_m");
     b.law.damping_translation_N_s_per_m = readNonNegativeVec3(o, "damping_translation_N_s_per_m");
     b.law.stiffness_rotation_N_m_per_rad = readNonNegativeVec3(o, "stiffness_rotation_N_m_per_rad");
@@ -178,7 +278,7 @@ BushingSpec readBushing(const JsonObject& o) {
     b.law.friction_mu = o.getNumber("friction_mu", 0.0, 0.0, 3.0);
     b.law.friction_velocity_mps = o.getNumber("friction_velocity_mps", 0.01, 1e-5, 1.0);
     b.law.support_preload_N = o.getNumber("support_preload_N", 0.0, 0.0, 1e7);
-    if (b.law.law == "progressive" && !(b.law.progressive_reference_m > 0))
+    if (b.law.law == BushingLawType::Progressive && !(b.law.progressive_reference_m > 0))
         throw InputError(o.where("progressive_reference_m") + ": a progressive bushing needs a reference deflection > 0");
     b.load_name = o.getString("load_name", "");
     b.child_frame_load_name = o.getString("child_frame_load_name", "");
@@ -199,53 +299,64 @@ LugreFrictionSpec readLugreFriction(const JsonObject& o) {
     return l;
 }
 
+/// The IMPACT law's K, m, Cmax and dmax from the contact object itself.
+void readImpactNormalLaw(const JsonObject& o, ContactLawSpec& c) {
+    c.stiffness_N_per_m_pow = o.getPositive("stiffness_N_per_m_pow");
+    c.exponent = o.getNumber("exponent", 1.0, 3.0);
+    c.damping_max_N_s_per_m = o.getNumber("damping_max_N_s_per_m", 0.0, kBig);
+    c.full_damping_depth_m = o.getPositive("full_damping_depth_m");
+}
+
+/// The TMeasy law from the "tmeasy" object: either the load-deflection table or the two
+/// stiffnesses, and the damping.
+void readTmeasyNormalLaw(const JsonObject& o, ContactLawSpec& c) {
+    const JsonObject t = o.getObject("tmeasy");
+    try {
+        if (t.has("load_deflection_table")) {
+            const JsonObject table = t.getObject("load_deflection_table");
+            c.tmeasy = fitTmeasyVertical(table.getNumberArray("deflection_m"), table.getNumberArray("load_N"));
+            table.rejectUnknownKeys();
+        } else {
+            c.tmeasy = makeTmeasyVertical(t.getPositive("payload_N"), t.getPositive("stiffness_at_payload_N_per_m"),
+                                          t.getPositive("stiffness_at_twice_payload_N_per_m"));
+        }
+    } catch (const InputError& e) {
+        throw InputError(t.where() + ": " + e.what());
+    }
+    c.tmeasy.damping_N_s_per_m = t.getNumber("damping_N_s_per_m", 0.0, kBig);
+    t.allow("payload_N");
+    t.allow("source");
+    t.rejectUnknownKeys();
+}
+
 ContactLawSpec readContactLaw(const JsonObject& o) {
     ContactLawSpec c;
-    c.normal_law = o.getChoice("normal_law", {"impact", "tmeasy"}, "impact");
-    if (c.normal_law == "impact") {
-        c.stiffness_N_per_m_pow = o.getPositive("stiffness_N_per_m_pow");
-        c.exponent = o.getNumber("exponent", 1.0, 3.0);
-        c.damping_max_N_s_per_m = o.getNumber("damping_max_N_s_per_m", 0.0, kBig);
-        c.full_damping_depth_m = o.getPositive("full_damping_depth_m");
-    } else {
-        // Either the load-deflection table or the two stiffnesses, and the damping.
-        const JsonObject t = o.getObject("tmeasy");
-        try {
-            if (t.has("load_deflection_table")) {
-                const JsonObject table = t.getObject("load_deflection_table");
-                c.tmeasy = fitTmeasyVertical(table.getNumberArray("deflection_m"), table.getNumberArray("load_N"));
-                table.rejectUnknownKeys();
-            } else {
-                c.tmeasy = makeTmeasyVertical(t.getPositive("payload_N"), t.getPositive("stiffness_at_payload_N_per_m"),
-                                              t.getPositive("stiffness_at_twice_payload_N_per_m"));
-            }
-        } catch (const InputError& e) {
-            throw InputError(t.where() + ": " + e.what());
-        }
-        c.tmeasy.damping_N_s_per_m = t.getNumber("damping_N_s_per_m", 0.0, kBig);
-        t.allow("payload_N");
-        t.allow("source");
-        t.rejectUnknownKeys();
+    c.normal_law = getNamedChoice(o, "normal_law", {NormalLaw::Impact, NormalLaw::Tmeasy}, NormalLaw::Impact);
+    switch (c.normal_law) {
+    case NormalLaw::Impact: readImpactNormalLaw(o, c); break;
+    case NormalLaw::Tmeasy: readTmeasyNormalLaw(o, c); break;
     }
     c.mu_static = o.getNumber("mu_static", 0.0, 3.0);
     c.mu_dynamic = o.getNumber("mu_dynamic", 0.0, 3.0);
     if (c.mu_dynamic > c.mu_static)
         throw InputError(o.where("mu_dynamic") + ": dynamic friction " + std::to_string(c.mu_dynamic) +
                          " is greater than static friction " + std::to_string(c.mu_static));
-    c.friction_law = o.getChoice("friction_law", {"coulomb", "lugre"}, "coulomb");
-    if (c.friction_law == "coulomb") {
+    c.friction_law = getNamedChoice(o, "friction_law", {FrictionLaw::Coulomb, FrictionLaw::Lugre}, FrictionLaw::Coulomb);
+    switch (c.friction_law) {
+    case FrictionLaw::Coulomb:
         c.stiction_velocity_mps = o.getPositive("stiction_velocity_mps");
         c.friction_velocity_mps = o.getPositive("friction_velocity_mps");
         if (c.friction_velocity_mps <= c.stiction_velocity_mps)
             throw InputError(o.where("friction_velocity_mps") + ": must be greater than stiction_velocity_mps (" +
                              std::to_string(c.stiction_velocity_mps) + ")");
-    } else {
+        break;
+    case FrictionLaw::Lugre:
         c.lugre = readLugreFriction(o.getObject("lugre"));
         // The bristles' steady deflection is g / sigma0: g must stay positive.
-        if (!(c.mu_dynamic > 0))
-            throw InputError(o.where("mu_dynamic") + ": LuGre friction needs mu_dynamic > 0");
+        if (!(c.mu_dynamic > 0)) throw InputError(o.where("mu_dynamic") + ": LuGre friction needs mu_dynamic > 0");
         o.allow("stiction_velocity_mps");
         o.allow("friction_velocity_mps");
+        break;
     }
     o.allow("source");
     o.rejectUnknownKeys();
@@ -343,11 +454,12 @@ VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path)
     if (const auto drive = root.findObject("drive")) {
         spec.drive.ramp_s = drive->getNumber("ramp_s", 0.05, 60.0);
         spec.drive.settle_s = drive->getNumber("settle_s", 0.0, 60.0);
-        spec.drive.control = drive->getChoice("control", {"speed_controller", "prescribed_spin"}, "speed_controller");
+        spec.drive.control = getNamedChoice(*drive, "control", {DriveControl::SpeedController, DriveControl::PrescribedSpin},
+                                            DriveControl::SpeedController);
         spec.drive.speed_bandwidth_hz = drive->getNumber("speed_bandwidth_hz", 1.0, 0.01, 100.0);
         drive->rejectUnknownKeys();
     }
-    spec.excitation = root.getChoice("excitation", {"contact", "imposed"}, "contact");
+    spec.excitation = getNamedChoice(root, "excitation", {Excitation::Contact, Excitation::Imposed}, Excitation::Contact);
     spec.obstacle_edge_radius_m = root.getNumber("obstacle_edge_radius_m", 0.0, 0.0, 0.1);
     std::vector<ExtensionSetting> extensions;
     for (const JsonObject& e : root.getObjectArray("extensions", false)) {
@@ -421,7 +533,7 @@ void validateVehicleSpec(const VehicleSpec& spec) {
         const JointSpec* spin = nullptr;
         for (const auto& j : spec.joints)
             if (j.name == s.spin_joint) spin = &j;
-        if (!spin || spin->type != "pin" || spin->parent != s.hub_body || spin->child != s.wheel_body)
+        if (!spin || spin->type != JointType::Pin || spin->parent != s.hub_body || spin->child != s.wheel_body)
             throw InputError(w + ".spin_joint: \"" + s.spin_joint + "\" must be a pin from hub_body to wheel_body");
         if (std::abs(spin->axis[1]) < 0.999)
             throw InputError(w + ".spin_joint: the wheel spin axis must be the vehicle y axis");

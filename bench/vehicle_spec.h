@@ -17,12 +17,18 @@ struct BodySpec {
     std::vector<SolidPart> parts;       ///< the solids it was built from (may be empty)
 };
 
-/// A mobilizer between two bodies. Types: "free" (6 dof), "weld" (0), "pin" (1, about
-/// `axis`), "translation" (3). Frames: both sides at `location_m`, aligned with the
+/// A joint's mobilizer, by its name in the vehicle file: "free" (6 dof), "weld" (0),
+/// "pin" (1, about `axis`), "translation" (3).
+enum class JointType { Free, Weld, Pin, Translation };
+std::string toString(JointType type);
+/// @throws InputError for a name that is no joint type.
+JointType parseJointType(const std::string& name);
+
+/// A mobilizer between two bodies. Frames: both sides at `location_m`, aligned with the
 /// vehicle frame (a pin's axis is `axis`).
 struct JointSpec {
     std::string name;
-    std::string type;
+    JointType type = JointType::Weld;   ///< the file always names it
     std::string parent;                 ///< "ground" or a body
     std::string child;
     Vec3d location_m{0, 0, 0};
@@ -32,12 +38,18 @@ struct JointSpec {
     std::string load_name;
 };
 
-/// Parameters of a 6-dof bushing. "linear" is the study's Table 3 law; the others add
-/// one physical effect each (bushing.h): "dead_band" (play: no force inside +-gap),
-/// "progressive" (stiffening elastomer), "support" (compression-only along z, friction
-/// and play in x-y: a body resting on a flange).
+/// A bushing's law, by its name in the vehicle file. "linear" is the study's Table 3 law;
+/// the others add one physical effect each (bushing.h): "dead_band" (play: no force inside
+/// +-gap), "progressive" (stiffening elastomer), "support" (compression-only along z,
+/// friction and play in x-y: a body resting on a flange).
+enum class BushingLawType { Linear, DeadBand, Progressive, Support };
+std::string toString(BushingLawType law);
+/// @throws InputError for a name that is no bushing law.
+BushingLawType parseBushingLawType(const std::string& name);
+
+/// Parameters of a 6-dof bushing.
 struct BushingLawSpec {
-    std::string law = "linear";
+    BushingLawType law = BushingLawType::Linear;
     Vec3d stiffness_translation_N_per_m{0, 0, 0};
     Vec3d damping_translation_N_s_per_m{0, 0, 0};
     Vec3d stiffness_rotation_N_m_per_rad{0, 0, 0};
@@ -81,11 +93,24 @@ struct LugreFrictionSpec {
     double stribeck_exponent = 0.5;     ///< delta: exp(-|v/v_s|^delta) (0.5 as the forklift study)
 };
 
+/// A contact's normal law, by its name in the vehicle file: "impact" (the study's law,
+/// ContactLawSpec's K, m, Cmax, dmax) or "tmeasy" (`tmeasy`; K, m, dmax unused).
+enum class NormalLaw { Impact, Tmeasy };
+std::string toString(NormalLaw law);
+/// @throws InputError for a name that is no normal law.
+NormalLaw parseNormalLaw(const std::string& name);
+
+/// A contact's friction law, by its name in the vehicle file: "coulomb" (Adams' smooth
+/// Coulomb curve: ContactLawSpec's v_s, v_d) or "lugre" (`lugre`).
+enum class FrictionLaw { Coulomb, Lugre };
+std::string toString(FrictionLaw law);
+/// @throws InputError for a name that is no friction law.
+FrictionLaw parseFrictionLaw(const std::string& name);
+
 /// The normal law (IMPACT or TMeasy) and the friction law (smooth Coulomb or LuGre) of
 /// one contact function.
 struct ContactLawSpec {
-    /// "impact" (the study's law, the fields below) or "tmeasy" (`tmeasy`; K, m, dmax unused).
-    std::string normal_law = "impact";
+    NormalLaw normal_law = NormalLaw::Impact;
     TmeasyVerticalSpec tmeasy;
     double stiffness_N_per_m_pow = 0;   ///< K [N/m^m]
     double exponent = 1.5;              ///< m
@@ -93,8 +118,7 @@ struct ContactLawSpec {
     double full_damping_depth_m = 0;    ///< dmax: penetration of full damping
     double mu_static = 0;
     double mu_dynamic = 0;
-    /// "coulomb" (Adams' smooth Coulomb curve: v_s, v_d below) or "lugre" (`lugre`).
-    std::string friction_law = "coulomb";
+    FrictionLaw friction_law = FrictionLaw::Coulomb;
     double stiction_velocity_mps = 0;   ///< v_s
     double friction_velocity_mps = 0;   ///< v_d
     LugreFrictionSpec lugre;
@@ -129,13 +153,20 @@ struct SensorSpec {
     Vec3d location_m{0, 0, 0};
 };
 
+/// How the driven wheels are driven, by the name in the vehicle file: "speed_controller"
+/// (a wheel torque from a speed loop, drive_torque.h) or "prescribed_spin" (the spin
+/// itself prescribed, drive_motion.h).
+enum class DriveControl { SpeedController, PrescribedSpin };
+std::string toString(DriveControl control);
+/// @throws InputError for a name that is no drive control.
+DriveControl parseDriveControl(const std::string& name);
+
 /// Run-up before the record: driven wheels follow v(t) = V (3 s^2 - 2 s^3), s = t/ramp,
 /// then the speed is held for `settle_s` so transients decay.
 struct DriveSpec {
     double ramp_s = 2.0;
     double settle_s = 0.5;
-    /// "speed_controller" (drive_torque.h) or "prescribed_spin" (drive_motion.h).
-    std::string control = "speed_controller";
+    DriveControl control = DriveControl::SpeedController;
     double speed_bandwidth_hz = 1.0;    ///< speed loop bandwidth of the speed controller
 };
 
@@ -152,6 +183,16 @@ struct ExtensionSetting {
     std::map<std::string, double> values;
 };
 
+/// How the road reaches the tyres, by the name in the vehicle file (and --excitation).
+/// "contact": tyres meet ground and obstacle through unilateral contacts (they can lift
+/// off). "imposed": the road profile under each tyre centre is imposed through a bilateral
+/// spring-damper linearised at the static load (no lift-off possible), the classic
+/// displacement-driven rig model.
+enum class Excitation { Contact, Imposed };
+std::string toString(Excitation excitation);
+/// @throws InputError for a name that is no excitation.
+Excitation parseExcitation(const std::string& name);
+
 struct VehicleSpec {
     std::string name;
     std::string file;                   ///< the entry file it was read from
@@ -164,11 +205,7 @@ struct VehicleSpec {
     std::vector<SensorSpec> sensors;
     DriveSpec drive;
     SolverSpec solver;
-    /// "contact": tyres meet ground and obstacle through unilateral contacts (they can
-    /// lift off). "imposed": the road profile under each tyre centre is imposed through a
-    /// bilateral spring-damper linearised at the static load (no lift-off possible), the
-    /// classic displacement-driven rig model.
-    std::string excitation = "contact";
+    Excitation excitation = Excitation::Contact;
     /// Rounding radius of the obstacle's edges (0: sharp trapezoid) [m].
     double obstacle_edge_radius_m = 0;
     /// Extensions applied to this spec, in order (for vehicle.extended.json and reports).

@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 #include "common/json_input.h"
+#include "common/named_choice.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,8 +10,24 @@
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 namespace forkbench {
+
+std::string toString(ObstacleShape shape) {
+    switch (shape) {
+    case ObstacleShape::Trapezoid: return "trapezoid";
+    case ObstacleShape::Profile: return "profile";
+    case ObstacleShape::Mesh: return "mesh";
+    }
+    throw std::logic_error("ObstacleShape out of range");
+}
+
+ObstacleShape parseObstacleShape(const std::string& name) {
+    const auto shape = findNamed(name, {ObstacleShape::Trapezoid, ObstacleShape::Profile, ObstacleShape::Mesh});
+    if (!shape) throw InputError("unknown obstacle shape \"" + name + "\"");
+    return *shape;
+}
 
 std::size_t TestDefinition::sampleCount() const {
     return static_cast<std::size_t>(std::llround(record_length_s * sample_rate_hz));
@@ -109,33 +126,45 @@ void checkObstacleSection(const std::vector<double>& x, const std::vector<double
 
 namespace {
 
-ObstacleDefinition readObstacle(const JsonObject& root) {
-    const JsonObject o = root.getObject("obstacle");
-    ObstacleDefinition obstacle;
-    obstacle.shape = o.getChoice("shape", {"trapezoid", "profile", "mesh"});
-    obstacle.x_position_m = o.getPositive("x_position_m");
-    if (obstacle.shape == "profile") {
-        const JsonObject s = o.getObject("section");
-        obstacle.section_x_m = s.getNumberArray("x_m");
-        obstacle.section_z_m = s.getNumberArray("z_m");
-        checkObstacleSection(obstacle.section_x_m, obstacle.section_z_m, s.where());
-        obstacle.height_m = *std::max_element(obstacle.section_z_m.begin(), obstacle.section_z_m.end());
-        if (o.has("height_m") && std::abs(o.getPositive("height_m") - obstacle.height_m) > 1e-3)
-            throw InputError(o.where("height_m") + ": value " + std::to_string(o.getPositive("height_m")) +
-                             " m does not match the section's highest point " + std::to_string(obstacle.height_m) + " m");
-        return obstacle;
-    }
+/// A measured section: its points, its height their highest (a declared height_m must agree).
+void readProfileObstacle(const JsonObject& o, ObstacleDefinition& obstacle) {
+    const JsonObject s = o.getObject("section");
+    obstacle.section_x_m = s.getNumberArray("x_m");
+    obstacle.section_z_m = s.getNumberArray("z_m");
+    checkObstacleSection(obstacle.section_x_m, obstacle.section_z_m, s.where());
+    obstacle.height_m = *std::max_element(obstacle.section_z_m.begin(), obstacle.section_z_m.end());
+    if (o.has("height_m") && std::abs(o.getPositive("height_m") - obstacle.height_m) > 1e-3)
+        throw InputError(o.where("height_m") + ": value " + std::to_string(o.getPositive("height_m")) +
+                         " m does not match the section's highest point " + std::to_string(obstacle.height_m) + " m");
+}
+
+/// A CAD mesh of the obstacle: the file beside test.json, its unit, the declared height.
+void readMeshObstacle(const JsonObject& root, const JsonObject& o, ObstacleDefinition& obstacle) {
     obstacle.height_m = o.getPositive("height_m");
-    if (obstacle.shape == "mesh") {
-        obstacle.mesh_file = (std::filesystem::path(root.file()).parent_path() / o.getString("mesh_file")).string();
-        obstacle.mesh_unit = o.getChoice("mesh_unit", {"m", "mm"}, "m");
-        return obstacle;
-    }
+    obstacle.mesh_file = (std::filesystem::path(root.file()).parent_path() / o.getString("mesh_file")).string();
+    obstacle.mesh_unit = o.getChoice("mesh_unit", {"m", "mm"}, "m");
+}
+
+/// The rig's trapezoid: height, flat top and ramps, not all of zero length.
+void readTrapezoidObstacle(const JsonObject& o, ObstacleDefinition& obstacle) {
+    obstacle.height_m = o.getPositive("height_m");
     obstacle.top_width_m = o.getNumber("top_width_m", 0.0, 1e300);
     obstacle.ramp_width_m = o.getNumber("ramp_width_m", 0.0, 1e300);
     if (!(obstacle.top_width_m + 2 * obstacle.ramp_width_m > 0))
         throw InputError(o.where("top_width_m") +
                          ": the obstacle has zero length (top_width_m and ramp_width_m are both 0)");
+}
+
+ObstacleDefinition readObstacle(const JsonObject& root) {
+    const JsonObject o = root.getObject("obstacle");
+    ObstacleDefinition obstacle;
+    obstacle.shape = getNamedChoice(o, "shape", {ObstacleShape::Trapezoid, ObstacleShape::Profile, ObstacleShape::Mesh});
+    obstacle.x_position_m = o.getPositive("x_position_m");
+    switch (obstacle.shape) {
+    case ObstacleShape::Trapezoid: readTrapezoidObstacle(o, obstacle); break;
+    case ObstacleShape::Profile: readProfileObstacle(o, obstacle); break;
+    case ObstacleShape::Mesh: readMeshObstacle(root, o, obstacle); break;
+    }
     return obstacle;
 }
 

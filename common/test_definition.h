@@ -6,12 +6,18 @@
 
 namespace forkbench {
 
-/// The obstacle crossed at right angles. Its section is the analytic trapezoid of the test
-/// rig ("trapezoid", the default), a measured section ("profile": points from the leading
+/// How an obstacle's section is given, by its name in test.json: the analytic trapezoid of
+/// the test rig ("trapezoid"), a measured section ("profile": points from the leading
 /// bottom edge up and back to the ground) or the section of a CAD mesh of the obstacle
 /// ("mesh": cut at mid-width, bench/obstacle_section.h).
+enum class ObstacleShape { Trapezoid, Profile, Mesh };
+std::string toString(ObstacleShape shape);
+/// @throws InputError for a name that is no obstacle shape.
+ObstacleShape parseObstacleShape(const std::string& name);
+
+/// The obstacle crossed at right angles.
 struct ObstacleDefinition {
-    std::string shape = "trapezoid";
+    ObstacleShape shape = ObstacleShape::Trapezoid;
     double height_m = 0;       ///< profile: the section's highest point; mesh: declared, checked
     double top_width_m = 0;    ///< trapezoid: flat top
     double ramp_width_m = 0;   ///< trapezoid: horizontal length of each sloped side

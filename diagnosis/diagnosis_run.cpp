@@ -50,7 +50,7 @@ DiagnosisInputs readInputs(const DiagnosisRunOptions& o, const Say& say) {
     vehicle.solver.accuracy = std::min(vehicle.solver.accuracy, kS.evaluationAccuracy);
     nlohmann::json vehicleJson = readVehicleJsonInlined(o.vehicleFile);
     if (!o.excitation.empty()) {
-        vehicle.excitation = o.excitation;
+        vehicle.excitation = parseExcitation(o.excitation);
         vehicleJson["excitation"] = o.excitation;
     }
     const MeasuredDataset dataset = readMeasuredDataset(o.testFolder);

@@ -55,7 +55,7 @@ void drawTitlePage(PdfDocument& doc, const ReportContext& c) {
                            formatFixed(in.vehicle.wheelbase_m(), 3) + " m (" +
                            shortName(in.manifest.vehicleFile, in) + ")"}},
         {{"test"}, {t.name + ": " + formatFixed(t.speed_kmh, 1) + " km/h over a " +
-                        formatFixed(1000 * t.obstacle.height_m, 0) + " mm " + t.obstacle.shape +
+                        formatFixed(1000 * t.obstacle.height_m, 0) + " mm " + toString(t.obstacle.shape) +
                         ", front impact at " + formatFixed(t.front_impact_time_s, 3) + " s"}},
         {{"dataset"}, {std::to_string(in.dataset.runs.size()) + " runs and their average, " +
                            formatFixed(t.sample_rate_hz, 0) + " Hz, low-pass " + formatFixed(t.lowpass_hz, 0) +

@@ -29,7 +29,7 @@ public:
         JointSpec& seat = jointOf(spec, "battery", id());
         const BodySpec& battery = spec.body("battery");
         BushingLawSpec law;
-        law.law = "support";
+        law.law = BushingLawType::Support;
         const double k = v.at("support_stiffness_N_per_m"), c = v.at("support_damping_N_s_per_m");
         // The walls are steel like the flange; resting flat: rocking stiffness of the
         // flange contact spread over the battery's footprint (about k l^2 / 12).

@@ -23,8 +23,8 @@ public:
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         int changed = 0;
         for (auto& b : spec.bushings)
-            if (b.child == "cabin" && b.law.law == "linear") {
-                b.law.law = "progressive";
+            if (b.child == "cabin" && b.law.law == BushingLawType::Linear) {
+                b.law.law = BushingLawType::Progressive;
                 b.law.progressive_reference_m = v.at("reference_deflection_m");
                 ++changed;
             }

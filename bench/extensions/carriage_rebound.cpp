@@ -29,14 +29,14 @@ public:
         JointSpec& mount = jointOf(spec, "carriage", id());
         const double k = v.at("support_stiffness_N_per_m"), c = v.at("support_damping_N_s_per_m");
         BushingLawSpec law;
-        law.law = "support";
+        law.law = BushingLawType::Support;
         // Guided by the mast's rollers in x and y (stiff, no play); free to lift in z.
         law.stiffness_translation_N_per_m = {50 * k, 50 * k, k};
         law.damping_translation_N_s_per_m = {10 * c, 10 * c, c};
         law.stiffness_rotation_N_m_per_rad = {50 * k, 50 * k, 50 * k};
         law.damping_rotation_N_m_s_per_rad = {10 * c, 10 * c, 10 * c};
         law.support_preload_N = v.at("strap_preload_N");
-        mount.type = "translation";
+        mount.type = JointType::Translation;
         BushingSpec b;
         b.name = "carriage_support";
         b.parent = mount.parent;

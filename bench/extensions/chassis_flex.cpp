@@ -12,7 +12,7 @@ namespace {
 /// Splits a box part along x at `cut`: the piece with x < cut (rear) and the rest.
 void splitBox(const SolidPart& box, double cut, std::vector<SolidPart>& front, std::vector<SolidPart>& rear) {
     const double x0 = box.center_m[0] - box.size_m[0] / 2, x1 = box.center_m[0] + box.size_m[0] / 2;
-    if (box.shape != "box" || cut <= x0 || cut >= x1) {
+    if (box.shape != PartShape::Box || cut <= x0 || cut >= x1) {
         (box.center_m[0] < cut ? rear : front).push_back(box);
         return;
     }
@@ -73,7 +73,7 @@ public:
         spec.bodies.push_back(rearBody);
         JointSpec bend;
         bend.name = "chassis_bending";
-        bend.type = "pin";
+        bend.type = JointType::Pin;
         bend.parent = "chassis";
         bend.child = "chassis_rear";
         bend.location_m = {cut, 0.0, z};

@@ -105,7 +105,7 @@ BushingSpec& freeJointWithBushing(VehicleSpec& spec, JointSpec& joint, const Bus
     b.law = law;
     b.load_name = joint.load_name;
     joint.load_name.clear();
-    joint.type = "free";
+    joint.type = JointType::Free;
     spec.bushings.push_back(b);
     return spec.bushings.back();
 }

@@ -27,7 +27,7 @@ public:
         // translational ones over that lever.
         const double lever = 0.5;
         BushingLawSpec law;
-        law.law = "dead_band";
+        law.law = BushingLawType::DeadBand;
         law.stiffness_translation_N_per_m = {k, k, k};
         law.damping_translation_N_s_per_m = {c, c, c};
         Vec3d kr{k * lever * lever, k * lever * lever, k * lever * lever};

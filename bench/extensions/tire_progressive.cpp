@@ -21,7 +21,7 @@ public:
     std::map<std::string, double> neutralValues(const VehicleSpec& base) const override {
         // The base law's own exponent (the front axle's ground contact).
         for (const auto& [axle, laws] : base.contacts)
-            if (laws.ground.normal_law == "impact") return {{"exponent", laws.ground.exponent}};
+            if (laws.ground.normal_law == NormalLaw::Impact) return {{"exponent", laws.ground.exponent}};
         return {};
     }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {

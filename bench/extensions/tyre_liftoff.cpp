@@ -13,11 +13,11 @@ public:
         return "the tyres can lift off: unilateral tyre contacts instead of an imposed road displacement";
     }
     std::vector<ExtensionParameter> parameters() const override { return {}; }
-    void apply(VehicleSpec& spec, const std::map<std::string, double>&) const override { spec.excitation = "contact"; }
+    void apply(VehicleSpec& spec, const std::map<std::string, double>&) const override { spec.excitation = Excitation::Contact; }
     /// Only a base model with imposed excitation lacks lift-off.
     std::optional<std::string> whyNotApplicable(const VehicleSpec& base, const TestDefinition&) const override {
-        if (base.excitation == "imposed") return std::nullopt;
-        return "the base model's excitation is " + base.excitation + " (lift-off is possible already)";
+        if (base.excitation == Excitation::Imposed) return std::nullopt;
+        return "the base model's excitation is " + toString(base.excitation) + " (lift-off is possible already)";
     }
 };
 

@@ -12,9 +12,9 @@ BushingDeflection deflection(SimTK::Vec3 d, SimTK::Vec3 v = SimTK::Vec3(0)) {
     x.translationRate_mps = v;
     return x;
 }
-BushingLawSpec law(const std::string& name) {
+BushingLawSpec law(BushingLawType type) {
     BushingLawSpec s;
-    s.law = name;
+    s.law = type;
     s.stiffness_translation_N_per_m = {1e6, 2e6, 3e6};
     s.damping_translation_N_s_per_m = {1e3, 1e3, 1e3};
     return s;
@@ -22,7 +22,7 @@ BushingLawSpec law(const std::string& name) {
 }  // namespace
 
 TEST(BushingLaws, LinearIsHookeAndDashpot) {
-    const auto l = makeBushingLaw(law("linear"));
+    const auto l = makeBushingLaw(law(BushingLawType::Linear));
     const BushingLoad f = l->calcLoad(deflection({0.001, -0.002, 0.0}, {0, 0, 0.5}));
     EXPECT_DOUBLE_EQ(f.force_A[0], -1000.0);
     EXPECT_DOUBLE_EQ(f.force_A[1], 4000.0);
@@ -30,7 +30,7 @@ TEST(BushingLaws, LinearIsHookeAndDashpot) {
 }
 
 TEST(BushingLaws, DeadBandGivesNoForceInsideTheGap) {
-    BushingLawSpec s = law("dead_band");
+    BushingLawSpec s = law(BushingLawType::DeadBand);
     s.gap_translation_m = {0.002, 0.002, 0.002};
     const auto l = makeBushingLaw(s);
     // Inside the play: no damping and only the residual 1e-4 k of the stiffness (the stop
@@ -44,7 +44,7 @@ TEST(BushingLaws, DeadBandGivesNoForceInsideTheGap) {
 }
 
 TEST(BushingLaws, ProgressiveStiffnessDoublesAtTheReference) {
-    BushingLawSpec s = law("progressive");
+    BushingLawSpec s = law(BushingLawType::Progressive);
     s.progressive_reference_m = 0.01;
     const auto l = makeBushingLaw(s);
     // Secant stiffness k (1 + (d/d_ref)^2): 2 k at d = d_ref.
@@ -55,7 +55,7 @@ TEST(BushingLaws, ProgressiveStiffnessDoublesAtTheReference) {
 // The stop engages smoothly: continuous stiffness from the residual to k across the end of
 // the play (a kink there stalls the static solve of a joint resting at its stop).
 TEST(BushingLaws, DeadBandStopEngagesWithoutAKink) {
-    BushingLawSpec s = law("dead_band");
+    BushingLawSpec s = law(BushingLawType::DeadBand);
     s.gap_translation_m = {0.002, 0.002, 0.002};
     const auto l = makeBushingLaw(s);
     auto stiffness = [&](double d) {
@@ -74,7 +74,7 @@ TEST(BushingLaws, DeadBandStopEngagesWithoutAKink) {
 }
 
 TEST(BushingLaws, SupportPushesOnlyAndFrictionOpposesSliding) {
-    BushingLawSpec s = law("support");
+    BushingLawSpec s = law(BushingLawType::Support);
     s.gap_translation_m = {0.004, 0.004, 0};
     s.friction_mu = 0.3;
     const auto l = makeBushingLaw(s);
@@ -95,7 +95,7 @@ TEST(BushingLaws, SupportPushesOnlyAndFrictionOpposesSliding) {
 TEST(BushingLaws, StrappedSupportPullsWithItsPreload) {
     // A strap of 5 kN: pressed 1 mm into the 3e6 N/m stop the child feels 3 kN - 5 kN
     // = -2 kN (held down); lifted 1 mm, the stop gives nothing and the strap still pulls 5 kN.
-    BushingLawSpec s = law("support");
+    BushingLawSpec s = law(BushingLawType::Support);
     s.damping_translation_N_s_per_m = {0, 0, 0};
     s.support_preload_N = 5000;
     const auto l = makeBushingLaw(s);

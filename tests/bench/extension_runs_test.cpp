@@ -64,7 +64,7 @@ TEST(ExtensionRuns, FreeBatteryLosesContactInFreeFallAndSlamsBack) {
 
 TEST(ExtensionRuns, ImposedExcitationCannotLiftOffAndTyreLiftoffCan) {
     VehicleSpec imposed = vehicleWith("");
-    imposed.excitation = "imposed";
+    imposed.excitation = Excitation::Imposed;
     const SimulationOutcome held = run(imposed);
     // The imposed road pulls the wheel down where a tyre would have left the ground.
     EXPECT_LT(minimum(held.run.loads.get("tyre_FL1_ground_Fn").values), 0.0);

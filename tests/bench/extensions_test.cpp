@@ -62,7 +62,7 @@ TEST(Extensions, SettingSyntaxAndRangeErrors) {
 
 TEST(Extensions, BatteryRattleRestsOnItsFlangeWithTheSameWeight) {
     const VehicleSpec spec = withExtension("battery_rattle");
-    EXPECT_EQ(spec.joint("battery_seat").type, "free");
+    EXPECT_EQ(spec.joint("battery_seat").type, JointType::Free);
     const ForkliftModel model(spec, ObstacleDefinition{});
     EquilibriumResult eq = calcStaticEquilibrium(model);
     model.system().realize(eq.state, SimTK::Stage::Acceleration);
@@ -114,7 +114,7 @@ TEST(Extensions, CabinMountsBecomeProgressive) {
     const VehicleSpec spec = withExtension("cabin_mount_nonlinear:reference_deflection_m=0.01");
     int progressive = 0;
     for (const auto& b : spec.bushings)
-        if (b.child == "cabin") progressive += b.law.law == "progressive";
+        if (b.child == "cabin") progressive += b.law.law == BushingLawType::Progressive;
     EXPECT_EQ(progressive, 4);
 }
 
@@ -134,7 +134,7 @@ TEST(Extensions, ObstacleEdgeRoundsTheCorners) {
 
 TEST(Extensions, TyreLiftoffRestoresContactExcitation) {
     VehicleSpec spec = readVehicleSpec(kVehicle);
-    spec.excitation = "imposed";
+    spec.excitation = Excitation::Imposed;
     applyExtensions(spec, {parseExtensionSetting("tyre_liftoff")}, "test");
-    EXPECT_EQ(spec.excitation, "contact");
+    EXPECT_EQ(spec.excitation, Excitation::Contact);
 }

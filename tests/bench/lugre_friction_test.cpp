@@ -26,7 +26,7 @@ ContactLawSpec lugreLaw(double exponent) {
     c.full_damping_depth_m = 1e-3;
     c.mu_static = 0.15;
     c.mu_dynamic = 0.10;
-    c.friction_law = "lugre";
+    c.friction_law = FrictionLaw::Lugre;
     c.lugre.sigma0_per_m = 1e5 / kLoad;
     c.lugre.sigma1_s_per_m = std::sqrt(1e5) / kLoad;
     c.lugre.sigma2_s_per_m = 0.4 / kLoad;

@@ -5,7 +5,7 @@
 using namespace forkbench;
 
 TEST(MassProperties, BoxMatchesClosedForm) {
-    SolidPart box{"b", "box", 12.0, {1, 2, 3}, {0.3, 0.4, 0.5}};
+    SolidPart box{"b", PartShape::Box, 12.0, {1, 2, 3}, {0.3, 0.4, 0.5}};
     const MassProperties mp = calcSolidMassProperties(box);
     EXPECT_DOUBLE_EQ(mp.inertia_kgm2[0][0], 12.0 * (0.16 + 0.25) / 12);
     EXPECT_DOUBLE_EQ(mp.inertia_kgm2[1][1], 12.0 * (0.09 + 0.25) / 12);
@@ -14,7 +14,7 @@ TEST(MassProperties, BoxMatchesClosedForm) {
 
 TEST(MassProperties, TubeAboutItsAxisAndAcross) {
     SolidPart tube;
-    tube.shape = "tube";
+    tube.shape = PartShape::Tube;
     tube.mass_kg = 121;
     tube.radius_m = 0.4115;
     tube.inner_radius_m = 0.1905;
@@ -27,8 +27,8 @@ TEST(MassProperties, TubeAboutItsAxisAndAcross) {
 }
 
 TEST(MassProperties, TwoPointMassesGiveParallelAxisInertia) {
-    SolidPart a{"a", "point", 2.0, {1, 0, 0}};
-    SolidPart b{"b", "point", 2.0, {-1, 0, 0}};
+    SolidPart a{"a", PartShape::Point, 2.0, {1, 0, 0}};
+    SolidPart b{"b", PartShape::Point, 2.0, {-1, 0, 0}};
     const MassProperties sum = combineMassProperties({calcSolidMassProperties(a), calcSolidMassProperties(b)});
     EXPECT_DOUBLE_EQ(sum.mass_kg, 4.0);
     EXPECT_DOUBLE_EQ(sum.com_m[0], 0.0);

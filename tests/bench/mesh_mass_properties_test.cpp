@@ -240,7 +240,7 @@ TEST(MeshMassProperties, Traigo80BatteryMeshInMillimetresGivesTheWeighedBox) {
     const VehicleSpec spec = readVehicleSpec(std::string(FORKBENCH_DATA_DIR) + "/vehicles/traigo80/vehicle.json");
     const BodySpec& b = spec.body("battery");
     ASSERT_EQ(b.parts.size(), 1u);
-    EXPECT_EQ(b.parts[0].shape, "mesh");
+    EXPECT_EQ(b.parts[0].shape, PartShape::Mesh);
     EXPECT_DOUBLE_EQ(b.mass.mass_kg, 2824.0);
     EXPECT_NEAR(b.mass.com_m[0], -1.0, 1e-9);
     EXPECT_NEAR(b.mass.com_m[1], 0.0, 1e-9);

@@ -20,7 +20,7 @@ TEST(Mevea2t, ThreeWheelsCarryTheStatedWeightAtRest) {
     EXPECT_NEAR(spec.totalMass_kg(), 3500.0, 1e-6);  // stated empty mass (printed masses corrected)
     EXPECT_NEAR(spec.wheelbase_m(), 1.40, 1e-9);
     for (const auto& b : spec.bodies) EXPECT_EQ(checkInertiaPhysical(b.mass.inertia_kgm2), "") << b.name;
-    EXPECT_EQ(spec.contacts.at("front").ground.normal_law, "tmeasy");
+    EXPECT_EQ(spec.contacts.at("front").ground.normal_law, NormalLaw::Tmeasy);
     const ForkliftModel model(spec, ObstacleDefinition{});
     EquilibriumResult eq = calcStaticEquilibrium(model);
     model.system().realize(eq.state, SimTK::Stage::Acceleration);

@@ -61,7 +61,7 @@ void expectSameSurface(const ObstacleProfile& a, const ObstacleProfile& b) {
 TEST(ObstacleSection, MeshInMillimetresCutsToTheTrapezoid) {
     const ObstacleDefinition t = trapezoid();
     ObstacleDefinition m = t;
-    m.shape = "mesh";
+    m.shape = ObstacleShape::Mesh;
     m.mesh_file = writePrismStl(t, "prism");
     m.mesh_unit = "mm";
     const ObstacleProfile fromMesh = makeObstacleProfile(m, 0.0);
@@ -83,7 +83,7 @@ TEST(ObstacleSection, MeshInMillimetresCutsToTheTrapezoid) {
 
 TEST(ObstacleSection, MeasuredProfileIsThePolylineThroughItsPoints) {
     ObstacleDefinition p;
-    p.shape = "profile";
+    p.shape = ObstacleShape::Profile;
     p.section_x_m = {0.0, 0.1, 0.3, 0.4};
     p.section_z_m = {0.0, 0.033, 0.033, 0.0};
     p.height_m = 0.033;
@@ -122,7 +122,7 @@ TEST(ObstacleSection, BumpRunOverTheProfileMatchesTheTrapezoid) {
     std::ofstream(dir / "test.json") << j.dump(1);
     TestDefinition profile = readTestDefinition(dir.string());
     TestDefinition exact = readTestDefinition(src);
-    EXPECT_EQ(profile.obstacle.shape, "profile");
+    EXPECT_EQ(profile.obstacle.shape, ObstacleShape::Profile);
     EXPECT_DOUBLE_EQ(profile.obstacle.height_m, h);
     for (TestDefinition* t : {&profile, &exact}) t->record_length_s = 2.6;  // front impact, flight, landing and rear impact
     const VehicleSpec v = readVehicleSpec(kData + "/vehicles/traigo80/vehicle.json");

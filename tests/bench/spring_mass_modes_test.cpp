@@ -22,7 +22,7 @@ TEST(SpringMassModes, BushingOscillatorFrequency) {
     spec.bodies.push_back(block);
     JointSpec slide;
     slide.name = "slide";
-    slide.type = "translation";
+    slide.type = JointType::Translation;
     slide.parent = "ground";
     slide.child = "block";
     slide.location_m = {0, 0, 1};

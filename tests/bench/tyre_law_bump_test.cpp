@@ -31,7 +31,7 @@ std::string vehicleWithContacts(const std::string& contactsFile) {
 void expectBumpPattern(const std::string& contactsFile, const std::string& law) {
     const VehicleSpec v = readVehicleSpec(vehicleWithContacts(contactsFile));
     for (const auto& [axle, laws] : v.contacts) {
-        ASSERT_TRUE(laws.ground.friction_law == law || laws.ground.normal_law == law) << axle;
+        ASSERT_TRUE(toString(laws.ground.friction_law) == law || toString(laws.ground.normal_law) == law) << axle;
     }
     TestDefinition t = readTestDefinition(kData + "/tests/traigo80-bump-11kmh");
     t.record_length_s = 2.6;  // front impact, flight, landing and rear impact

@@ -63,7 +63,7 @@ TEST(TestDefinition, ReadsEveryFieldAndIgnoresDescriptiveOnes) {
     EXPECT_DOUBLE_EQ(t.lowpass_hz, 400);
     EXPECT_DOUBLE_EQ(t.speed_kmh, 11.0);
     EXPECT_NEAR(t.speed_mps(), 11.0 / 3.6, 1e-12);
-    EXPECT_EQ(t.obstacle.shape, "trapezoid");
+    EXPECT_EQ(t.obstacle.shape, ObstacleShape::Trapezoid);
     EXPECT_DOUBLE_EQ(t.obstacle.height_m, 0.033);
     EXPECT_DOUBLE_EQ(t.obstacle.top_width_m, 0.20);
     EXPECT_DOUBLE_EQ(t.obstacle.ramp_width_m, 0.05);

@@ -89,7 +89,7 @@ SyntheticDataset makeSyntheticDataset(const VehicleSpec& base, const TestDefinit
         const ModelExtension& e = findExtension(o.hiddenExtension);
         // The truck the effect is switched on in: tyre_liftoff's is the one with the road imposed.
         VehicleSpec without = truth;
-        if (o.hiddenExtension == "tyre_liftoff") without.excitation = "imposed";
+        if (o.hiddenExtension == "tyre_liftoff") without.excitation = Excitation::Imposed;
         const TimeHistory reference = simulateBumpTest(without, test, simOptions).run.channels;
         // Redraw until the effect shows in the record: an effect below the data's floor
         // is no test of a diagnosis (nobody could name it). The most visible draw wins
@@ -150,7 +150,7 @@ SyntheticDataset makeSyntheticDataset(const VehicleSpec& base, const TestDefinit
                                {"top_width_m", test.obstacle.top_width_m},
                                {"ramp_width_m", test.obstacle.ramp_width_m},
                                {"x_position_m", test.obstacle.x_position_m}};
-    if (test.obstacle.shape != "trapezoid") {  // a measured or meshed section: its points
+    if (test.obstacle.shape != ObstacleShape::Trapezoid) {  // a measured or meshed section: its points
         nlohmann::json x = nlohmann::json::array(), z = nlohmann::json::array();
         const ObstacleProfile section = makeObstacleProfile(test.obstacle, 0.0);  // outlives the loop
         for (const Point2& p : section.vertices()) {
