@@ -6,6 +6,8 @@ add_library(forkbench_bench
   mesh_mass_properties.cpp
   tmeasy_vertical.cpp
   vehicle_spec.cpp
+  vehicle_spec_bodies.cpp
+  vehicle_spec_force_laws.cpp
   vehicle_file.cpp
   contact_law.cpp
   lugre_friction.cpp
