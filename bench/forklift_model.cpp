@@ -26,76 +26,111 @@ SimTK::MassProperties toSimbody(const BodySpec& b, const Vec3d& origin) {
     return SimTK::MassProperties(b.mass.mass_kg, com_B, aboutCom.shiftFromMassCenter(-com_B, b.mass.mass_kg));
 }
 
-}  // namespace
+/// The mobilizer of joint `j`: `body` hung on `parent` at `inParent` (parent frame), the
+/// child's frame at the joint location.
+MobilizedBodyIndex addMobilizer(MobilizedBody& parent, const JointSpec& j, const Vec3& inParent,
+                                const Body::Rigid& body) {
+    switch (j.type) {
+    case JointType::Free:
+        return MobilizedBody::Free(parent, Transform(inParent), body, Transform()).getMobilizedBodyIndex();
+    case JointType::Weld:
+        return MobilizedBody::Weld(parent, Transform(inParent), body, Transform()).getMobilizedBodyIndex();
+    case JointType::Translation:
+        return MobilizedBody::Translation(parent, Transform(inParent), body, Transform()).getMobilizedBodyIndex();
+    case JointType::Pin: {  // the mobilizer's z axis along the joint axis
+        const Rotation R(UnitVec3(toVec3(j.axis)), ZAxis);
+        return MobilizedBody::Pin(parent, Transform(R, inParent), body, Transform(R, Vec3(0))).getMobilizedBodyIndex();
+    }
+    }
+    throw std::logic_error("JointType out of range");
+}
 
-ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacle)
-    : spec_(std::move(spec)), matter_(system_), forces_(system_) {
-    Force::UniformGravity(forces_, matter_, Vec3(0, 0, -spec_.gravity_mps2));
-    bodies_["ground"] = GroundIndex;
-    std::map<std::string, Vec3d> origin{{"ground", {0, 0, 0}}};
+/// Imposed excitation: the bilateral road spring of a tyre, linearised at its estimated
+/// static load on the ground contact's normal law.
+void linearizeImposedContact(TyreGeometry& g, const ContactLawSpec& ground, double staticLoad_N) {
+    g.imposed = true;
+    g.imposedLoad_N = staticLoad_N;
+    switch (ground.normal_law) {
+    case NormalLaw::Impact:
+        g.imposedDeflection_m = std::pow(g.imposedLoad_N / ground.stiffness_N_per_m_pow, 1.0 / ground.exponent);
+        g.imposedStiffness_N_per_m =
+            ground.exponent * ground.stiffness_N_per_m_pow * std::pow(g.imposedDeflection_m, ground.exponent - 1);
+        break;
+    case NormalLaw::Tmeasy:
+        g.imposedDeflection_m = calcTmeasyDeflection(ground.tmeasy, g.imposedLoad_N);
+        g.imposedStiffness_N_per_m = calcTmeasyStiffness(ground.tmeasy, g.imposedLoad_N);
+        break;
+    }
+}
 
-    // Mobilized bodies in tree order: a joint is added once its parent exists.
+/// The mobilized bodies of the spec's joint tree, by body name, with each body frame's
+/// origin (its joint location) in the vehicle frame.
+struct BodyTree {
+    std::map<std::string, MobilizedBodyIndex> bodies;
+    std::map<std::string, Vec3d> origins;
+    std::vector<ModelJoint> joints;
+    MobilizedBodyIndex root;  ///< the one body jointed to ground
+};
+
+/// One mobilized body per spec body, added in tree order (a joint once its parent exists).
+BodyTree addBodiesAndJoints(const VehicleSpec& spec, SimbodyMatterSubsystem& matter) {
+    BodyTree tree;
+    tree.bodies["ground"] = GroundIndex;
+    tree.origins["ground"] = {0, 0, 0};
     std::set<std::string> pending;
-    for (const auto& j : spec_.joints) pending.insert(j.name);
+    for (const auto& j : spec.joints) pending.insert(j.name);
     while (!pending.empty()) {
         bool progress = false;
-        for (const auto& j : spec_.joints) {
-            if (!pending.count(j.name) || !bodies_.count(j.parent)) continue;
-            MobilizedBody& parent = matter_.updMobilizedBody(bodies_.at(j.parent));
-            const Body::Rigid body(toSimbody(spec_.body(j.child), j.location_m));
-            const Vec3 inParent = toVec3(j.location_m) - toVec3(origin.at(j.parent));
-            MobilizedBodyIndex index;
-            switch (j.type) {
-            case JointType::Free:
-                index = MobilizedBody::Free(parent, Transform(inParent), body, Transform()).getMobilizedBodyIndex();
-                break;
-            case JointType::Weld:
-                index = MobilizedBody::Weld(parent, Transform(inParent), body, Transform()).getMobilizedBodyIndex();
-                break;
-            case JointType::Translation:
-                index = MobilizedBody::Translation(parent, Transform(inParent), body, Transform()).getMobilizedBodyIndex();
-                break;
-            case JointType::Pin: {  // the mobilizer's z axis along the joint axis
-                const Rotation R(UnitVec3(toVec3(j.axis)), ZAxis);
-                index = MobilizedBody::Pin(parent, Transform(R, inParent), body, Transform(R, Vec3(0)))
-                            .getMobilizedBodyIndex();
-                break;
-            }
-            }
+        for (const auto& j : spec.joints) {
+            if (!pending.count(j.name) || !tree.bodies.count(j.parent)) continue;
+            MobilizedBody& parent = matter.updMobilizedBody(tree.bodies.at(j.parent));
+            const Body::Rigid body(toSimbody(spec.body(j.child), j.location_m));
+            const Vec3 inParent = toVec3(j.location_m) - toVec3(tree.origins.at(j.parent));
+            const MobilizedBodyIndex index = addMobilizer(parent, j, inParent, body);
             if (j.parent == "ground") {
-                if (root_.isValid())
-                    throw InputError(spec_.file + ": joints \"" + j.name + "\": only one body may be jointed to ground");
-                root_ = index;
+                if (tree.root.isValid())
+                    throw InputError(spec.file + ": joints \"" + j.name + "\": only one body may be jointed to ground");
+                tree.root = index;
             }
-            bodies_[j.child] = index;
-            origin[j.child] = j.location_m;
-            joints_.push_back({&j, index});
+            tree.bodies[j.child] = index;
+            tree.origins[j.child] = j.location_m;
+            tree.joints.push_back({&j, index});
             pending.erase(j.name);
             progress = true;
         }
-        if (!progress) throw InputError(spec_.file + ": joints: some bodies do not connect to ground");
+        if (!progress) throw InputError(spec.file + ": joints: some bodies do not connect to ground");
     }
-    if (!root_.isValid()) throw InputError(spec_.file + ": joints: no body is jointed to ground");
+    if (!tree.root.isValid()) throw InputError(spec.file + ": joints: no body is jointed to ground");
+    return tree;
+}
 
-    for (const auto& b : spec_.bushings) {
-        const MobilizedBody& p = matter_.getMobilizedBody(bodies_.at(b.parent));
-        const MobilizedBody& c = matter_.getMobilizedBody(bodies_.at(b.child));
-        const Transform X_PA(toVec3(b.location_m) - toVec3(origin.at(b.parent)));
-        const Transform X_CB(toVec3(b.location_m) - toVec3(origin.at(b.child)));
+/// One bushing force per spec bushing, its frames at the bushing location on both bodies.
+std::vector<ModelBushing> addBushings(const VehicleSpec& spec, const SimbodyMatterSubsystem& matter,
+                                      GeneralForceSubsystem& forces, const BodyTree& tree) {
+    std::vector<ModelBushing> bushings;
+    for (const auto& b : spec.bushings) {
+        const MobilizedBody& p = matter.getMobilizedBody(tree.bodies.at(b.parent));
+        const MobilizedBody& c = matter.getMobilizedBody(tree.bodies.at(b.child));
+        const Transform X_PA(toVec3(b.location_m) - toVec3(tree.origins.at(b.parent)));
+        const Transform X_CB(toVec3(b.location_m) - toVec3(tree.origins.at(b.child)));
         auto* impl = new BushingForce(p, X_PA, c, X_CB, makeBushingLaw(b.law));
-        Force::Custom(forces_, impl);  // the force subsystem owns impl
-        bushings_.push_back({&b, impl, p.getMobilizedBodyIndex(), c.getMobilizedBodyIndex()});
+        Force::Custom(forces, impl);  // the force subsystem owns impl
+        bushings.push_back({&b, impl, p.getMobilizedBodyIndex(), c.getMobilizedBodyIndex()});
     }
+    return bushings;
+}
 
-    std::vector<TyreGeometry> tyres;
-    std::vector<MobilizedBodyIndex> drivenWheels;
-    const bool prescribedSpin = spec_.drive.control == DriveControl::PrescribedSpin;
-    for (const auto& s : spec_.stations) {
+/// The wheel stations, and the geometry and contact laws of their tyres appended to
+/// `tyres` (a station's tyreIndices point into it).
+std::vector<ModelStation> makeWheelStations(const VehicleSpec& spec, const BodyTree& tree,
+                                            std::vector<TyreGeometry>& tyres) {
+    std::vector<ModelStation> stations;
+    for (const auto& s : spec.stations) {
         ModelStation st;
         st.spec = &s;
-        st.hub = bodies_.at(s.hub_body);
-        st.wheel = bodies_.at(s.wheel_body);
-        const AxleContactSpec& laws = spec_.contacts.at(s.axle);
+        st.hub = tree.bodies.at(s.hub_body);
+        st.wheel = tree.bodies.at(s.wheel_body);
+        const AxleContactSpec& laws = spec.contacts.at(s.axle);
         for (const auto& t : s.tyres) {
             TyreGeometry g;
             g.name = t.name;
@@ -105,42 +140,79 @@ ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacl
             g.radius_m = t.radius_m;
             g.ground = laws.ground;
             g.obstacle = laws.obstacle;
-            if (spec_.excitation == Excitation::Imposed) {
-                g.imposed = true;
-                g.imposedLoad_N = spec_.estimateStaticTyreLoad_N(s);
-                g.imposedDeflection_m = std::pow(g.imposedLoad_N / laws.ground.stiffness_N_per_m_pow, 1.0 / laws.ground.exponent);
-                g.imposedStiffness_N_per_m = laws.ground.exponent * laws.ground.stiffness_N_per_m_pow *
-                                             std::pow(g.imposedDeflection_m, laws.ground.exponent - 1);
-                if (laws.ground.normal_law == NormalLaw::Tmeasy) {
-                    g.imposedDeflection_m = calcTmeasyDeflection(laws.ground.tmeasy, g.imposedLoad_N);
-                    g.imposedStiffness_N_per_m = calcTmeasyStiffness(laws.ground.tmeasy, g.imposedLoad_N);
-                }
+            switch (spec.excitation) {
+            case Excitation::Contact: break;
+            case Excitation::Imposed: linearizeImposedContact(g, laws.ground, spec.estimateStaticTyreLoad_N(s)); break;
             }
             st.tyreIndices.push_back(static_cast<int>(tyres.size()));
             tyres.push_back(g);
         }
-        if (s.driven) drivenWheels.push_back(st.wheel);
-        if (s.driven && prescribedSpin) {
-            auto* drive = new DriveMotion(matter_, spec_.drive.ramp_s);
-            Motion::Custom(matter_.updMobilizedBody(st.wheel), drive);
+        stations.push_back(st);
+    }
+    return stations;
+}
+
+/// The drive of the driven wheels: their spin prescribed (set on each driven station), or
+/// one speed controller's torque on all of them (returned; nullptr otherwise).
+const DriveTorque* addDrive(const VehicleSpec& spec, SimbodyMatterSubsystem& matter, GeneralForceSubsystem& forces,
+                            std::vector<ModelStation>& stations) {
+    std::vector<MobilizedBodyIndex> drivenWheels;
+    for (const auto& st : stations)
+        if (st.spec->driven) drivenWheels.push_back(st.wheel);
+    if (drivenWheels.empty()) return nullptr;
+    switch (spec.drive.control) {
+    case DriveControl::PrescribedSpin:
+        for (auto& st : stations) {
+            if (!st.spec->driven) continue;
+            auto* drive = new DriveMotion(matter, spec.drive.ramp_s);
+            Motion::Custom(matter.updMobilizedBody(st.wheel), drive);
             st.drive = drive;
         }
-        stations_.push_back(st);
+        return nullptr;
+    case DriveControl::SpeedController: {
+        auto* drive = new DriveTorque(matter, forces, drivenWheels, spec.totalMass_kg(), spec.drive.ramp_s,
+                                      spec.drive.speed_bandwidth_hz);
+        Force::Custom(forces, drive);
+        return drive;
     }
-    if (!drivenWheels.empty() && !prescribedSpin) {
-        auto* drive = new DriveTorque(matter_, forces_, drivenWheels, spec_.totalMass_kg(), spec_.drive.ramp_s,
-                                      spec_.drive.speed_bandwidth_hz);
-        Force::Custom(forces_, drive);
-        driveTorque_ = drive;
     }
-    // The obstacle starts at x = 0 and is moved into place through the state.
-    auto* contacts = new TyreContactForce(matter_, forces_, tyres,
-                                          makeObstacleProfile(obstacle, 0.0).rounded(spec_.obstacle_edge_radius_m));
-    Force::Custom(forces_, contacts);
-    contacts_ = contacts;
+    throw std::logic_error("DriveControl out of range");
+}
 
-    for (const auto& s : spec_.sensors)
-        sensors_.push_back({&s, bodies_.at(s.body), toVec3(s.location_m) - toVec3(origin.at(s.body))});
+/// Every tyre's ground and obstacle contact as one force. The obstacle starts at x = 0
+/// and is moved into place through the state.
+const TyreContactForce* addTyreContacts(const SimbodyMatterSubsystem& matter, GeneralForceSubsystem& forces,
+                                        const std::vector<TyreGeometry>& tyres, const ObstacleDefinition& obstacle,
+                                        double edgeRadius_m) {
+    auto* contacts =
+        new TyreContactForce(matter, forces, tyres, makeObstacleProfile(obstacle, 0.0).rounded(edgeRadius_m));
+    Force::Custom(forces, contacts);
+    return contacts;
+}
+
+/// The sensors at their stations on their bodies.
+std::vector<ModelSensor> locateSensors(const VehicleSpec& spec, const BodyTree& tree) {
+    std::vector<ModelSensor> sensors;
+    for (const auto& s : spec.sensors)
+        sensors.push_back({&s, tree.bodies.at(s.body), toVec3(s.location_m) - toVec3(tree.origins.at(s.body))});
+    return sensors;
+}
+
+}  // namespace
+
+ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacle)
+    : spec_(std::move(spec)), matter_(system_), forces_(system_) {
+    Force::UniformGravity(forces_, matter_, Vec3(0, 0, -spec_.gravity_mps2));
+    const BodyTree tree = addBodiesAndJoints(spec_, matter_);
+    bodies_ = tree.bodies;
+    joints_ = tree.joints;
+    root_ = tree.root;
+    bushings_ = addBushings(spec_, matter_, forces_, tree);
+    std::vector<TyreGeometry> tyres;
+    stations_ = makeWheelStations(spec_, tree, tyres);
+    driveTorque_ = addDrive(spec_, matter_, forces_, stations_);
+    contacts_ = addTyreContacts(matter_, forces_, tyres, obstacle, spec_.obstacle_edge_radius_m);
+    sensors_ = locateSensors(spec_, tree);
 
     system_.realizeTopology();
     defaultState_ = system_.getDefaultState();
