@@ -1,6 +1,6 @@
 #pragma once
 /// What was tested and how it was recorded: the `test.json` of a measured dataset folder
-/// (../shared/data-format.md). `simulate` reads only this; the features read it too.
+/// (docs/data-format.md). `simulate` reads only this; the features read it too.
 #include <string>
 #include <vector>
 

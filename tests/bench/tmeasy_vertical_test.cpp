@@ -1,5 +1,5 @@
 // TMeasy vertical characteristic: the published worked example (Rill; restated in
-// reference-study.md section 6) and the consistency of the two parameterisations.
+// docs/reference-figures.md) and the consistency of the two parameterisations.
 #include "bench/tmeasy_vertical.h"
 #include "common/errors.h"
 
