@@ -1,5 +1,7 @@
 #include "app/cli_options.h"
 
+#include "bench/vehicle_spec.h"
+
 namespace forkbench::app {
 
 CLI::Option* addVehicleOption(CLI::App& command, std::string& file, Presence presence) {
@@ -41,7 +43,7 @@ CLI::Option* addExcitationOption(CLI::App& command, std::string& excitation, con
                     "override the vehicle file's excitation: contact (unilateral tyre contacts) or imposed (the "
                     "road profile imposed on the tyres through bilateral springs, no lift-off)" +
                         (note.empty() ? std::string() : "; " + note))
-        ->check(CLI::IsMember({"contact", "imposed"}));
+        ->check(CLI::IsMember({toString(Excitation::Contact), toString(Excitation::Imposed)}));
 }
 
 }  // namespace forkbench::app

@@ -42,7 +42,8 @@ void TyreContactForce::realizeTopology(State& state) const {
     groundBristles_.assign(tyres_.size(), ZIndex());
     obstacleBristles_.assign(tyres_.size(), ZIndex());
     for (std::size_t i = 0; i < tyres_.size(); ++i) {
-        if (tyres_[i].ground.friction_law == FrictionLaw::Lugre) groundBristles_[i] = state.allocateZ(subsystem_, Vector(2, 0.0));
+        if (tyres_[i].ground.friction_law == FrictionLaw::Lugre)
+            groundBristles_[i] = state.allocateZ(subsystem_, Vector(2, 0.0));
         if (tyres_[i].obstacle.friction_law == FrictionLaw::Lugre && !tyres_[i].imposed)
             obstacleBristles_[i] = state.allocateZ(subsystem_, Vector(2, 0.0));
     }

@@ -136,12 +136,14 @@ VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path)
     if (const auto drive = root.findObject("drive")) {
         spec.drive.ramp_s = drive->getNumber("ramp_s", 0.05, 60.0);
         spec.drive.settle_s = drive->getNumber("settle_s", 0.0, 60.0);
-        spec.drive.control = getNamedChoice(*drive, "control", {DriveControl::SpeedController, DriveControl::PrescribedSpin},
+        spec.drive.control = getNamedChoice(*drive, "control",
+                                            {DriveControl::SpeedController, DriveControl::PrescribedSpin},
                                             DriveControl::SpeedController);
         spec.drive.speed_bandwidth_hz = drive->getNumber("speed_bandwidth_hz", 1.0, 0.01, 100.0);
         drive->rejectUnknownKeys();
     }
-    spec.excitation = getNamedChoice(root, "excitation", {Excitation::Contact, Excitation::Imposed}, Excitation::Contact);
+    spec.excitation =
+        getNamedChoice(root, "excitation", {Excitation::Contact, Excitation::Imposed}, Excitation::Contact);
     spec.obstacle_edge_radius_m = root.getNumber("obstacle_edge_radius_m", 0.0, 0.0, 0.1);
     std::vector<ExtensionSetting> extensions;
     for (const JsonObject& e : root.getObjectArray("extensions", false)) {

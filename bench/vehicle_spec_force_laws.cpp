@@ -152,7 +152,8 @@ ContactLawSpec readContactLaw(const JsonObject& o) {
     if (c.mu_dynamic > c.mu_static)
         throw InputError(o.where("mu_dynamic") + ": dynamic friction " + std::to_string(c.mu_dynamic) +
                          " is greater than static friction " + std::to_string(c.mu_static));
-    c.friction_law = getNamedChoice(o, "friction_law", {FrictionLaw::Coulomb, FrictionLaw::Lugre}, FrictionLaw::Coulomb);
+    c.friction_law =
+        getNamedChoice(o, "friction_law", {FrictionLaw::Coulomb, FrictionLaw::Lugre}, FrictionLaw::Coulomb);
     switch (c.friction_law) {
     case FrictionLaw::Coulomb:
         c.stiction_velocity_mps = o.getPositive("stiction_velocity_mps");

@@ -158,7 +158,8 @@ void readTrapezoidObstacle(const JsonObject& o, ObstacleDefinition& obstacle) {
 ObstacleDefinition readObstacle(const JsonObject& root) {
     const JsonObject o = root.getObject("obstacle");
     ObstacleDefinition obstacle;
-    obstacle.shape = getNamedChoice(o, "shape", {ObstacleShape::Trapezoid, ObstacleShape::Profile, ObstacleShape::Mesh});
+    obstacle.shape =
+        getNamedChoice(o, "shape", {ObstacleShape::Trapezoid, ObstacleShape::Profile, ObstacleShape::Mesh});
     obstacle.x_position_m = o.getPositive("x_position_m");
     switch (obstacle.shape) {
     case ObstacleShape::Trapezoid: readTrapezoidObstacle(o, obstacle); break;

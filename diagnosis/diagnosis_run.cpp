@@ -7,6 +7,7 @@
 #include "diagnosis/diagnosis_verdict.h"
 #include "bench/extensions/model_extension.h"
 #include "bench/vehicle_file.h"
+#include "common/named_choice.h"
 #include "calibration/run_limits.h"
 #include "common/errors.h"
 #include "common/file_output.h"
@@ -44,13 +45,16 @@ struct DiagnosisInputs {
 };
 
 DiagnosisInputs readInputs(const DiagnosisRunOptions& o, const Say& say) {
-    if (!o.excitation.empty() && o.excitation != "contact" && o.excitation != "imposed")
-        throw InputError("--excitation: \"" + o.excitation + "\" (expected contact or imposed)");
+    std::optional<Excitation> excitation;
+    if (!o.excitation.empty()) {
+        excitation = findNamed(o.excitation, {Excitation::Contact, Excitation::Imposed});
+        if (!excitation) throw InputError("--excitation: \"" + o.excitation + "\" (expected contact or imposed)");
+    }
     VehicleSpec vehicle = readVehicleSpec(o.vehicleFile);
     vehicle.solver.accuracy = std::min(vehicle.solver.accuracy, kS.evaluationAccuracy);
     nlohmann::json vehicleJson = readVehicleJsonInlined(o.vehicleFile);
-    if (!o.excitation.empty()) {
-        vehicle.excitation = parseExcitation(o.excitation);
+    if (excitation) {
+        vehicle.excitation = *excitation;
         vehicleJson["excitation"] = o.excitation;
     }
     const MeasuredDataset dataset = readMeasuredDataset(o.testFolder);
