@@ -1,11 +1,10 @@
 #include "calibration/calibration_evaluator.h"
 
 #include "common/errors.h"
+#include "common/parallel_for.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
-#include <thread>
 
 namespace forkbench {
 
@@ -13,8 +12,7 @@ PointValue toPointValue(const Evaluation& e) { return {e.objective, e.constraint
 
 CalibrationEvaluator::CalibrationEvaluator(const CalibrationProblem& problem, EvaluationHistory& history, int jobs,
                                            Progress progress)
-    : problem_(problem), history_(history), jobs_(std::max(1, jobs)), progress_(std::move(progress)),
-      start_(std::chrono::steady_clock::now()) {}
+    : problem_(problem), history_(history), jobs_(std::max(1, jobs)), progress_(std::move(progress)) {}
 
 BatchEvaluator CalibrationEvaluator::batchEvaluator() {
     return [this](int stream, const std::vector<std::vector<double>>& z) { return evaluate(stream, z); };
@@ -51,39 +49,23 @@ std::vector<PointValue> CalibrationEvaluator::evaluate(int stream, const std::ve
         }
     }
     // Simulate the new points on up to jobs_ threads.
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr error;
-    std::mutex errorMutex;
-    auto worker = [&] {
-        for (std::size_t k = next++; k < toSimulate.size(); k = next++) {
-            HistoryRow& row = pending[toSimulate[k]];
-            try {
-                row.evaluation = problem_.evaluate(row.physical);
-                std::lock_guard<std::mutex> lock(mutex_);
-                history_.append(row);
-                ++simulated_;
-                steps_ += row.evaluation.steps;
-                if (!row.evaluation.ok) ++failed_;
-                points_.emplace(row.physical, row);
-                if (!hasBest_ || isBetter(toPointValue(row.evaluation), toPointValue(best_.evaluation)) ||
-                    (!isBetter(toPointValue(best_.evaluation), toPointValue(row.evaluation)) &&
-                     std::make_pair(row.stream, row.step) < std::make_pair(best_.stream, best_.step))) {
-                    best_ = row;
-                    hasBest_ = true;
-                }
-                report(row, false);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(errorMutex);
-                if (!error) error = std::current_exception();
-            }
+    parallelFor(toSimulate.size(), jobs_, [&](std::size_t k) {
+        HistoryRow& row = pending[toSimulate[k]];
+        row.evaluation = problem_.evaluate(row.physical);
+        std::lock_guard<std::mutex> lock(mutex_);
+        history_.append(row);
+        ++simulated_;
+        steps_ += row.evaluation.steps;
+        if (!row.evaluation.ok) ++failed_;
+        points_.emplace(row.physical, row);
+        if (!hasBest_ || isBetter(toPointValue(row.evaluation), toPointValue(best_.evaluation)) ||
+            (!isBetter(toPointValue(best_.evaluation), toPointValue(row.evaluation)) &&
+             std::make_pair(row.stream, row.step) < std::make_pair(best_.stream, best_.step))) {
+            best_ = row;
+            hasBest_ = true;
         }
-    };
-    const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(jobs_), toSimulate.size());
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-    if (!toSimulate.empty()) worker();
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
+        report(row, false);
+    });
 
     std::vector<PointValue> out;
     std::lock_guard<std::mutex> lock(mutex_);
@@ -93,7 +75,7 @@ std::vector<PointValue> CalibrationEvaluator::evaluate(int stream, const std::ve
 
 void CalibrationEvaluator::report(const HistoryRow& row, bool fromHistory) {
     if (!progress_) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed = clock_.elapsed_s();
     const Evaluation& e = row.evaluation;
     char text[400];
     std::snprintf(text, sizeof text,

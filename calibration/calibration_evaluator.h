@@ -7,8 +7,8 @@
 #include "calibration/evaluation_cache.h"
 #include "calibration/objective.h"
 #include "calibration/optimizer.h"
+#include "common/stopwatch.h"
 
-#include <chrono>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -42,7 +42,7 @@ private:
     EvaluationHistory& history_;
     int jobs_;
     Progress progress_;
-    std::chrono::steady_clock::time_point start_;
+    Stopwatch clock_;  ///< since construction, for the progress lines
     mutable std::mutex mutex_;
     std::map<int, long> nextStep_;
     std::map<std::vector<double>, HistoryRow> points_;  ///< by physical values

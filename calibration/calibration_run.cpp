@@ -12,16 +12,15 @@
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "common/number_format.h"
+#include "common/parallel_for.h"
+#include "common/stopwatch.h"
 #include "common/json_input.h"
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <sstream>
-#include <thread>
 
 namespace forkbench {
 
@@ -82,30 +81,6 @@ struct PointSimulation {
     long steps = 0;
 };
 
-/// Runs the tasks on up to `jobs` threads; results in task order.
-template <class Result>
-std::vector<Result> runParallel(const std::vector<std::function<Result()>>& tasks, int jobs) {
-    std::vector<Result> results(tasks.size());
-    std::vector<std::exception_ptr> errors(tasks.size());
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-        for (std::size_t i = next++; i < tasks.size(); i = next++) {
-            try {
-                results[i] = tasks[i]();
-            } catch (...) {
-                errors[i] = std::current_exception();
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::min<int>(jobs, static_cast<int>(tasks.size())); ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    for (const auto& e : errors)
-        if (e) std::rethrow_exception(e);
-    return results;
-}
-
 PointSimulation simulatePoint(const CalibrationProblem& problem, const std::vector<double>& physical, bool whole) {
     PointSimulation p;
     try {
@@ -128,7 +103,7 @@ void removeIfExists(const fs::path& p) {
 }  // namespace
 
 CalibrationRunSummary runCalibration(const CalibrationRunOptions& o) {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     auto say = [&](const std::string& m) {
         if (o.progress) o.progress(m);
     };
@@ -232,7 +207,8 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& o) {
     }
     say("re-checking the chosen point on the whole record and " + std::to_string(n + 1) +
         " finite-difference runs for identifiability");
-    const std::vector<PointSimulation> runs = runParallel(tasks, o.jobs);
+    std::vector<PointSimulation> runs(tasks.size());
+    parallelFor(tasks.size(), o.jobs, [&](std::size_t i) { runs[i] = tasks[i](); });
     const PointSimulation initialSim = initialRun.get();
     if (!initialSim.ok) throw ComputationError("the initial model failed: " + initialSim.failure);
     const PointSimulation& verified = runs[0];
@@ -356,7 +332,7 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& o) {
     summary.status = outcome.status;
     long allSteps = evaluator.integratorSteps() + initialSim.steps;
     for (const auto& r : runs) allSteps += r.steps;
-    summary.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.wallTime_s = clock.elapsed_s();
     writeJsonFile((out / "timing.json").string(),
                   {{"wall_time_s", summary.wallTime_s}, {"steps", allSteps}, {"evaluations", evaluations},
                    {"simulated", summary.simulated}, {"reused_from_history", summary.reused}, {"jobs", o.jobs}});

@@ -44,12 +44,6 @@ double parseNumber(const std::string& text, const std::string& where) {
     return x;
 }
 
-std::string number(double x) {
-    if (std::isnan(x)) return "nan";
-    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-    return formatNumber(x);
-}
-
 }  // namespace
 
 std::uint64_t fingerprint(const std::string& text) {
@@ -100,7 +94,7 @@ EvaluationHistory::EvaluationHistory(std::string path, std::vector<std::string> 
 
 std::string EvaluationHistory::key(const std::vector<double>& physical) {
     std::string k;
-    for (double x : physical) k += number(x) + ";";
+    for (double x : physical) k += formatNumber(x) + ";";
     return k;
 }
 
@@ -114,13 +108,13 @@ std::string EvaluationHistory::header() const {
 std::string EvaluationHistory::formatRow(const HistoryRow& r) const {
     const Evaluation& e = r.evaluation;
     std::ostringstream out;
-    out << r.stream << "," << r.step << "," << (e.ok ? "ok" : "failed") << "," << number(e.objective) << ","
+    out << r.stream << "," << r.step << "," << (e.ok ? "ok" : "failed") << "," << formatNumber(e.objective) << ","
         << (e.feasible() ? 1 : 0);
     for (std::size_t i = 0; i < 3; ++i)
-        out << "," << number(i < e.constraints.size() ? e.constraints[i] : std::nan(""));
-    out << "," << number(e.values.pk1_mps2) << "," << number(e.values.pk2_mps2) << "," << number(e.values.pitch_hz)
-        << "," << number(e.values.signalResidual) << "," << e.steps;
-    for (double x : r.physical) out << "," << number(x);
+        out << "," << formatNumber(i < e.constraints.size() ? e.constraints[i] : std::nan(""));
+    out << "," << formatNumber(e.values.pk1_mps2) << "," << formatNumber(e.values.pk2_mps2) << ","
+        << formatNumber(e.values.pitch_hz) << "," << formatNumber(e.values.signalResidual) << "," << e.steps;
+    for (double x : r.physical) out << "," << formatNumber(x);
     std::string message = e.failure;
     for (char& c : message)
         if (c == ',' || c == '\n' || c == '\r') c = ';';

@@ -6,11 +6,10 @@
 /// `multistartStarts` COBYLA searches run in parallel threads, each on its own stream with
 /// an equal share of the remaining budget, so the result does not depend on --jobs.
 #include "calibration/optimizer_support.h"
+#include "common/parallel_for.h"
 
-#include <atomic>
 #include <cmath>
 #include <numeric>
-#include <thread>
 
 namespace forkbench {
 
@@ -77,24 +76,9 @@ public:
 
         const int budget = (s.maxEvaluations - sampler.evaluations()) / static_cast<int>(starts.size());
         std::vector<OptimizerOutcome> local(starts.size());
-        std::vector<std::exception_ptr> errors(starts.size());
-        std::atomic<std::size_t> next{0};
-        auto worker = [&] {
-            for (std::size_t i = next++; i < starts.size(); i = next++) {
-                try {
-                    local[i] = runCobyla(p, s, static_cast<int>(i) + 1, budget, x[starts[i]], 0.5 * s.initialStep);
-                } catch (...) {
-                    errors[i] = std::current_exception();
-                }
-            }
-        };
-        const std::size_t threads = std::max<std::size_t>(1, std::min<std::size_t>(p.jobs, starts.size()));
-        std::vector<std::thread> pool;
-        for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-        worker();
-        for (auto& t : pool) t.join();
-        for (const auto& e : errors)
-            if (e) std::rethrow_exception(e);
+        parallelFor(starts.size(), p.jobs, [&](std::size_t i) {
+            local[i] = runCobyla(p, s, static_cast<int>(i) + 1, budget, x[starts[i]], 0.5 * s.initialStep);
+        });
 
         OptimizerOutcome out = sampler.outcome(sampler.best(), "", false);
         int converged = 0;

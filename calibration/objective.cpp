@@ -1,8 +1,8 @@
 #include "calibration/objective.h"
 
 #include "common/errors.h"
+#include "common/stopwatch.h"
 
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -143,7 +143,7 @@ std::vector<double> CalibrationProblem::constraintsOf(const TargetValues& v) con
 }
 
 Evaluation CalibrationProblem::evaluate(const std::vector<double>& physical) const {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     Evaluation e;
     try {
         const SimulationOutcome o = simulate(physical, false);
@@ -161,7 +161,7 @@ Evaluation CalibrationProblem::evaluate(const std::vector<double>& physical) con
         e.objective = kFailurePenalty;
         e.constraints.assign(constraintCount(), kFailurePenalty);
     }
-    e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    e.wall_s = clock.elapsed_s();
     return e;
 }
 

@@ -3,9 +3,10 @@
 #include "calibration/optimizer.h"
 #include "measurement/simulation.h"
 #include "common/errors.h"
+#include "common/number_format.h"
+#include "common/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -24,12 +25,6 @@ constexpr double kFailureObjective = 1e6;
 /// by 1 % per iteration.
 constexpr double kWarmBaseUnit = 0.02;
 
-std::string number(double x) {
-    std::ostringstream s;
-    s.precision(6);
-    s << x;
-    return s.str();
-}
 }  // namespace
 
 CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& baseMap, std::vector<double> warmStart,
@@ -164,7 +159,7 @@ VehicleSpec CandidateModel::vehicle(const std::vector<double>& physical) const {
 
 Evaluation evaluateCandidate(const CandidateModel& model, const DiagnosisData& data,
                              const std::vector<double>& physical, long stepBudget) {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     Evaluation e;
     try {
         SimulationOptions options;
@@ -187,7 +182,7 @@ Evaluation evaluateCandidate(const CandidateModel& model, const DiagnosisData& d
     if (!e.ok) e.objective = kFailureObjective;
     // The diagnosis fit has no constraints: both constraint columns of history.csv hold 0.
     e.constraints = {0.0, 0.0};
-    e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    e.wall_s = clock.elapsed_s();
     return e;
 }
 
@@ -224,8 +219,9 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
         }
         if (options.progress) {
             std::ostringstream msg;
-            msg << label << " #" << step << ": fit rms " << number(std::sqrt(e.objective)) << " m/s^2"
-                << (e.ok ? "" : " (failed: " + e.failure + ")") << ", best " << number(std::sqrt(best.evaluation.objective));
+            msg << label << " #" << step << ": fit rms " << formatSignificant(std::sqrt(e.objective), 6) << " m/s^2"
+                << (e.ok ? "" : " (failed: " + e.failure + ")") << ", best "
+                << formatSignificant(std::sqrt(best.evaluation.objective), 6);
             options.progress(msg.str());
         }
         PointValue v;
