@@ -1,5 +1,6 @@
 #include "calibration/calibration_spec.h"
 
+#include "calibration/parameter_terms.h"
 #include "common/errors.h"
 #include "common/json_input.h"
 #include "default_calibration_spec.h"  // generated from data/calibration/published.json
@@ -10,10 +11,6 @@
 namespace forkbench {
 
 namespace {
-
-const std::set<std::string> kContactTerms{"K", "Cmax", "m", "dmax"};
-const std::set<std::string> kHubTerms{"Ktx", "Kty", "Ktz", "Ctx", "Cty", "Ctz",
-                                      "Krx", "Kry", "Krz", "Crx", "Cry", "Crz"};
 
 std::vector<std::string> split(const std::string& s, char sep) {
     std::vector<std::string> parts;
@@ -77,18 +74,18 @@ ParameterSpec readParameter(const JsonObject& o) {
 ParameterName parseParameterName(const std::string& name, const std::string& where) {
     const std::vector<std::string> parts = split(name, '.');
     ParameterName n;
-    if (parts.size() == 4 && parts[0] == "contact" && (parts[2] == "ground" || parts[2] == "obstacle") &&
-        kContactTerms.count(parts[3]) && !parts[1].empty()) {
+    if (parts.size() == 4 && parts[0] == "contact" && findTerm(kContactSurfaces, parts[2]) &&
+        findTerm(kContactTerms, parts[3]) && !parts[1].empty()) {
         n = {parts[0], parts[1], parts[2], parts[3]};
         return n;
     }
-    if (parts.size() == 3 && parts[0] == "hub" && kHubTerms.count(parts[2]) && !parts[1].empty()) {
+    if (parts.size() == 3 && parts[0] == "hub" && findTerm(kHubTerms, parts[2]) && !parts[1].empty()) {
         n = {parts[0], parts[1], "", parts[2]};
         return n;
     }
-    throw InputError(where + ": unknown parameter \"" + name +
-                     "\" (expected contact.<axle>.<ground|obstacle>.<K|Cmax|m|dmax> or "
-                     "hub.<axle>.<Ktx|Kty|Ktz|Ctx|Cty|Ctz|Krx|Kry|Krz|Crx|Cry|Crz>)");
+    throw InputError(where + ": unknown parameter \"" + name + "\" (expected contact.<axle>.<" +
+                     termNames(kContactSurfaces) + ">.<" + termNames(kContactTerms) + "> or hub.<axle>.<" +
+                     termNames(kHubTerms) + ">)");
 }
 
 namespace {

@@ -12,46 +12,27 @@ namespace forkbench {
 
 namespace {
 
-int axisIndex(char c) { return c == 'x' ? 0 : c == 'y' ? 1 : 2; }
-
-/// The vector of a bushing law a hub term lives in, and its JSON key.
-Vec3d& hubVector(BushingLawSpec& law, const std::string& term) {
-    const bool stiffness = term[0] == 'K';
-    const bool translation = term[1] == 't';
-    if (translation) return stiffness ? law.stiffness_translation_N_per_m : law.damping_translation_N_s_per_m;
-    return stiffness ? law.stiffness_rotation_N_m_per_rad : law.damping_rotation_N_m_s_per_rad;
+/// The table rows of a parameter name (parseParameterName has checked that they exist).
+void resolveTerm(BoundParameter& b) {
+    if (b.parts.kind == "contact") {
+        b.surface = findTerm(kContactSurfaces, b.parts.surface);
+        b.contact = findTerm(kContactTerms, b.parts.term);
+        b.unit = b.contact->unit;
+    } else {
+        b.hub = findTerm(kHubTerms, b.parts.term);
+        b.unit = b.hub->unit;
+    }
 }
 
-std::string hubJsonKey(const std::string& term) {
-    const bool stiffness = term[0] == 'K';
-    if (term[1] == 't') return stiffness ? "stiffness_translation_N_per_m" : "damping_translation_N_s_per_m";
-    return stiffness ? "stiffness_rotation_N_m_per_rad" : "damping_rotation_N_m_s_per_rad";
+/// The value of a contact term in an axle's contacts, of a hub term in a bushing law
+/// (const or not, as the argument).
+template <class Axle>
+auto& contactValue(Axle& axle, const BoundParameter& b) {
+    return (axle.*(b.surface->law)).*(b.contact->value);
 }
-
-std::string hubUnit(const std::string& term) {
-    if (term[1] == 't') return term[0] == 'K' ? "N/m" : "N s/m";
-    return term[0] == 'K' ? "N m/rad" : "N m s/rad";
-}
-
-double& contactValue(ContactLawSpec& law, const std::string& term) {
-    if (term == "K") return law.stiffness_N_per_m_pow;
-    if (term == "Cmax") return law.damping_max_N_s_per_m;
-    if (term == "m") return law.exponent;
-    return law.full_damping_depth_m;
-}
-
-std::string contactJsonKey(const std::string& term) {
-    if (term == "K") return "stiffness_N_per_m_pow";
-    if (term == "Cmax") return "damping_max_N_s_per_m";
-    if (term == "m") return "exponent";
-    return "full_damping_depth_m";
-}
-
-std::string contactUnit(const std::string& term) {
-    if (term == "K") return "N/m^m";
-    if (term == "Cmax") return "N s/m";
-    if (term == "m") return "1";
-    return "m";
+template <class Law>
+auto& hubValue(Law& law, const BoundParameter& b) {
+    return (law.*(b.hub->vector))[b.hub->axis];
 }
 
 std::vector<std::string> hubBushingsOf(const VehicleSpec& v, const std::string& axle) {
@@ -62,21 +43,20 @@ std::vector<std::string> hubBushingsOf(const VehicleSpec& v, const std::string& 
 }
 
 /// The value of a parameter in a vehicle (hub terms must agree across the axle).
-double readValue(const VehicleSpec& v, const ParameterName& n, const std::string& where) {
-    if (n.kind == "contact") {
+double readValue(const VehicleSpec& v, const BoundParameter& b, const std::string& where) {
+    const ParameterName& n = b.parts;
+    if (b.contact) {
         auto it = v.contacts.find(n.axle);
         if (it == v.contacts.end())
             throw InputError(where + ": the vehicle " + v.file + " has no tyre_contacts axle \"" + n.axle + "\"");
-        AxleContactSpec a = it->second;
-        return contactValue(n.surface == "ground" ? a.ground : a.obstacle, n.term);
+        return contactValue(it->second, b);
     }
     const std::vector<std::string> bushings = hubBushingsOf(v, n.axle);
     if (bushings.empty())
         throw InputError(where + ": the vehicle " + v.file + " has no wheel station on axle \"" + n.axle + "\"");
     double value = 0;
     for (std::size_t i = 0; i < bushings.size(); ++i) {
-        BushingLawSpec law = v.bushing(bushings[i]).law;
-        const double x = hubVector(law, n.term)[axisIndex(n.term[2])];
+        const double x = hubValue(v.bushing(bushings[i]).law, b);
         if (i == 0) {
             value = x;
         } else if (x != value) {
@@ -99,8 +79,8 @@ ParameterMap::ParameterMap(const CalibrationSpec& spec, const VehicleSpec& vehic
         b.name = p.name;
         b.parts = parseParameterName(p.name, where + ".name");
         b.scale = p.scale;
-        b.initial = readValue(vehicle, b.parts, where + ".name");
-        b.unit = b.parts.kind == "contact" ? contactUnit(b.parts.term) : hubUnit(b.parts.term);
+        resolveTerm(b);
+        b.initial = readValue(vehicle, b, where + ".name");
         b.lower = p.lower ? *p.lower : b.initial * *p.lowerFactor;
         b.upper = p.upper ? *p.upper : b.initial * *p.upperFactor;
         std::ostringstream msg;
@@ -189,13 +169,11 @@ VehicleSpec ParameterMap::apply(const VehicleSpec& base, const std::vector<doubl
                          std::to_string(parameters_.size()) + " parameters");
     VehicleSpec v = base;
     for (std::size_t i = 0; i < parameters_.size(); ++i) {
-        const ParameterName& n = parameters_[i].parts;
-        if (n.kind == "contact") {
-            AxleContactSpec& a = v.contacts.at(n.axle);
-            contactValue(n.surface == "ground" ? a.ground : a.obstacle, n.term) = physical[i];
+        const BoundParameter& p = parameters_[i];
+        if (p.contact) {
+            contactValue(v.contacts.at(p.parts.axle), p) = physical[i];
         } else {
-            for (const std::string& b : hubBushingsOf(v, n.axle))
-                hubVector(v.updBushing(b).law, n.term)[axisIndex(n.term[2])] = physical[i];
+            for (const std::string& b : hubBushingsOf(v, p.parts.axle)) hubValue(v.updBushing(b).law, p) = physical[i];
         }
     }
     validateVehicleSpec(v);
@@ -204,9 +182,10 @@ VehicleSpec ParameterMap::apply(const VehicleSpec& base, const std::vector<doubl
 
 void ParameterMap::applyToJson(nlohmann::json& vehicle, const std::vector<double>& physical) const {
     for (std::size_t i = 0; i < parameters_.size(); ++i) {
-        const ParameterName& n = parameters_[i].parts;
-        if (n.kind == "contact") {
-            vehicle.at("tyre_contacts").at(n.axle).at(n.surface)[contactJsonKey(n.term)] = physical[i];
+        const BoundParameter& p = parameters_[i];
+        const ParameterName& n = p.parts;
+        if (p.contact) {
+            vehicle.at("tyre_contacts").at(n.axle).at(p.surface->name)[p.contact->jsonKey] = physical[i];
             continue;
         }
         std::vector<std::string> bushings;
@@ -214,9 +193,9 @@ void ParameterMap::applyToJson(nlohmann::json& vehicle, const std::vector<double
             if (s.at("axle").get<std::string>() == n.axle) bushings.push_back(s.at("bushing").get<std::string>());
         for (auto& b : vehicle.at("bushings")) {
             if (std::find(bushings.begin(), bushings.end(), b.at("name").get<std::string>()) == bushings.end()) continue;
-            const std::string key = hubJsonKey(n.term);
+            const std::string key = p.hub->jsonKey;
             if (!b.contains(key)) b[key] = {0.0, 0.0, 0.0};
-            b[key][axisIndex(n.term[2])] = physical[i];
+            b[key][p.hub->axis] = physical[i];
         }
     }
 }

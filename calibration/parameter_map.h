@@ -8,6 +8,7 @@
 /// bushing of every wheel station on its axle; contacts are per axle already.
 #include "bench/vehicle_spec.h"
 #include "calibration/calibration_spec.h"
+#include "calibration/parameter_terms.h"
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,11 @@ struct BoundParameter {
     double initial = 0;            ///< from the vehicle file
     double lower = 0, upper = 0;   ///< physical bounds
     std::string unit;              ///< e.g. "N/m^m", "N s/m", "N/m"
+    /// The term's rows in parameter_terms.h: surface and contact for kind "contact", hub
+    /// for kind "hub" (the others null).
+    const ContactSurface* surface = nullptr;
+    const ContactTerm* contact = nullptr;
+    const HubTerm* hub = nullptr;
 };
 
 class ParameterMap {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 
 using namespace forkbench;
 
@@ -94,4 +95,39 @@ TEST(ParameterMap, VehicleMismatchesNameSpecFileAndField) {
     EXPECT_NE(e.find("outside the bounds"), std::string::npos) << e;
     e = errorOf(R"({"name": "hub.front.Kry", "lower_factor": 0.1, "upper_factor": 10})", v);  // 0 in the file
     EXPECT_NE(e.find("log scaling"), std::string::npos) << e;
+}
+
+TEST(ParameterMap, EveryTermOfTheTablesReachesOneFieldAlikeInTheSpecAndInTheFile) {
+    VehicleSpec v = readVehicleSpec(kVehicle);
+    // Every hub term of the front axle non-zero: a parameter of value 0 cannot be scaled.
+    for (const auto& s : v.stations)
+        if (s.axle == "front")
+            for (const HubTerm& t : kHubTerms) {
+                double& x = (v.updBushing(s.bushing).law.*t.vector)[t.axis];
+                if (x == 0) x = 1.0;
+            }
+    std::string parameters;
+    auto add = [&](const std::string& name) {
+        parameters += std::string(parameters.empty() ? "" : ",") + "{\"name\": \"" + name +
+                      "\", \"lower_factor\": 0.5, \"upper_factor\": 2}";
+    };
+    for (const ContactSurface& s : kContactSurfaces)
+        for (const ContactTerm& t : kContactTerms) add(std::string("contact.front.") + s.name + "." + t.name);
+    for (const HubTerm& t : kHubTerms) add(std::string("hub.front.") + t.name);
+    const CalibrationSpec spec = specOf(parameters);
+    const ParameterMap map(spec, v);
+    ASSERT_EQ(map.size(), std::size(kContactSurfaces) * std::size(kContactTerms) + std::size(kHubTerms));
+    std::vector<double> x = map.initialPhysical();
+    for (double& xi : x) xi *= 1.5;
+
+    // Each value lands in its own field: read back, every parameter has its new value.
+    EXPECT_EQ(ParameterMap(spec, map.apply(v, x)).initialPhysical(), x);
+    nlohmann::json doc = readVehicleJsonInlined(kVehicle);
+    map.applyToJson(doc, x);
+    const std::string dir = testing_scratch::scratchDir("every_term");
+    std::filesystem::create_directories(dir);
+    writeJsonFile(dir + "/vehicle.json", doc);
+    EXPECT_EQ(ParameterMap(spec, readVehicleSpec(dir + "/vehicle.json")).initialPhysical(), x);
+    std::filesystem::remove_all(dir);
+    for (std::size_t i = 0; i < map.size(); ++i) EXPECT_FALSE(map.parameters()[i].unit.empty()) << map.names()[i];
 }
