@@ -72,6 +72,44 @@ double readValue(const VehicleSpec& v, const BoundParameter& b, const std::strin
 
 }  // namespace
 
+ParameterCoordinate::ParameterCoordinate(ParameterScale scale_, double origin_, double lower_, double upper_,
+                                         LinearScaling linear, double unit_)
+    : scale(scale_), origin(origin_), lower(lower_), upper(upper_),
+      width(linear == LinearScaling::RelativeToOrigin ? std::fabs(origin_) : (upper_ - lower_) / 4.0), unit(unit_) {}
+
+double ParameterCoordinate::toOptimiser(double x) const {
+    return (scale == ParameterScale::Log ? std::log(x / origin) : (x - origin) / width) / unit;
+}
+
+double ParameterCoordinate::toPhysical(double z) const {
+    const double x = scale == ParameterScale::Log ? origin * std::exp(z * unit) : origin + z * unit * width;
+    return std::min(std::max(x, lower), upper);
+}
+
+std::vector<double> toOptimiser(const std::vector<ParameterCoordinate>& c, const std::vector<double>& physical) {
+    std::vector<double> z(c.size());
+    for (std::size_t i = 0; i < z.size(); ++i) z[i] = c[i].toOptimiser(physical[i]);
+    return z;
+}
+
+std::vector<double> toPhysical(const std::vector<ParameterCoordinate>& c, const std::vector<double>& z) {
+    std::vector<double> x(c.size());
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = c[i].toPhysical(z[i]);
+    return x;
+}
+
+std::vector<double> lowerZ(const std::vector<ParameterCoordinate>& c) {
+    std::vector<double> z(c.size());
+    for (std::size_t i = 0; i < z.size(); ++i) z[i] = c[i].toOptimiser(c[i].lower);
+    return z;
+}
+
+std::vector<double> upperZ(const std::vector<ParameterCoordinate>& c) {
+    std::vector<double> z(c.size());
+    for (std::size_t i = 0; i < z.size(); ++i) z[i] = c[i].toOptimiser(c[i].upper);
+    return z;
+}
+
 ParameterMap::ParameterMap(const CalibrationSpec& spec, const VehicleSpec& vehicle) {
     for (const ParameterSpec& p : spec.parameters) {
         const std::string where = spec.file + ": " + p.field;
@@ -110,6 +148,7 @@ ParameterMap::ParameterMap(const CalibrationSpec& spec, const VehicleSpec& vehic
         }
         parameters_.push_back(b);
     }
+    coordinates_ = coordinates(initialPhysical(), LinearScaling::RelativeToOrigin, 1.0);
 }
 
 std::vector<std::string> ParameterMap::names() const {
@@ -124,44 +163,24 @@ std::vector<double> ParameterMap::initialPhysical() const {
     return x;
 }
 
+std::vector<ParameterCoordinate> ParameterMap::coordinates(const std::vector<double>& origin, LinearScaling linear,
+                                                           double unit) const {
+    std::vector<ParameterCoordinate> c;
+    for (std::size_t i = 0; i < parameters_.size(); ++i) {
+        const BoundParameter& p = parameters_[i];
+        c.emplace_back(p.scale, origin.at(i), p.lower, p.upper, linear, unit);
+    }
+    return c;
+}
+
 std::vector<double> ParameterMap::toOptimiser(const std::vector<double>& physical) const {
-    std::vector<double> z(parameters_.size());
-    for (std::size_t i = 0; i < z.size(); ++i) {
-        const BoundParameter& p = parameters_[i];
-        z[i] = p.scale == ParameterScale::Log ? std::log(physical[i] / p.initial)
-                                              : (physical[i] - p.initial) / std::fabs(p.initial);
-    }
-    return z;
+    return forkbench::toOptimiser(coordinates_, physical);
 }
-
 std::vector<double> ParameterMap::toPhysical(const std::vector<double>& z) const {
-    std::vector<double> x(parameters_.size());
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        const BoundParameter& p = parameters_[i];
-        x[i] = p.scale == ParameterScale::Log ? p.initial * std::exp(z[i]) : p.initial + std::fabs(p.initial) * z[i];
-        // Round-off at a bound must not leave the box.
-        x[i] = std::min(std::max(x[i], p.lower), p.upper);
-    }
-    return x;
+    return forkbench::toPhysical(coordinates_, z);
 }
-
-std::vector<double> ParameterMap::lowerZ() const {
-    std::vector<double> l(parameters_.size());
-    for (std::size_t i = 0; i < parameters_.size(); ++i) {
-        const BoundParameter& p = parameters_[i];
-        l[i] = p.scale == ParameterScale::Log ? std::log(p.lower / p.initial) : (p.lower - p.initial) / std::fabs(p.initial);
-    }
-    return l;
-}
-
-std::vector<double> ParameterMap::upperZ() const {
-    std::vector<double> u(parameters_.size());
-    for (std::size_t i = 0; i < parameters_.size(); ++i) {
-        const BoundParameter& p = parameters_[i];
-        u[i] = p.scale == ParameterScale::Log ? std::log(p.upper / p.initial) : (p.upper - p.initial) / std::fabs(p.initial);
-    }
-    return u;
-}
+std::vector<double> ParameterMap::lowerZ() const { return forkbench::lowerZ(coordinates_); }
+std::vector<double> ParameterMap::upperZ() const { return forkbench::upperZ(coordinates_); }
 
 VehicleSpec ParameterMap::apply(const VehicleSpec& base, const std::vector<double>& physical) const {
     if (physical.size() != parameters_.size())

@@ -4,6 +4,8 @@
 /// coordinates z (well conditioned: every coordinate is a relative change of order one):
 ///   log scale:    z = ln(x / x0)          x = x0 exp(z)
 ///   linear scale: z = (x - x0) / |x0|     x = x0 + |x0| z
+/// (ParameterCoordinate below with LinearScaling::RelativeToOrigin and unit 1; the
+/// diagnosis scales its coordinates otherwise with the same code, diagnosis_candidate.h).
 /// Applying values follows the study's homologous rule: a hub term is written to the hub
 /// bushing of every wheel station on its axle; contacts are per axle already.
 #include "bench/vehicle_spec.h"
@@ -31,6 +33,36 @@ struct BoundParameter {
     const HubTerm* hub = nullptr;
 };
 
+/// How a linear-scaled coordinate is normalised.
+enum class LinearScaling {
+    RelativeToOrigin,  ///< w = |x0|: z is a relative change (the calibration)
+    QuarterRange,      ///< w = (upper - lower) / 4: the range spans four units (the diagnosis)
+};
+
+/// One parameter's optimiser coordinate z around an origin x0 (z = 0), `unit` being the
+/// change of x (of ln x) per optimiser unit relative to the plain scaling:
+///   log scale:    z = ln(x / x0) / unit        x = x0 exp(z unit)
+///   linear scale: z = (x - x0) / w / unit      x = x0 + z unit w,   w by LinearScaling
+/// toPhysical clamps to [lower, upper]: round-off at a bound must not leave the box.
+struct ParameterCoordinate {
+    ParameterScale scale = ParameterScale::Log;
+    double origin = 1, lower = 0, upper = 0;
+    double width = 1;  ///< w
+    double unit = 1;
+
+    ParameterCoordinate(ParameterScale scale, double origin, double lower, double upper, LinearScaling linear,
+                        double unit = 1.0);
+    double toOptimiser(double x) const;
+    double toPhysical(double z) const;
+};
+
+/// The same element by element.
+std::vector<double> toOptimiser(const std::vector<ParameterCoordinate>& c, const std::vector<double>& physical);
+std::vector<double> toPhysical(const std::vector<ParameterCoordinate>& c, const std::vector<double>& z);
+/// The bounds in optimiser coordinates.
+std::vector<double> lowerZ(const std::vector<ParameterCoordinate>& c);
+std::vector<double> upperZ(const std::vector<ParameterCoordinate>& c);
+
 class ParameterMap {
 public:
     /// @throws InputError naming the spec file and field: a parameter the vehicle does not
@@ -49,6 +81,12 @@ public:
     std::vector<double> toPhysical(const std::vector<double>& z) const;
     std::vector<double> toOptimiser(const std::vector<double>& physical) const;
 
+    /// The parameters' coordinates around `origin` (physical values, one per parameter)
+    /// with another scaling; the map's own are coordinates(initialPhysical(),
+    /// LinearScaling::RelativeToOrigin, 1).
+    std::vector<ParameterCoordinate> coordinates(const std::vector<double>& origin, LinearScaling linear,
+                                                 double unit) const;
+
     /// A copy of `base` with the values written in (and re-validated).
     VehicleSpec apply(const VehicleSpec& base, const std::vector<double>& physical) const;
     /// Writes the values into a vehicle file's JSON (subsystem sections already inlined).
@@ -56,6 +94,7 @@ public:
 
 private:
     std::vector<BoundParameter> parameters_;
+    std::vector<ParameterCoordinate> coordinates_;
 };
 
 }  // namespace forkbench

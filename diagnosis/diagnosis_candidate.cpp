@@ -30,6 +30,8 @@ constexpr double kWarmBaseUnit = 0.02;
 CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& baseMap, std::vector<double> warmStart,
                                std::string extension)
     : base_(base), baseMap_(baseMap), extension_(std::move(extension)) {
+    coordinates_ =
+        baseMap.coordinates(warmStart, LinearScaling::QuarterRange, extension_.empty() ? 1.0 : kWarmBaseUnit);
     for (std::size_t i = 0; i < baseMap.size(); ++i) {
         const BoundParameter& b = baseMap.parameters()[i];
         DiagnosisParameter p;
@@ -38,7 +40,6 @@ CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& base
         p.lower = b.lower;
         p.upper = b.upper;
         p.logScale = b.scale == ParameterScale::Log;
-        if (!extension_.empty()) p.unit = kWarmBaseUnit;
         parameters_.push_back(p);
     }
     if (!extension_.empty()) {
@@ -56,6 +57,8 @@ CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& base
             p.logScale = e.logScale;
             p.extension = true;
             parameters_.push_back(p);
+            coordinates_.emplace_back(p.logScale ? ParameterScale::Log : ParameterScale::Linear, p.initial, p.lower,
+                                      p.upper, LinearScaling::QuarterRange);
         }
     }
     vehicle(initialPhysical());  // throws InputError if the extension does not apply
@@ -80,35 +83,15 @@ std::vector<double> CandidateModel::initialPhysical() const {
 }
 
 std::vector<double> CandidateModel::toPhysical(const std::vector<double>& z) const {
-    std::vector<double> x(z.size());
-    for (std::size_t i = 0; i < z.size(); ++i) {
-        const DiagnosisParameter& p = parameters_[i];
-        const double v = p.logScale ? p.initial * std::exp(z[i] * p.unit) : p.initial + z[i] * p.unit * (p.upper - p.lower) / 4.0;
-        x[i] = std::min(p.upper, std::max(p.lower, v));
-    }
-    return x;
+    return forkbench::toPhysical(coordinates_, z);
 }
 
 std::vector<double> CandidateModel::toOptimiser(const std::vector<double>& x) const {
-    std::vector<double> z(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        const DiagnosisParameter& p = parameters_[i];
-        z[i] = (p.logScale ? std::log(x[i] / p.initial) : (x[i] - p.initial) / ((p.upper - p.lower) / 4.0)) / p.unit;
-    }
-    return z;
+    return forkbench::toOptimiser(coordinates_, x);
 }
 
-std::vector<double> CandidateModel::lowerBounds() const {
-    std::vector<double> x;
-    for (const auto& p : parameters_) x.push_back(p.lower);
-    return toOptimiser(x);
-}
-
-std::vector<double> CandidateModel::upperBounds() const {
-    std::vector<double> x;
-    for (const auto& p : parameters_) x.push_back(p.upper);
-    return toOptimiser(x);
-}
+std::vector<double> CandidateModel::lowerBounds() const { return lowerZ(coordinates_); }
+std::vector<double> CandidateModel::upperBounds() const { return upperZ(coordinates_); }
 
 std::vector<std::vector<double>> screeningDesign(const CandidateModel& model) {
     const std::vector<double> warmNeutral = model.initialPhysical();  // z = 0

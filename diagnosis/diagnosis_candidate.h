@@ -3,9 +3,12 @@
 /// the few base parameters of the diagnosis together with the extension's own, calibrated
 /// by least squares of every channel against the fit data (diagnosis_data.h), with NLopt
 /// COBYLA through the calibration's Optimizer, and history.csv / --resume through its
-/// EvaluationHistory. Optimiser coordinates: ln(x / x0) / unit for log-scaled parameters,
+/// EvaluationHistory. Optimiser coordinates (ParameterCoordinate, parameter_map.h, with
+/// LinearScaling::QuarterRange): ln(x / x0) / unit for log-scaled parameters,
 /// (x - x0) / (unit range / 4) for linear ones, so every coordinate moves by order one
-/// (unit 1), except a candidate's warm-started base parameters (unit kWarmBaseUnit).
+/// (unit 1), except a candidate's warm-started base parameters (unit kWarmBaseUnit). The
+/// base parameters' names, bounds and scales are the ParameterMap's; the extension's come
+/// from the extension catalogue (bench/extensions/model_extension.h).
 #include "bench/vehicle_spec.h"
 #include "diagnosis/diagnosis_data.h"
 #include "calibration/evaluation_cache.h"
@@ -24,7 +27,6 @@ struct DiagnosisParameter {
     bool logScale = true;
     bool extension = false; ///< an extension parameter (counts as added)
     std::string key;        ///< the extension's key
-    double unit = 1.0;      ///< the parameter change per optimiser unit (see above)
 };
 
 class CandidateModel {
@@ -47,6 +49,8 @@ public:
     /// The parameters' bounds in optimiser coordinates.
     std::vector<double> lowerBounds() const;
     std::vector<double> upperBounds() const;
+    /// Each parameter's optimiser coordinate (origin: its initial value).
+    const std::vector<ParameterCoordinate>& coordinates() const { return coordinates_; }
     /// The base vehicle with the values written in and the extension switched on.
     VehicleSpec vehicle(const std::vector<double>& physical) const;
     /// The extension setting for these values (id empty for the base model).
@@ -58,6 +62,7 @@ private:
     const ParameterMap& baseMap_;
     std::string extension_;
     std::vector<DiagnosisParameter> parameters_;
+    std::vector<ParameterCoordinate> coordinates_;
 };
 
 struct CandidateFitOptions {
