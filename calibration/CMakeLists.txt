@@ -1,7 +1,8 @@
 # Model updating: the calibration spec, parameters mapped onto a vehicle spec, objective and
 # constraints, the evaluator and its cache, the optimisers (NLopt, Ipopt) behind one interface,
-# identifiability and the calibration run. identifiability.cpp holds the Eigen code of the
-# calibration (no SimTK namespace there).
+# identifiability and the calibration run (calibration_run: the steps; chosen_point_check: the
+# re-check and finite differences after the optimiser; calibration_result: the result files).
+# identifiability.cpp holds the Eigen code of the calibration (no SimTK namespace there).
 set(FORKBENCH_DEFAULT_SPEC_FILE ${PROJECT_SOURCE_DIR}/data/calibration/published.json)
 file(READ ${FORKBENCH_DEFAULT_SPEC_FILE} FORKBENCH_DEFAULT_SPEC_JSON)
 configure_file(default_calibration_spec.h.in ${CMAKE_CURRENT_BINARY_DIR}/default_calibration_spec.h @ONLY)
@@ -20,6 +21,8 @@ add_library(forkbench_calibration
   isres_optimizer.cpp
   mlsl_optimizer.cpp
   identifiability.cpp
+  chosen_point_check.cpp
+  calibration_result.cpp
   calibration_run.cpp
 )
 target_include_directories(forkbench_calibration PUBLIC ${PROJECT_SOURCE_DIR})

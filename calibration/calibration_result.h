@@ -1,0 +1,57 @@
+#pragma once
+/// The result files of a calibration run (calibration_run.h): the published acceptance on
+/// the whole record, calibration.json (calibration.infeasible.json) and
+/// vehicle.calibrated.json.
+#include "calibration/calibration_spec.h"
+#include "calibration/chosen_point_check.h"
+#include "calibration/evaluation_cache.h"
+#include "calibration/objective.h"
+#include "calibration/optimizer.h"
+#include "calibration/parameter_map.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace forkbench {
+
+/// The whole-record errors against the measured targets, in % of the measured value;
+/// feasible when pk2 and pitch are within the published tolerances (pk1 is the objective:
+/// missing it is a warning, not infeasibility).
+struct CalibrationAcceptance {
+    double pk1Error_pct = 0, pk2Error_pct = 0, pitchError_pct = 0;
+    bool feasible = false;
+};
+
+CalibrationAcceptance judgeAcceptance(const TargetValues& calibrated, const MeasuredTargets& measured,
+                                      const TargetTolerances& tolerances);
+
+/// What calibration.json reports, gathered by runCalibration.
+struct CalibrationResult {
+    std::string algorithm;
+    ObjectiveKind kind = ObjectiveKind::Published;
+    int evaluations = 0;
+    int maxEvaluations = 0;
+    OptimizerOutcome outcome;
+    HistoryRow chosen;
+    bool returnedFeasible = false;  ///< the optimiser's returned point was evaluated and feasible
+    bool returnedIsChosen = false;
+    TargetValues initial, calibrated;  ///< whole record
+    CalibrationAcceptance acceptance;
+    double finiteDifferenceStep = 0;
+    ChosenPointIdentifiability identifiability;
+    const IdentifiabilityReport* identifiabilityUsed = nullptr;  ///< of the run's objective
+    std::vector<std::string> warnings;
+};
+
+nlohmann::json calibrationJson(const CalibrationResult& result, const ParameterMap& map,
+                               const CalibrationSpec& spec, const MeasuredTargets& measured);
+
+/// Writes the vehicle file, standalone, with the calibrated values and `descriptionSuffix`
+/// appended to its description, to `path`; checks that it reads back.
+void writeCalibratedVehicle(const std::string& vehicleFile, const ParameterMap& map,
+                            const std::vector<double>& physical, const std::string& descriptionSuffix,
+                            const std::string& path);
+
+}  // namespace forkbench
