@@ -1,6 +1,8 @@
 #include "app/cli_options.h"
 #include "app/commands.h"
 #include "calibration/calibration_run.h"
+#include "calibration/calibration_settings.h"
+#include "common/number_format.h"
 
 #include <iostream>
 #include <memory>
@@ -8,6 +10,13 @@
 namespace forkbench::app {
 
 namespace {
+/// The default signal channels, "FL_az, RL_az, CH_az".
+std::string defaultSignalChannels() {
+    std::string text;
+    for (const char* c : kCalibrationSettings.signalChannels) text += std::string(text.empty() ? "" : ", ") + c;
+    return text;
+}
+
 int runCalibrate(CalibrationRunOptions run) {
     run.progress = [](const std::string& m) { std::cerr << "calibrate: " << m << "\n"; };
     const CalibrationRunSummary s = runCalibration(run);
@@ -21,15 +30,18 @@ int runCalibrate(CalibrationRunOptions run) {
 
 void addCalibrateCommand(CLI::App& root, CommandAction& action) {
     auto args = std::make_shared<CalibrationRunOptions>();
+    const CalibrationSettings& k = kCalibrationSettings;
     CLI::App* cmd = root.add_subcommand(
         "calibrate",
         "Model updating as in the study (eq. 3-4): minimise |pk1_measured - pk1_simulated| subject to the pitch "
-        "frequency within 5 % and pk2 within 10 %, over the contact and hub bushing terms of the calibration spec "
-        "(log-scaled, bounded). The measured pitch frequency is the damped-sine fit of the band-passed hub signals "
-        "(resolves well below 0.01 Hz); the simulated one is the linearised mode labelled pitch. Writes "
-        "calibration.json, history.csv (one row per finished evaluation), vehicle.calibrated.json, timing.json and "
-        "resume.json; an infeasible result writes calibration.infeasible.json and exits 1. The published problem has "
-        "3 targets for 20 unknowns: calibration.json says which parameters the data can fix.");
+        "frequency within " + formatNumber(k.pitchTolerance_pct) + " % and pk2 within " +
+            formatNumber(k.pk2Tolerance_pct) +
+            " %, over the contact and hub bushing terms of the calibration spec (log-scaled, bounded). The measured "
+            "pitch frequency is the damped-sine fit of the band-passed hub signals (resolves well below 0.01 Hz); "
+            "the simulated one is the linearised mode labelled pitch. Writes calibration.json, history.csv (one row "
+            "per finished evaluation), vehicle.calibrated.json, timing.json and resume.json; an infeasible result "
+            "writes calibration.infeasible.json and exits 1. The published problem has 3 targets for 20 unknowns: "
+            "calibration.json says which parameters the data can fix.");
     addVehicleOption(*cmd, args->vehicleFile);
     addTestOption(*cmd, args->testFolder);
     addOutFolderOption(*cmd, args->outFolder);
@@ -42,9 +54,12 @@ void addCalibrateCommand(CLI::App& root, CommandAction& action) {
         ->capture_default_str()
         ->check(CLI::IsMember({"cobyla", "auglag", "isres", "mlsl", "ipopt"}));
     cmd->add_option("--objective", args->objective,
-                    "published (the study's pk1 objective) or signal (least squares of the spec's channels, FL_az, "
-                    "RL_az, CH_az by default, against average.csv on [t_f - 0.05 s, t_r + 0.8 s]) with pk1 as a "
-                    "constraint too; the published constraints on pk2 and pitch hold for both")
+                    "published (the study's pk1 objective) or signal (least squares of the spec's channels, " +
+                        defaultSignalChannels() + " by default, against average.csv on [t_f - " +
+                        formatNumber(-k.signalBeginAfterFrontImpact_s) + " s, t_r + " +
+                        formatNumber(k.signalEndAfterRearImpact_s) +
+                        " s]) with pk1 as a constraint too; the published constraints on pk2 and pitch hold for "
+                        "both")
         ->capture_default_str()
         ->check(CLI::IsMember({"published", "signal"}));
     addJobsOption(*cmd, args->jobs,

@@ -10,8 +10,12 @@
 ///                                                      the hub bushings of every wheel
 ///                                                      station on that axle
 /// Bounds per side: absolute ("lower", "upper") or relative to the vehicle file's value
-/// ("lower_factor", "upper_factor"), not both.
+/// ("lower_factor", "upper_factor"), not both. The defaults of the settings below, with
+/// their reasons: calibration_settings.h.
+#include "calibration/calibration_settings.h"
+
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,47 +34,48 @@ struct ParameterSpec {
 
 /// The published acceptance tolerances (the study: pk1 +-10 %, pk2 +-10 %, pitch +-5 %).
 struct TargetTolerances {
-    double pk1_pct = 10.0;
-    double pk2_pct = 10.0;
-    double pitch_pct = 5.0;
+    double pk1_pct = kCalibrationSettings.pk1Tolerance_pct;
+    double pk2_pct = kCalibrationSettings.pk2Tolerance_pct;
+    double pitch_pct = kCalibrationSettings.pitchTolerance_pct;
 };
 
 struct OptimiserSpec {
     /// Tolerances the optimiser's constraints use: tighter than the published ones, so
     /// the answer does not sit on the acceptance boundary.
-    double pk2ConstraintTolerance_pct = 5.0;
-    double pitchConstraintTolerance_pct = 2.5;
-    double pk1ConstraintTolerance_pct = 5.0;   ///< the signal objective's pk1 constraint
-    int maxEvaluations = 300;
+    double pk2ConstraintTolerance_pct = kCalibrationSettings.pk2ConstraintTolerance_pct;
+    double pitchConstraintTolerance_pct = kCalibrationSettings.pitchConstraintTolerance_pct;
+    double pk1ConstraintTolerance_pct = kCalibrationSettings.pk1ConstraintTolerance_pct;  ///< signal objective
+    int maxEvaluations = kCalibrationSettings.maxEvaluations;
     /// Initial step (COBYLA's rhobeg, ISRES/MLSL scales) in optimiser coordinates:
     /// ln(x / x0) for log scaling, (x - x0) / |x0| for linear.
-    double initialStep = 0.5;
+    double initialStep = kCalibrationSettings.initialStep;
     /// Stop when a step in optimiser coordinates is below this.
-    double xTolerance = 1e-3;
+    double xTolerance = kCalibrationSettings.xTolerance;
     /// Forward-difference step in optimiser coordinates (auglag, ipopt, identifiability).
-    double finiteDifferenceStep = 0.05;
+    double finiteDifferenceStep = kCalibrationSettings.finiteDifferenceStep;
     /// The published objective stops at a feasible point with |pk1 error| at or below this;
     /// 0 disables it and runs to the optimiser's own convergence.
-    double stopPk1Error_pct = 1.0;
-    int population = 0;          ///< ISRES; 0: 10 (n + 1)
-    int multistartSamples = 0;   ///< MLSL sample points; 0: 4 (n + 1)
-    int multistartStarts = 2;    ///< MLSL local searches at most
-    std::uint64_t seed = 20200101;
+    double stopPk1Error_pct = kCalibrationSettings.stopPk1Error_pct;
+    int population = 0;          ///< ISRES; 0: isresPopulationPerUnknown (n + 1)
+    int multistartSamples = 0;   ///< MLSL sample points; 0: multistartSamplesPerUnknown (n + 1)
+    int multistartStarts = kCalibrationSettings.multistartStarts;  ///< MLSL local searches at most
+    std::uint64_t seed = kCalibrationSettings.seed;
 };
 
 /// The whole-signal objective: least squares of channels against average.csv on
 /// [t_f + beginAfterFrontImpact_s, t_r + endAfterRearImpact_s].
 struct SignalObjectiveSpec {
-    std::vector<std::string> channels{"FL_az", "RL_az", "CH_az"};
-    double beginAfterFrontImpact_s = -0.05;
-    double endAfterRearImpact_s = 0.8;
+    std::vector<std::string> channels = std::vector<std::string>(std::begin(kCalibrationSettings.signalChannels),
+                                                                 std::end(kCalibrationSettings.signalChannels));
+    double beginAfterFrontImpact_s = kCalibrationSettings.signalBeginAfterFrontImpact_s;
+    double endAfterRearImpact_s = kCalibrationSettings.signalEndAfterRearImpact_s;
 };
 
 struct IdentifiabilitySpec {
     /// A singular value counts towards the rank when at least this fraction of the largest.
-    double relativeSingularValue = 0.01;
+    double relativeSingularValue = kCalibrationSettings.relativeSingularValue;
     /// A parameter whose normalised sensitivity column has a norm below this cannot be fixed.
-    double minSensitivity = 0.01;
+    double minSensitivity = kCalibrationSettings.minSensitivity;
 };
 
 struct CalibrationSpec {

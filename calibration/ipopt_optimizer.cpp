@@ -117,9 +117,9 @@ public:
         app->Options()->SetStringValue("sb", "yes");
         app->Options()->SetIntegerValue("print_level", 0);
         app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-        app->Options()->SetNumericValue("tol", 1e-6);
-        app->Options()->SetNumericValue("acceptable_tol", 1e-4);
-        app->Options()->SetIntegerValue("max_iter", 10000);
+        app->Options()->SetNumericValue("tol", kCalibrationSettings.ipoptTolerance);
+        app->Options()->SetNumericValue("acceptable_tol", kCalibrationSettings.ipoptAcceptableTolerance);
+        app->Options()->SetIntegerValue("max_iter", kCalibrationSettings.ipoptMaxIterations);
         app->Options()->SetStringValue("mu_strategy", "adaptive");
         TranslatedStatus st;
         if (app->Initialize() != Ipopt::Solve_Succeeded) throw ComputationError("Ipopt: initialisation failed");

@@ -52,7 +52,8 @@ public:
     std::string name() const override { return "isres"; }
     OptimizerOutcome minimize(const OptimizerProblem& p, const OptimizerSettings& s) const override {
         const std::size_t n = p.start.size();
-        const std::size_t lambda = s.population > 0 ? s.population : 10 * (n + 1);
+        const std::size_t lambda =
+            s.population > 0 ? s.population : kCalibrationSettings.isresPopulationPerUnknown * (n + 1);
         const std::size_t mu = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(lambda / 7.0)));
         const double gamma = 0.85, alpha = 0.2, phi = 1.0;
         const double tauGlobal = phi / std::sqrt(2.0 * n), tauLocal = phi / std::sqrt(2.0 * std::sqrt(double(n)));

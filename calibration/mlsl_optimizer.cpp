@@ -39,7 +39,9 @@ public:
     std::string name() const override { return "mlsl"; }
     OptimizerOutcome minimize(const OptimizerProblem& p, const OptimizerSettings& s) const override {
         const std::size_t n = p.start.size();
-        const int wanted = s.multistartSamples > 0 ? s.multistartSamples : static_cast<int>(4 * (n + 1));
+        const int wanted = s.multistartSamples > 0
+                               ? s.multistartSamples
+                               : static_cast<int>(kCalibrationSettings.multistartSamplesPerUnknown * (n + 1));
         const int samples = std::max(1, std::min(wanted, s.maxEvaluations / 2));
         RandomStream rng(s.seed);
         std::vector<double> shift(n);
@@ -77,7 +79,8 @@ public:
         const int budget = (s.maxEvaluations - sampler.evaluations()) / static_cast<int>(starts.size());
         std::vector<OptimizerOutcome> local(starts.size());
         parallelFor(starts.size(), p.jobs, [&](std::size_t i) {
-            local[i] = runCobyla(p, s, static_cast<int>(i) + 1, budget, x[starts[i]], 0.5 * s.initialStep);
+            local[i] = runCobyla(p, s, static_cast<int>(i) + 1, budget, x[starts[i]],
+                                 kCalibrationSettings.multistartStepFactor * s.initialStep);
         });
 
         OptimizerOutcome out = sampler.outcome(sampler.best(), "", false);

@@ -98,7 +98,7 @@ public:
         c.h = s.finiteDifferenceStep;
         nlopt::opt local(nlopt::LD_MMA, n);
         local.set_xtol_abs(s.xTolerance);
-        local.set_ftol_rel(1e-6);
+        local.set_ftol_rel(kCalibrationSettings.nloptRelativeObjectiveTolerance);
         nlopt::opt opt(nlopt::AUGLAG, n);
         opt.set_local_optimizer(local);
         opt.set_lower_bounds(p.lower);
@@ -106,7 +106,7 @@ public:
         opt.set_min_objective(objective, &c);
         opt.add_inequality_mconstraint(constraints, &c, std::vector<double>(p.constraintCount, 0.0));
         opt.set_xtol_abs(s.xTolerance);
-        opt.set_ftol_rel(1e-6);
+        opt.set_ftol_rel(kCalibrationSettings.nloptRelativeObjectiveTolerance);
         return runNlopt(opt, c, clampToBox(p.start, p.lower, p.upper));
     }
 };

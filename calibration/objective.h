@@ -69,7 +69,7 @@ public:
     /// 2 for the published objective (pitch, pk2), 3 for the signal one (+ pk1).
     int constraintCount() const { return kind_ == ObjectiveKind::Signal ? 3 : 2; }
     /// Objective and constraints given to the optimiser for a failed simulation.
-    static constexpr double kFailurePenalty = 10.0;
+    static constexpr double kFailurePenalty = kCalibrationSettings.failurePenalty;
 
     /// One evaluation on the shortened record; thread-safe. A ComputationError of the
     /// simulation gives ok = false and the penalty values (the optimiser steps away).

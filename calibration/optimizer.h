@@ -21,6 +21,8 @@
 /// point it saw (feasible before infeasible, then the lower objective, or the smaller
 /// violation): NLopt COBYLA can report success at an infeasible point or return its last
 /// point rather than its best.
+#include "calibration/calibration_settings.h"
+
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -52,17 +54,18 @@ struct OptimizerProblem {
     int jobs = 1;  ///< threads available to run MLSL's local searches at once
 };
 
+/// Defaults: calibration_settings.h.
 struct OptimizerSettings {
-    int maxEvaluations = 300;        ///< points requested, over all streams
-    double initialStep = 0.5;
-    double xTolerance = 1e-3;
-    double finiteDifferenceStep = 0.05;
+    int maxEvaluations = kCalibrationSettings.maxEvaluations;  ///< points requested, over all streams
+    double initialStep = kCalibrationSettings.initialStep;
+    double xTolerance = kCalibrationSettings.xTolerance;
+    double finiteDifferenceStep = kCalibrationSettings.finiteDifferenceStep;
     /// Stop once a feasible point reaches an objective at or below this (-inf: never).
     double stopValue = -1e300;
-    int population = 0;              ///< ISRES; 0: 10 (n + 1)
-    int multistartSamples = 0;       ///< MLSL; 0: 4 (n + 1)
-    int multistartStarts = 2;
-    std::uint64_t seed = 20200101;
+    int population = 0;              ///< ISRES; 0: isresPopulationPerUnknown (n + 1)
+    int multistartSamples = 0;       ///< MLSL; 0: multistartSamplesPerUnknown (n + 1)
+    int multistartStarts = kCalibrationSettings.multistartStarts;
+    std::uint64_t seed = kCalibrationSettings.seed;
 };
 
 struct OptimizerOutcome {

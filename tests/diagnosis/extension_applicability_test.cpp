@@ -11,10 +11,10 @@ TEST(ExtensionApplicability, TyreLiftoffOnlyWithImposedExcitation) {
     const ModelExtension& liftoff = findExtension("tyre_liftoff");
     VehicleSpec vehicle;
     const TestDefinition test;
-    vehicle.excitation = "imposed";
+    vehicle.excitation = Excitation::Imposed;
     EXPECT_TRUE(liftoff.appliesTo(vehicle, test));
     EXPECT_FALSE(liftoff.whyNotApplicable(vehicle, test));
-    vehicle.excitation = "contact";
+    vehicle.excitation = Excitation::Contact;
     EXPECT_FALSE(liftoff.appliesTo(vehicle, test));
     EXPECT_EQ(liftoff.whyNotApplicable(vehicle, test).value_or(""),
               "the base model's excitation is contact (lift-off is possible already)");
@@ -23,11 +23,11 @@ TEST(ExtensionApplicability, TyreLiftoffOnlyWithImposedExcitation) {
 TEST(ExtensionApplicability, EveryOtherExtensionAppliesByDefault) {
     VehicleSpec vehicle;
     const TestDefinition test;
-    for (const std::string excitation : {"contact", "imposed"}) {
+    for (const Excitation excitation : {Excitation::Contact, Excitation::Imposed}) {
         vehicle.excitation = excitation;
         for (const auto& e : extensionCatalogue()) {
             if (e->id() != "tyre_liftoff") {
-                EXPECT_TRUE(e->appliesTo(vehicle, test)) << e->id() << " " << excitation;
+                EXPECT_TRUE(e->appliesTo(vehicle, test)) << e->id() << " " << toString(excitation);
             }
         }
     }

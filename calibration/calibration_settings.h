@@ -1,0 +1,95 @@
+#pragma once
+/// Every constant of the calibration in one place, each with its reason. The calibration
+/// spec's defaults (calibration_spec.h: a spec file may override those) are these values,
+/// and the help text of `forkbench calibrate` quotes them. The bundled spec,
+/// data/calibration/published.json, writes the same values out. Constants that define an
+/// algorithm as published (ISRES's gamma, alpha, phi and mu = lambda / 7; MLSL's sigma = 4
+/// and critical distance) stay beside the algorithm they define, with its reference.
+#include <cstdint>
+
+namespace forkbench {
+
+struct CalibrationSettings {
+    // --- The published acceptance (the study, docs/reference-figures.md) --------------------
+    /// The study accepts a model whose first and second acceleration peaks are within 10 %
+    /// and whose pitch frequency is within 5 % of the measured ones.
+    double pk1Tolerance_pct = 10.0;
+    double pk2Tolerance_pct = 10.0;
+    double pitchTolerance_pct = 5.0;
+
+    // --- The optimiser's constraints -----------------------------------------------------------
+    /// Half the published tolerances: tighter than the acceptance, so the answer does not sit
+    /// on the acceptance boundary (the optimiser works on the shortened record; the
+    /// acceptance is judged on the whole one).
+    double pk2ConstraintTolerance_pct = 5.0;
+    double pitchConstraintTolerance_pct = 2.5;
+    /// The signal objective's pk1 constraint (pk1 is not its objective), as pk2's.
+    double pk1ConstraintTolerance_pct = 5.0;
+    /// The published objective stops at a feasible point with |pk1 error| at or below 1 %,
+    /// a tenth of the acceptance: closer is not asked for, and the evaluations are saved
+    /// (0 in a spec: run to the optimiser's own convergence).
+    double stopPk1Error_pct = 1.0;
+
+    // --- The optimiser ---------------------------------------------------------------------------
+    /// Default evaluation cap (the spec's optimiser.max_evaluations; --max-evals overrides
+    /// it): bounds the run time, every evaluation being one simulation.
+    int maxEvaluations = 300;
+    /// Initial step in optimiser coordinates (COBYLA's rhobeg, the ISRES/MLSL scales): the
+    /// coordinates are relative changes of order one (parameter_map.h), 0.5 in ln x is a
+    /// factor 1.65.
+    double initialStep = 0.5;
+    /// Stop when a step in optimiser coordinates is below this: a 0.1 % change of a
+    /// parameter.
+    double xTolerance = 1e-3;
+    /// Forward-difference step in optimiser coordinates (auglag, ipopt, identifiability): a
+    /// 5 % change of a parameter; calibration.json's identifiability quotes it.
+    double finiteDifferenceStep = 0.05;
+    /// MLSL's local COBYLA searches start with this fraction of initialStep (they start
+    /// from sample points spread over the box, not from the vehicle file's values).
+    double multistartStepFactor = 0.5;
+    /// ISRES population when the spec gives 0: 10 (n + 1) for n unknowns.
+    int isresPopulationPerUnknown = 10;
+    /// MLSL sample points when the spec gives 0: 4 (n + 1) for n unknowns (at most half of
+    /// the evaluation cap, mlsl_optimizer.cpp).
+    int multistartSamplesPerUnknown = 4;
+    /// MLSL local searches at most: each gets an equal share of the remaining budget, so
+    /// more searches leave each fewer evaluations.
+    int multistartStarts = 2;
+    /// Seed of the stochastic optimisers (ISRES, MLSL): results are reproducible.
+    std::uint64_t seed = 20200101;
+    /// Relative objective tolerance of NLopt's AUGLAG and its local MMA (the step
+    /// tolerance above is the primary stop).
+    double nloptRelativeObjectiveTolerance = 1e-6;
+    /// Ipopt's tolerances ("tol", "acceptable_tol") and iteration cap ("max_iter"): the
+    /// evaluation cap, not max_iter, ends a run.
+    double ipoptTolerance = 1e-6;
+    double ipoptAcceptableTolerance = 1e-4;
+    int ipoptMaxIterations = 10000;
+    /// Objective and every constraint of a failed simulation (and the pitch constraint of a
+    /// model without a pitch mode): above the values of a running model near the
+    /// acceptance (a constraint is (error / tolerance)^2 - 1), so the optimiser steps away.
+    double failurePenalty = 10.0;
+
+    // --- The whole-signal objective ---------------------------------------------------------
+    /// The channels: the front-left and rear-left hub and the chassis vertical
+    /// accelerations.
+    const char* signalChannels[3] = {"FL_az", "RL_az", "CH_az"};
+    /// The window [t_f - 0.05 s, t_r + 0.8 s] around the front (t_f) and rear (t_r)
+    /// impacts: from just before the front wheel meets the obstacle to 0.8 s after the rear
+    /// wheel does.
+    double signalBeginAfterFrontImpact_s = -0.05;
+    double signalEndAfterRearImpact_s = 0.8;
+
+    // --- Identifiability (identifiability.h) --------------------------------------------------
+    /// A singular value counts towards the rank when at least 1 % of the largest (and at
+    /// least minSensitivity).
+    double relativeSingularValue = 0.01;
+    /// A parameter whose normalised sensitivity column has a norm below 0.01 (a relative
+    /// target change of 1 % per unit of its coordinate) cannot be fixed by the data.
+    double minSensitivity = 0.01;
+};
+
+/// The calibration's constants.
+inline constexpr CalibrationSettings kCalibrationSettings{};
+
+}  // namespace forkbench
