@@ -90,6 +90,19 @@ CalibrationAcceptance judgeAcceptance(const TargetValues& calibrated, const Meas
     return a;
 }
 
+std::vector<std::string> calibrationWarnings(const CalibrationResult& r, const TargetTolerances& tol) {
+    std::vector<std::string> warnings = r.identifiability.warnings;
+    if (!r.returnedFeasible)
+        warnings.push_back("the optimiser's returned point was " +
+                           std::string(r.returnedKnown ? "infeasible" : "not among the evaluations") +
+                           ": the best feasible evaluation kept by forkbench is reported instead");
+    if (std::fabs(r.acceptance.pk1Error_pct) > tol.pk1_pct)
+        warnings.push_back("pk1 misses its tolerance: the objective could not be brought within " +
+                           formatNumber(tol.pk1_pct) + " %");
+    for (const auto& w : r.identifiabilityUsed->warnings) warnings.push_back(w);
+    return warnings;
+}
+
 nlohmann::json calibrationJson(const CalibrationResult& r, const ParameterMap& map, const CalibrationSpec& spec,
                                const MeasuredTargets& measured) {
     const std::size_t n = map.size();

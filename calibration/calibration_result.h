@@ -35,7 +35,8 @@ struct CalibrationResult {
     int maxEvaluations = 0;
     OptimizerOutcome outcome;
     HistoryRow chosen;
-    bool returnedFeasible = false;  ///< the optimiser's returned point was evaluated and feasible
+    bool returnedKnown = false;     ///< the optimiser's returned point is among the evaluations
+    bool returnedFeasible = false;  ///< ... and feasible
     bool returnedIsChosen = false;
     TargetValues initial, calibrated;  ///< whole record
     CalibrationAcceptance acceptance;
@@ -44,6 +45,11 @@ struct CalibrationResult {
     const IdentifiabilityReport* identifiabilityUsed = nullptr;  ///< of the run's objective
     std::vector<std::string> warnings;
 };
+
+/// calibration.json's warnings, in order: the failed identifiability runs, the optimiser's
+/// returned point if it was not kept, pk1 outside its tolerance, the parameters the data
+/// cannot fix.
+std::vector<std::string> calibrationWarnings(const CalibrationResult& result, const TargetTolerances& tolerances);
 
 nlohmann::json calibrationJson(const CalibrationResult& result, const ParameterMap& map,
                                const CalibrationSpec& spec, const MeasuredTargets& measured);

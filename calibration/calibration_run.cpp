@@ -12,7 +12,6 @@
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "common/json_input.h"
-#include "common/number_format.h"
 #include "common/stopwatch.h"
 #include "measurement/measured_dataset.h"
 
@@ -93,6 +92,33 @@ OptimizerSettings optimizerSettings(const CalibrationSpec& spec, ObjectiveKind k
     return st;
 }
 
+/// Where the optimiser's returned point stands among the evaluations (forkbench reports
+/// its own best evaluation, result.chosen, whatever the optimiser returned).
+void checkReturnedPoint(CalibrationResult& result, const CalibrationEvaluator& evaluator, const ParameterMap& map) {
+    const std::vector<double> returnedPhysical = map.toPhysical(result.outcome.returned);
+    bool feasible = false;
+    for (const HistoryRow& r : evaluator.points())
+        if (r.physical == returnedPhysical) {
+            result.returnedKnown = true;
+            feasible = r.evaluation.feasible();
+        }
+    result.returnedFeasible = result.returnedKnown && feasible;
+    result.returnedIsChosen = returnedPhysical == result.chosen.physical;
+}
+
+CalibrationRunSummary summarise(const CalibrationResult& result, const CalibrationEvaluator& evaluator) {
+    CalibrationRunSummary summary;
+    summary.feasible = result.acceptance.feasible;
+    summary.evaluations = result.evaluations;
+    summary.simulated = evaluator.simulated();
+    summary.reused = evaluator.reused();
+    summary.pk1Error_pct = result.acceptance.pk1Error_pct;
+    summary.pk2Error_pct = result.acceptance.pk2Error_pct;
+    summary.pitchError_pct = result.acceptance.pitchError_pct;
+    summary.status = result.outcome.status;
+    return summary;
+}
+
 }  // namespace
 
 CalibrationRunSummary runCalibration(const CalibrationRunOptions& o) {
@@ -145,15 +171,7 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& o) {
     // Keep the best evaluation ourselves; re-check the returned point.
     result.chosen = evaluator.best();
     const HistoryRow& chosen = result.chosen;
-    const std::vector<double> returnedPhysical = map.toPhysical(result.outcome.returned);
-    bool returnedFeasible = false, returnedKnown = false;
-    for (const HistoryRow& r : evaluator.points())
-        if (r.physical == returnedPhysical) {
-            returnedKnown = true;
-            returnedFeasible = r.evaluation.feasible();
-        }
-    result.returnedFeasible = returnedKnown && returnedFeasible;
-    result.returnedIsChosen = returnedPhysical == chosen.physical;
+    checkReturnedPoint(result, evaluator, map);
     say("optimiser: " + result.outcome.status + "; best evaluation: stream " + std::to_string(chosen.stream) +
         " step " + std::to_string(chosen.step) + (chosen.evaluation.feasible() ? " (feasible)" : " (infeasible)"));
 
@@ -161,7 +179,8 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& o) {
     say("re-checking the chosen point on the whole record and " + std::to_string(n + 1) +
         " finite-difference runs for identifiability");
     result.finiteDifferenceStep = spec.optimiser.finiteDifferenceStep;
-    const ChosenPointRuns runs = simulateAroundChosenPoint(problem, chosen.physical, result.finiteDifferenceStep, o.jobs);
+    const ChosenPointRuns runs =
+        simulateAroundChosenPoint(problem, chosen.physical, result.finiteDifferenceStep, o.jobs);
     const PointSimulation initialSim = initialRun.get();
     if (!initialSim.ok) throw ComputationError("the initial model failed: " + initialSim.failure);
     if (!runs.whole.ok) throw ComputationError("the chosen point failed on the whole record: " + runs.whole.failure);
@@ -176,27 +195,11 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& o) {
     result.calibrated = runs.whole.targets;
     result.acceptance = judgeAcceptance(result.calibrated, measured, tol);
     const CalibrationAcceptance& acc = result.acceptance;
-    result.warnings = result.identifiability.warnings;
-    if (!returnedKnown || !returnedFeasible)
-        result.warnings.push_back("the optimiser's returned point was " +
-                                  std::string(returnedKnown ? "infeasible" : "not among the evaluations") +
-                                  ": the best feasible evaluation kept by forkbench is reported instead");
-    if (std::fabs(acc.pk1Error_pct) > tol.pk1_pct)
-        result.warnings.push_back("pk1 misses its tolerance: the objective could not be brought within " +
-                                  formatNumber(tol.pk1_pct) + " %");
-    for (const auto& w : result.identifiabilityUsed->warnings) result.warnings.push_back(w);
+    result.warnings = calibrationWarnings(result, tol);
     result.evaluations = static_cast<int>(evaluator.points().size());
     const nlohmann::json resultJson = calibrationJson(result, map, spec, measured);
 
-    CalibrationRunSummary summary;
-    summary.feasible = acc.feasible;
-    summary.evaluations = result.evaluations;
-    summary.simulated = evaluator.simulated();
-    summary.reused = evaluator.reused();
-    summary.pk1Error_pct = acc.pk1Error_pct;
-    summary.pk2Error_pct = acc.pk2Error_pct;
-    summary.pitchError_pct = acc.pitchError_pct;
-    summary.status = result.outcome.status;
+    CalibrationRunSummary summary = summarise(result, evaluator);
     const long allSteps = evaluator.integratorSteps() + initialSim.steps + runs.integratorSteps();
     summary.wallTime_s = clock.elapsed_s();
     writeJsonFile((out / "timing.json").string(),
