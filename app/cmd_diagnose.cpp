@@ -1,6 +1,7 @@
 #include "app/cli_options.h"
 #include "app/commands.h"
 #include "diagnosis/band_split_residual.h"
+#include "diagnosis/diagnosis_candidate.h"
 #include "diagnosis/diagnosis_run.h"
 #include "diagnosis/diagnosis_settings.h"
 #include "common/number_format.h"
@@ -73,7 +74,8 @@ void addDiagnoseCommand(CLI::App& root, CommandAction& action) {
     addJobsOption(*cmd, args->jobs, "threads: candidates are calibrated in parallel");
     addMaxEvalsOption(*cmd, args->maxEvaluations, "evaluations per model (default " + std::to_string(kS.fullEvaluations) + ", " +
                                                        std::to_string(kS.fastEvaluations) + " with --fast); the base model's fit then takes " +
-                                                       polishText() + " more from its best point with a 1 % first step");
+                                                       polishText() + " more from its best point with a " +
+                                                       num(100 * kS.warmBaseUnit * CandidateFitOptions{}.initialStep) + " % first step");
     cmd->add_flag("--fast", args->fast,
                   num(kS.fastRecord_s) +
                       " s record (holds the pk1 and pk2 windows), two base parameters, coarser tolerance, fewer "

@@ -4,9 +4,9 @@
 //
 //   ./build/benchmarks/bump_run_benchmark [vehicle.json] [test folder] [runs]
 #include "measurement/simulation.h"
+#include "common/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -24,9 +24,9 @@ int main(int argc, char** argv) {
     std::vector<double> ratios;
     SimulationOutcome last;
     for (int i = 0; i < runs; ++i) {
-        const auto start = std::chrono::steady_clock::now();
+        const Stopwatch stopwatch;
         last = simulateBumpTest(vehicle, test, options);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double wall = stopwatch.elapsed_s();
         ratios.push_back(wall / last.run.simulatedTime_s);
         std::printf("run %d: %.3f s wall for %.2f s simulated (%.3f s/s), %ld steps\n", i + 1, wall,
                     last.run.simulatedTime_s, ratios.back(), last.run.steps);

@@ -14,9 +14,9 @@
 #include "calibration/parameter_map.h"
 #include "measurement/pitch_identification.h"
 #include "common/errors.h"
+#include "common/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -31,10 +31,6 @@ namespace {
 const std::string kVehicle = std::string(FORKBENCH_DATA_DIR) + "/vehicles/traigo80/vehicle.json";
 const std::string kDataset = std::string(FORKBENCH_DATA_DIR) + "/tests/traigo80-bump-11kmh";
 
-double seconds(std::chrono::steady_clock::time_point since) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 void timeOneEvaluation() {
     const VehicleSpec vehicle = readVehicleSpec(kVehicle);
     const MeasuredDataset dataset = readMeasuredDataset(kDataset);
@@ -42,15 +38,15 @@ void timeOneEvaluation() {
     const ParameterMap map(spec, vehicle);
     const CalibrationProblem problem(vehicle, dataset.test, calcMeasuredTargets(dataset, vehicle.wheelbase_m()), map,
                                      spec, ObjectiveKind::Published);
-    auto t0 = std::chrono::steady_clock::now();
+    Stopwatch stopwatch;
     const SimulationOutcome o = problem.simulate(map.initialPhysical(), false);
-    const double evaluation = seconds(t0);
-    t0 = std::chrono::steady_clock::now();
+    const double evaluation = stopwatch.elapsed_s();
+    stopwatch.restart();
     identifyPitchAndBounce(o.run.channels, o.windows.frontImpact_s, {o.windows.frontImpact_s, o.windows.rearImpact_s});
-    const double estimator = seconds(t0);
-    t0 = std::chrono::steady_clock::now();
+    const double estimator = stopwatch.elapsed_s();
+    stopwatch.restart();
     problem.simulate(map.initialPhysical(), true);
-    const double whole = seconds(t0);
+    const double whole = stopwatch.elapsed_s();
     std::printf("one evaluation: %.2f s wall (record %.2f s of %.2f s, %ld steps); of which the signal pitch "
                 "estimator %.3f s; whole record %.2f s\n",
                 evaluation, problem.evaluationTest().record_length_s, problem.test().record_length_s, o.run.steps,
@@ -92,9 +88,9 @@ int main(int argc, char** argv) {
         for (int r = 0; r < runs; ++r) {
             options.outFolder = base + "/run" + std::to_string(r);
             std::filesystem::remove_all(options.outFolder);
-            const auto t0 = std::chrono::steady_clock::now();
+            const Stopwatch stopwatch;
             const CalibrationRunSummary s = runCalibration(options);
-            walls.push_back(seconds(t0));
+            walls.push_back(stopwatch.elapsed_s());
             std::printf("run %d: %.1f s wall, %d evaluations, pk1 %+.2f %%, pk2 %+.2f %%, pitch %+.2f %% (%s)\n", r + 1,
                         walls.back(), s.evaluations, s.pk1Error_pct, s.pk2Error_pct, s.pitchError_pct,
                         s.status.c_str());

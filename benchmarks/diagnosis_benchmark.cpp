@@ -6,9 +6,9 @@
 // Every run starts from an empty output folder; the last one's stays. Prints each run (wall time, evaluations, the
 // verdict and its held-out gain) and the median wall time.
 #include "diagnosis/diagnosis_run.h"
+#include "common/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -40,9 +40,9 @@ int main(int argc, char** argv) {
         o.outFolder = out;
         o.jobs = jobs;
         o.fast = fast;
-        const auto t0 = std::chrono::steady_clock::now();
+        const Stopwatch stopwatch;
         const DiagnosisRunSummary s = runDiagnosis(o);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double wall = stopwatch.elapsed_s();
         walls.push_back(wall);
         std::printf("run %d: %.1f s wall, %d evaluations over %d candidates, verdict %s (held-out gain %.2f %%)\n", r + 1,
                     wall, s.evaluations, s.candidates, s.cause.c_str(), s.gain_pct);

@@ -10,9 +10,9 @@
 // (two turning points in three samples). Prints every run and the median wall time.
 #include "loads/durability_analysis.h"
 #include "loads/time_history.h"
+#include "common/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -57,10 +57,6 @@ std::vector<double> makeLoadSignal(std::size_t samples, unsigned seed, bool whit
 
 double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
@@ -95,7 +91,7 @@ int main(int argc, char** argv) {
 
     std::vector<double> times, cpuTimes;
     for (int run = 0; run < runs; ++run) {
-        const auto start = std::chrono::steady_clock::now();
+        const Stopwatch stopwatch;
         const double cpuStart = cpuSeconds();
         std::size_t reversals = 0, rows = 0;
         double del3 = 0;
@@ -105,7 +101,7 @@ int main(int argc, char** argv) {
             rows += r.cycles.size();
             del3 += r.del[0];
         }
-        times.push_back(secondsSince(start));
+        times.push_back(stopwatch.elapsed_s());
         cpuTimes.push_back(cpuSeconds() - cpuStart);
         std::printf("  run %d: %.3f s wall, %.3f s CPU (%zu turning points, %zu rainflow rows, sum DEL3 %.6g)\n",
                     run + 1, times.back(), cpuTimes.back(), reversals, rows, del3);
@@ -118,9 +114,9 @@ int main(int argc, char** argv) {
         const std::string path =
             (std::filesystem::temp_directory_path() / "forkbench_loads_benchmark.csv").string();
         writeTimeHistoryCsv(path, history);
-        const auto start = std::chrono::steady_clock::now();
+        const Stopwatch stopwatch;
         const TimeHistory back = readTimeHistoryCsv(path);
-        std::printf("CSV parsing (separate, once): %.3f s for %zu x %zu values\n", secondsSince(start),
+        std::printf("CSV parsing (separate, once): %.3f s for %zu x %zu values\n", stopwatch.elapsed_s(),
                     back.channels.size(), back.sampleCount());
         std::filesystem::remove(path);
     }

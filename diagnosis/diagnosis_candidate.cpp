@@ -1,4 +1,5 @@
 #include "diagnosis/diagnosis_candidate.h"
+#include "diagnosis/diagnosis_settings.h"
 #include "bench/extensions/model_extension.h"
 #include "calibration/optimizer.h"
 #include "measurement/simulation.h"
@@ -16,14 +17,6 @@ namespace forkbench {
 namespace {
 // Objective of a failed simulation: far above any residual of a running model, (m/s^2)^2.
 constexpr double kFailureObjective = 1e6;
-/// A candidate's base parameters start at the base fit, which they need only follow, and
-/// the residual is sharp in them: the ground-contact stiffness sets when a lifted axle
-/// lands, and 5 % on it multiplied a candidate's residual mean square by 3 to 6 (its
-/// valley is about 2 % wide). At unit 1 (COBYLA's first step 0.5: 65 %) half of a
-/// candidate's evaluations went to such probes; at 0.02 the first step is 1 %, the
-/// extension's own parameters get those evaluations, and the base ones can still follow
-/// by 1 % per iteration.
-constexpr double kWarmBaseUnit = 0.02;
 
 }  // namespace
 
@@ -31,7 +24,7 @@ CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& base
                                std::string extension)
     : base_(base), baseMap_(baseMap), extension_(std::move(extension)) {
     coordinates_ =
-        baseMap.coordinates(warmStart, LinearScaling::QuarterRange, extension_.empty() ? 1.0 : kWarmBaseUnit);
+        baseMap.coordinates(warmStart, LinearScaling::QuarterRange, extension_.empty() ? 1.0 : kDiagnosisSettings.warmBaseUnit);
     for (std::size_t i = 0; i < baseMap.size(); ++i) {
         const BoundParameter& b = baseMap.parameters()[i];
         DiagnosisParameter p;
@@ -106,7 +99,7 @@ std::vector<std::vector<double>> screeningDesign(const CandidateModel& model) {
         design.push_back(zTypical);
         for (std::size_t i = 0; i < zTypical.size(); ++i) {
             if (!model.parameters()[i].extension) continue;
-            for (double level : kScreeningLevels) {
+            for (double level : kDiagnosisSettings.screeningLevels) {
                 std::vector<double> z = zTypical;
                 z[i] = lower[i] + level * (upper[i] - lower[i]);
                 design.push_back(z);
@@ -243,11 +236,11 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
         fit.status = outcome.status;
         if (options.polishEvaluations > 0 && haveBest) {
             // From its best point with a warm start's first step: in the residual's narrow
-            // valleys (kWarmBaseUnit), a first step of 0.5 ends before it has found their floor.
+            // valleys (DiagnosisSettings::warmBaseUnit), a first step of 0.5 ends before it has found their floor.
             problem.start = model.toOptimiser(best.physical);
             settings.maxEvaluations = options.polishEvaluations;
-            settings.initialStep = options.initialStep * kWarmBaseUnit;
-            settings.xTolerance = options.xTolerance * kWarmBaseUnit;
+            settings.initialStep = options.initialStep * kDiagnosisSettings.warmBaseUnit;
+            settings.xTolerance = options.xTolerance * kDiagnosisSettings.warmBaseUnit;
             fit.status += "; polish: " + makeOptimizer("cobyla")->minimize(problem, settings).status;
         }
     }

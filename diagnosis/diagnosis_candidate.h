@@ -6,7 +6,7 @@
 /// EvaluationHistory. Optimiser coordinates (ParameterCoordinate, parameter_map.h, with
 /// LinearScaling::QuarterRange): ln(x / x0) / unit for log-scaled parameters,
 /// (x - x0) / (unit range / 4) for linear ones, so every coordinate moves by order one
-/// (unit 1), except a candidate's warm-started base parameters (unit kWarmBaseUnit). The
+/// (unit 1), except a candidate's warm-started base parameters (unit DiagnosisSettings::warmBaseUnit). The
 /// base parameters' names, bounds and scales are the ParameterMap's; the extension's come
 /// from the extension catalogue (bench/extensions/model_extension.h).
 #include "bench/vehicle_spec.h"
@@ -102,7 +102,7 @@ struct CandidateFit {
 /// (a soft battery: 0.59 vs 0.32 at the base fit's, 0.15 at the file's, (m/s^2)^2). At
 /// each base start: the extension neutral, at the catalogue's typical effect, and that
 /// typical effect with each added parameter alone moved to 1/8, 1/4, 3/8, 5/8, 3/4 and 7/8
-/// of its range (kScreeningLevels; log-scaled ones geometrically). Around the typical
+/// of its range (DiagnosisSettings::screeningLevels; log-scaled ones geometrically). Around the typical
 /// effect, not the neutral point: from neutral, some parameters do nothing (play does not
 /// matter to a battery held by friction). Why so dense: where a parameter sets when a body
 /// lands, its valley is a tenth to a sixth of the range wide, and a local fit started
@@ -115,7 +115,6 @@ struct CandidateFit {
 /// parameters).
 /// 4 + 12k points for k added parameters, the first z = 0; the base model's design is
 /// that one point.
-inline constexpr double kScreeningLevels[] = {0.125, 0.25, 0.375, 0.625, 0.75, 0.875};
 std::vector<std::vector<double>> screeningDesign(const CandidateModel& model);
 
 /// Simulates one point on data.evalTest (no modes); ComputationError (also an exhausted

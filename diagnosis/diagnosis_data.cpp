@@ -1,4 +1,5 @@
 #include "diagnosis/diagnosis_data.h"
+#include "diagnosis/diagnosis_settings.h"
 #include "measurement/run_alignment.h"
 #include "common/errors.h"
 
@@ -26,8 +27,8 @@ DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase
     d.evalTest = d.test;
     if (evalRecord_s > 0 && evalRecord_s < d.test.record_length_s)
         d.evalTest.record_length_s = std::round(evalRecord_s * d.test.sample_rate_hz) / d.test.sample_rate_hz;
-    const double begin_s = d.windows.frontImpact_s - 0.05;
-    const double end_s = std::min(d.windows.rearImpact_s + windowEndAfterRear_s, d.evalTest.record_length_s - 0.05);
+    const double begin_s = d.windows.frontImpact_s - kDiagnosisSettings.windowBeginBeforeFront_s;
+    const double end_s = std::min(d.windows.rearImpact_s + windowEndAfterRear_s, d.evalTest.record_length_s - kDiagnosisSettings.recordEndMargin_s);
     if (!(begin_s >= 0 && end_s > d.windows.rearImpact_s + 0.2)) {
         std::ostringstream msg;
         msg << d.test.folder << "/test.json: the diagnosis window [" << begin_s << ", " << end_s
@@ -49,8 +50,8 @@ DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase
     d.heldoutAverage = averageRuns(even);
     d.split.samples = d.evalTest.sampleCount();
     d.split.top_hz = d.test.lowpass_hz;  // above it the rig's filter leaves no signal to compare
-    d.split.quietBegin_s = 0.05;
-    d.split.quietEnd_s = d.windows.frontImpact_s - 0.1;
+    d.split.quietBegin_s = kDiagnosisSettings.quietBegin_s;
+    d.split.quietEnd_s = d.windows.frontImpact_s - kDiagnosisSettings.quietEndBeforeFront_s;
     d.fitBands = splitBands(odd, d.split);
     d.heldoutBands = splitBands(even, d.split);
     for (const TimeHistory* r : even) d.heldoutRunBands.push_back(splitBands({r}, d.split));

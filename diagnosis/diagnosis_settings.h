@@ -4,13 +4,11 @@
 /// are built from these values. The method itself: docs/design.md.
 ///
 /// Lives elsewhere, with the code that uses it:
-///   - the screening levels of each added parameter (1/8, 1/4, 3/8, 5/8, 3/4, 7/8 of its
-///     range): kScreeningLevels, diagnosis_candidate.h;
-///   - the first step of a warm start and of the base model's polish (1 % in ln K):
-///     kWarmBaseUnit, diagnosis_candidate.cpp;
 ///   - the band split (40 Hz, octaves up to the rig's low-pass): BandSplitSettings,
 ///     band_split_residual.h;
 ///   - the base parameters: data/diagnosis/base-parameters*.json (diagnosis_base_parameters.h).
+
+#include <array>
 
 namespace forkbench {
 
@@ -76,6 +74,35 @@ struct DiagnosisSettings {
     int evidenceChannels = 3;
     int evidenceSymptoms = 4;
     double explainedFraction = 0.5;
+
+    /// A candidate's base parameters start at the base fit, which they need only follow, and
+    /// the residual is sharp in them: the ground-contact stiffness sets when a lifted axle
+    /// lands, and 5 % on it multiplied a candidate's residual mean square by 3 to 6 (its
+    /// valley is about 2 % wide). At optimiser unit 1 (COBYLA's first step 0.5: 65 %) half
+    /// of a candidate's evaluations went to such probes; at this unit the first step is 1 %,
+    /// the extension's own parameters get those evaluations, and the base ones can still
+    /// follow by 1 % per iteration. The base model's polish takes the same first step.
+    double warmBaseUnit = 0.02;
+
+    /// Where each added parameter is screened alone, as fractions of its optimiser range
+    /// (log-scaled ones geometrically): where a parameter sets when a body lands, its valley
+    /// is a tenth to a sixth of the range wide, so quartiles missed it; the middle is left
+    /// out for the evaluations it costs. The measured cases: screeningDesign,
+    /// diagnosis_candidate.h.
+    std::array<double, 6> screeningLevels{0.125, 0.25, 0.375, 0.625, 0.75, 0.875};
+
+    /// The compared window opens this long before the front impact [s], so the rising edge
+    /// of the first impact is compared whole (as the calibration's signal objective,
+    /// calibration_settings.h), and closes at least this long before the end of the
+    /// evaluated record [s], where the zero-phase filters' end effects live.
+    double windowBeginBeforeFront_s = 0.05;
+    double recordEndMargin_s = 0.05;
+
+    /// The high band's noise floor is read on the quiet approach: from this long after the
+    /// record's start (past the filters' start-up) to this long before the front impact
+    /// (before the obstacle's first touch, with room for the runs' alignment) [s].
+    double quietBegin_s = 0.05;
+    double quietEndBeforeFront_s = 0.1;
 
     /// Significant digits of the numbers in evidence, progress and method texts; BICs,
     /// which differ in their last digits, with more.

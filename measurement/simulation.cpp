@@ -4,8 +4,8 @@
 #include "measurement/obstacle_clearance.h"
 #include "bench/static_equilibrium.h"
 #include "common/errors.h"
+#include "common/stopwatch.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -21,7 +21,7 @@ double pitchOf(const std::vector<Mode>& modes) {
 
 SimulationOutcome simulateBumpTest(const VehicleSpec& vehicle, const TestDefinition& test,
                                    const SimulationOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch stopwatch;
     checkObstacleBelowTyreRadii(vehicle, test);
     const ForkliftModel model(vehicle, test.obstacle);
     SimulationOutcome out;
@@ -50,7 +50,7 @@ SimulationOutcome simulateBumpTest(const VehicleSpec& vehicle, const TestDefinit
     } else {
         out.pitchSignalError = "not requested (SimulationOptions::identifyPitchSignal)";
     }
-    out.wallTime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.wallTime_s = stopwatch.elapsed_s();
     return out;
 }
 
