@@ -1,7 +1,6 @@
 #include "bench/mass_properties.h"
 
 #include "common/errors.h"
-#include "common/named_choice.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -20,13 +19,6 @@ std::string toString(PartShape shape) {
     case PartShape::Mesh: return "mesh";
     }
     throw std::logic_error("PartShape out of range");
-}
-
-PartShape parsePartShape(const std::string& name) {
-    const auto shape =
-        findNamed(name, {PartShape::Box, PartShape::Cylinder, PartShape::Tube, PartShape::Point, PartShape::Mesh});
-    if (!shape) throw InputError("unknown part shape \"" + name + "\"");
-    return *shape;
 }
 
 MassProperties calcSolidMassProperties(const SolidPart& part) {

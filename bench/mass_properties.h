@@ -21,8 +21,6 @@ struct MassProperties {
 /// (a lumped mass without own inertia) or "mesh" (a closed triangle mesh).
 enum class PartShape { Box, Cylinder, Tube, Point, Mesh };
 std::string toString(PartShape shape);
-/// @throws InputError for a name that is no part shape.
-PartShape parsePartShape(const std::string& name);
 
 /// A homogeneous solid with its own mass. `axis` (0, 1, 2 = x, y, z) is the symmetry
 /// axis of a cylinder or tube; a box's edges are along x, y, z.

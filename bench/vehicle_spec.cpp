@@ -27,12 +27,6 @@ std::string toString(DriveControl control) {
     throw std::logic_error("DriveControl out of range");
 }
 
-DriveControl parseDriveControl(const std::string& name) {
-    const auto control = findNamed(name, {DriveControl::SpeedController, DriveControl::PrescribedSpin});
-    if (!control) throw InputError("unknown drive control \"" + name + "\"");
-    return *control;
-}
-
 std::string toString(Excitation excitation) {
     switch (excitation) {
     case Excitation::Contact: return "contact";

@@ -21,8 +21,6 @@ struct BodySpec {
 /// "pin" (1, about `axis`), "translation" (3).
 enum class JointType { Free, Weld, Pin, Translation };
 std::string toString(JointType type);
-/// @throws InputError for a name that is no joint type.
-JointType parseJointType(const std::string& name);
 
 /// A mobilizer between two bodies. Frames: both sides at `location_m`, aligned with the
 /// vehicle frame (a pin's axis is `axis`).
@@ -44,8 +42,6 @@ struct JointSpec {
 /// friction and play in x-y: a body resting on a flange).
 enum class BushingLawType { Linear, DeadBand, Progressive, Support };
 std::string toString(BushingLawType law);
-/// @throws InputError for a name that is no bushing law.
-BushingLawType parseBushingLawType(const std::string& name);
 
 /// Parameters of a 6-dof bushing.
 struct BushingLawSpec {
@@ -97,15 +93,11 @@ struct LugreFrictionSpec {
 /// ContactLawSpec's K, m, Cmax, dmax) or "tmeasy" (`tmeasy`; K, m, dmax unused).
 enum class NormalLaw { Impact, Tmeasy };
 std::string toString(NormalLaw law);
-/// @throws InputError for a name that is no normal law.
-NormalLaw parseNormalLaw(const std::string& name);
 
 /// A contact's friction law, by its name in the vehicle file: "coulomb" (Adams' smooth
 /// Coulomb curve: ContactLawSpec's v_s, v_d) or "lugre" (`lugre`).
 enum class FrictionLaw { Coulomb, Lugre };
 std::string toString(FrictionLaw law);
-/// @throws InputError for a name that is no friction law.
-FrictionLaw parseFrictionLaw(const std::string& name);
 
 /// The normal law (IMPACT or TMeasy) and the friction law (smooth Coulomb or LuGre) of
 /// one contact function.
@@ -158,8 +150,6 @@ struct SensorSpec {
 /// itself prescribed, drive_motion.h).
 enum class DriveControl { SpeedController, PrescribedSpin };
 std::string toString(DriveControl control);
-/// @throws InputError for a name that is no drive control.
-DriveControl parseDriveControl(const std::string& name);
 
 /// Run-up before the record: driven wheels follow v(t) = V (3 s^2 - 2 s^3), s = t/ramp,
 /// then the speed is held for `settle_s` so transients decay.

@@ -23,12 +23,6 @@ std::string toString(JointType type) {
     throw std::logic_error("JointType out of range");
 }
 
-JointType parseJointType(const std::string& name) {
-    const auto type = findNamed(name, {JointType::Free, JointType::Weld, JointType::Pin, JointType::Translation});
-    if (!type) throw InputError("unknown joint type \"" + name + "\"");
-    return *type;
-}
-
 namespace {
 
 Vec3d readDirection(const JsonObject& o, const std::string& key) {

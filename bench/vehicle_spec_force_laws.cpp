@@ -19,13 +19,6 @@ std::string toString(BushingLawType law) {
     throw std::logic_error("BushingLawType out of range");
 }
 
-BushingLawType parseBushingLawType(const std::string& name) {
-    const auto law = findNamed(name, {BushingLawType::Linear, BushingLawType::DeadBand, BushingLawType::Progressive,
-                                      BushingLawType::Support});
-    if (!law) throw InputError("unknown bushing law \"" + name + "\"");
-    return *law;
-}
-
 std::string toString(NormalLaw law) {
     switch (law) {
     case NormalLaw::Impact: return "impact";
@@ -34,24 +27,12 @@ std::string toString(NormalLaw law) {
     throw std::logic_error("NormalLaw out of range");
 }
 
-NormalLaw parseNormalLaw(const std::string& name) {
-    const auto law = findNamed(name, {NormalLaw::Impact, NormalLaw::Tmeasy});
-    if (!law) throw InputError("unknown normal law \"" + name + "\"");
-    return *law;
-}
-
 std::string toString(FrictionLaw law) {
     switch (law) {
     case FrictionLaw::Coulomb: return "coulomb";
     case FrictionLaw::Lugre: return "lugre";
     }
     throw std::logic_error("FrictionLaw out of range");
-}
-
-FrictionLaw parseFrictionLaw(const std::string& name) {
-    const auto law = findNamed(name, {FrictionLaw::Coulomb, FrictionLaw::Lugre});
-    if (!law) throw InputError("unknown friction law \"" + name + "\"");
-    return *law;
 }
 
 namespace {

@@ -23,12 +23,6 @@ std::string toString(ObstacleShape shape) {
     throw std::logic_error("ObstacleShape out of range");
 }
 
-ObstacleShape parseObstacleShape(const std::string& name) {
-    const auto shape = findNamed(name, {ObstacleShape::Trapezoid, ObstacleShape::Profile, ObstacleShape::Mesh});
-    if (!shape) throw InputError("unknown obstacle shape \"" + name + "\"");
-    return *shape;
-}
-
 std::size_t TestDefinition::sampleCount() const {
     return static_cast<std::size_t>(std::llround(record_length_s * sample_rate_hz));
 }

@@ -12,8 +12,6 @@ namespace forkbench {
 /// ("mesh": cut at mid-width, bench/obstacle_section.h).
 enum class ObstacleShape { Trapezoid, Profile, Mesh };
 std::string toString(ObstacleShape shape);
-/// @throws InputError for a name that is no obstacle shape.
-ObstacleShape parseObstacleShape(const std::string& name);
 
 /// The obstacle crossed at right angles.
 struct ObstacleDefinition {
