@@ -104,6 +104,29 @@ struct DiagnosisSettings {
     double quietBegin_s = 0.05;
     double quietEndBeforeFront_s = 0.1;
 
+    /// The high-frequency burst symptom: the measured minus the simulated RMS in the band
+    /// burstLow_hz .. burstHigh_hz (from the band split's 40 Hz, above every body mode, to
+    /// below the rig's low-pass, 400 Hz in the bundled datasets; zero-phase, transitions of
+    /// burstTransition_hz) over
+    /// burstSpan_s after each impact, the time a knock or a rattle rings there before the
+    /// band's energy falls to the run-up's level.
+    double burstLow_hz = 40;
+    double burstHigh_hz = 300;
+    double burstTransition_hz = 10;
+    double burstSpan_s = 0.15;
+
+    /// The unexplained-spectral-line symptom: a local maximum of a measured channel's PSD
+    /// between lineMin_hz (below it the record after the impact holds too few cycles) and
+    /// lineMax_hz (the high band's knocks are broadband, not lines), at least lineProminence
+    /// times (10 dB) the median of its neighbourhood, and further than lineModeTolerance
+    /// (relative) from every linearised mode of the model (maxModeFrequency_hz covers them);
+    /// the strongest linesPerChannel per channel are reported.
+    double lineMin_hz = 1;
+    double lineMax_hz = 60;
+    double lineProminence = 10;
+    double lineModeTolerance = 0.10;
+    int linesPerChannel = 3;
+
     /// Significant digits of the numbers in evidence, progress and method texts; BICs,
     /// which differ in their last digits, with more.
     int textDigits = 3;

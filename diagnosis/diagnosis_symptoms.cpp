@@ -1,4 +1,5 @@
 #include "diagnosis/diagnosis_symptoms.h"
+#include "diagnosis/diagnosis_settings.h"
 #include "measurement/feature_spectra.h"
 #include "measurement/free_fall.h"
 #include "loads/fir_filter.h"
@@ -9,9 +10,7 @@
 namespace forkbench {
 
 namespace {
-constexpr double kBurstLow_hz = 40, kBurstHigh_hz = 300, kBurstTransition_hz = 10, kBurstSpan_s = 0.15;
-constexpr double kLineMin_hz = 1, kLineMax_hz = 60, kLineProminence = 10, kLineModeTolerance = 0.10;
-constexpr int kLinesPerChannel = 3;
+constexpr const DiagnosisSettings& kS = kDiagnosisSettings;
 
 bool isHubZ(const std::string& name) {
     return name.size() == 5 && name.substr(2) == "_az" && name != "CH_az" && name != "SE_az";
@@ -62,13 +61,13 @@ std::vector<Symptom> analyseResiduals(const DiagnosisData& d, const TimeHistory&
 
         const std::vector<double> s(sv.begin(), sv.begin() + static_cast<long>(n));
         const std::vector<double> mm(mv.begin(), mv.begin() + static_cast<long>(n));
-        const double centre = 0.5 * (kBurstLow_hz + kBurstHigh_hz), width = kBurstHigh_hz - kBurstLow_hz;
-        const std::vector<double> hs = bandpassZeroPhase(s, fs, centre, width, kBurstTransition_hz);
-        const std::vector<double> hm = bandpassZeroPhase(mm, fs, centre, width, kBurstTransition_hz);
+        const double centre = 0.5 * (kS.burstLow_hz + kS.burstHigh_hz), width = kS.burstHigh_hz - kS.burstLow_hz;
+        const std::vector<double> hs = bandpassZeroPhase(s, fs, centre, width, kS.burstTransition_hz);
+        const std::vector<double> hm = bandpassZeroPhase(mm, fs, centre, width, kS.burstTransition_hz);
         out.push_back({"hf_burst_excess_front", name,
-                       bandRms(hm, t, tf, tf + kBurstSpan_s) - bandRms(hs, t, tf, tf + kBurstSpan_s), "m/s^2"});
+                       bandRms(hm, t, tf, tf + kS.burstSpan_s) - bandRms(hs, t, tf, tf + kS.burstSpan_s), "m/s^2"});
         out.push_back({"hf_burst_excess_rear", name,
-                       bandRms(hm, t, tr, tr + kBurstSpan_s) - bandRms(hs, t, tr, tr + kBurstSpan_s), "m/s^2"});
+                       bandRms(hm, t, tr, tr + kS.burstSpan_s) - bandRms(hs, t, tr, tr + kS.burstSpan_s), "m/s^2"});
 
         if (isHubZ(name)) {
             const auto fm = findFreeFallPlateaus(t, mm);
@@ -86,21 +85,21 @@ std::vector<Symptom> analyseResiduals(const DiagnosisData& d, const TimeHistory&
         std::vector<std::pair<double, double>> lines;  // density, frequency
         for (std::size_t k = 2; k + 2 < p.frequency_hz.size(); ++k) {
             const double f = p.frequency_hz[k];
-            if (f < kLineMin_hz || f > kLineMax_hz) continue;
+            if (f < kS.lineMin_hz || f > kS.lineMax_hz) continue;
             const double v = p.density[k];
             if (!(v > p.density[k - 1] && v >= p.density[k + 1])) continue;
             std::vector<double> local;
             for (std::size_t j = (k > 10 ? k - 10 : 0); j < std::min(p.density.size(), k + 11); ++j)
                 local.push_back(p.density[j]);
             std::nth_element(local.begin(), local.begin() + static_cast<long>(local.size() / 2), local.end());
-            if (!(v >= kLineProminence * local[local.size() / 2])) continue;
+            if (!(v >= kS.lineProminence * local[local.size() / 2])) continue;
             bool explained = false;
             for (const Mode& mode : modes)
-                explained = explained || std::abs(mode.frequency_hz - f) <= kLineModeTolerance * f;
+                explained = explained || std::abs(mode.frequency_hz - f) <= kS.lineModeTolerance * f;
             if (!explained) lines.push_back({v, f});
         }
         std::sort(lines.begin(), lines.end(), [](auto& a, auto& b) { return a.first > b.first; });
-        for (std::size_t i = 0; i < lines.size() && i < kLinesPerChannel; ++i)
+        for (std::size_t i = 0; i < lines.size() && i < static_cast<std::size_t>(kS.linesPerChannel); ++i)
             out.push_back({"unexplained_spectral_line", name, lines[i].second, "Hz"});
     }
     return out;
