@@ -15,11 +15,9 @@ namespace forkbench::app {
 namespace {
 constexpr const DiagnosisSettings& kS = kDiagnosisSettings;
 
-std::string num(double x) { return formatSignificant(x, kS.textDigits); }
-
 /// As num, with the exponent unpadded: "1e-5", not "1e-05".
 std::string shortNum(double x) {
-    std::string text = num(x);
+    std::string text = numberText(x);
     const std::size_t e = text.find('e');
     if (e == std::string::npos) return text;
     std::size_t digits = e + 1;
@@ -38,7 +36,7 @@ std::string diagnoseHelp() {
            "calibrate the base model (ground-contact stiffness per axle, and damping per axle without --fast; every "
            "simulation at integrator accuracy " + shortNum(kS.evaluationAccuracy) +
            ", or the vehicle file's if finer) by least squares of every channel against the odd runs, below " +
-           num(BandSplitSettings{}.split_hz) +
+           numberText(BandSplitSettings{}.split_hz) +
            " Hz sample by sample against their average, above it by the envelope of their energy in each octave up "
            "to the rig's low-pass (knocks and rattle are compared by energy, not phase; the octaves keep how sharp "
            "an impact is); turn its residuals into named symptoms (residual RMS, peak errors, high-frequency bursts "
@@ -46,12 +44,19 @@ std::string diagnoseHelp() {
            "impact timing scatter); calibrate every applicable extension of the catalogue with the same base "
            "parameters, warm-started from the base; measure each on the even runs, which no fit sees. The verdict "
            "is the extension with the lowest BIC on the held-out residual if it beats the base model's, gains at "
-           "least " + num(kS.minimumGain_pct) +
+           "least " + numberText(kS.minimumGain_pct) +
            " % and its reduction of the held-out runs' mean square residuals passes a paired one-sided t test at " +
-           num(100 * kS.falseAlarm) +
+           numberText(100 * kS.falseAlarm) +
            " % / (candidates) (Bonferroni); else none. The measured pitch frequency in the targets is the "
            "damped-sine fit of the band-passed hub signals. Writes diagnosis.json, vehicle.extended.json, "
            "timing.json, baseline/ and candidates/<id>/ (history.csv, calibration.json, vehicle.calibrated.json).";
+}
+
+std::string maxEvalsHelp() {
+    const double firstStep_pct = 100 * kS.warmBaseUnit * CandidateFitOptions{}.initialStep;
+    return "evaluations per model (default " + std::to_string(kS.fullEvaluations) + ", " +
+           std::to_string(kS.fastEvaluations) + " with --fast); the base model's fit then takes " + polishText() +
+           " more from its best point with a " + numberText(firstStep_pct) + " % first step";
 }
 
 int runDiagnose(DiagnosisRunOptions run) {
@@ -72,14 +77,11 @@ void addDiagnoseCommand(CLI::App& root, CommandAction& action) {
     addTestOption(*cmd, args->testFolder);
     addOutFolderOption(*cmd, args->outFolder);
     addJobsOption(*cmd, args->jobs, "threads: candidates are calibrated in parallel");
-    addMaxEvalsOption(*cmd, args->maxEvaluations, "evaluations per model (default " + std::to_string(kS.fullEvaluations) + ", " +
-                                                       std::to_string(kS.fastEvaluations) + " with --fast); the base model's fit then takes " +
-                                                       polishText() + " more from its best point with a " +
-                                                       num(100 * kS.warmBaseUnit * CandidateFitOptions{}.initialStep) + " % first step");
+    addMaxEvalsOption(*cmd, args->maxEvaluations, maxEvalsHelp());
     cmd->add_flag("--fast", args->fast,
-                  num(kS.fastRecord_s) +
+                  numberText(kS.fastRecord_s) +
                       " s record (holds the pk1 and pk2 windows), two base parameters, coarser tolerance, fewer "
-                  "evaluations");
+                      "evaluations");
     addResumeFlag(*cmd, args->resume, "each model's history.csv");
     addExcitationOption(*cmd, args->excitation, "with imposed, tyre_liftoff is a candidate");
     cmd->callback([args, &action] { action = [args] { return runDiagnose(*args); }; });

@@ -11,9 +11,6 @@ namespace {
 
 constexpr const DiagnosisSettings& kS = kDiagnosisSettings;
 
-std::string num(double x) { return formatSignificant(x, kS.textDigits); }
-std::string bic(double x) { return formatSignificant(x, kS.criterionDigits); }
-
 /// Channels the verdict improves most on held-out data.
 void channelLines(std::vector<std::string>& out, const DiagnosisData& data, const Assessment& base,
                   const Assessment& v) {
@@ -24,8 +21,8 @@ void channelLines(std::vector<std::string>& out, const DiagnosisData& data, cons
     for (std::size_t i = 0; i < static_cast<std::size_t>(kS.evidenceChannels) && i < drops.size() && drops[i].first < 0;
          ++i) {
         const std::size_t c = drops[i].second;
-        out.push_back("held-out " + data.channels[c] + " residual " + num(base.heldoutChannelRms[c]) + " -> " +
-                      num(v.heldoutChannelRms[c]) + " m/s^2");
+        out.push_back("held-out " + data.channels[c] + " residual " + numberText(base.heldoutChannelRms[c]) + " -> " +
+                      numberText(v.heldoutChannelRms[c]) + " m/s^2");
     }
 }
 
@@ -44,8 +41,8 @@ void explainedLines(std::vector<std::string>& out, const Assessment& base, const
     for (std::size_t i = 0; i < static_cast<std::size_t>(kS.evidenceSymptoms) && i < explained.size(); ++i) {
         const Symptom& b = base.symptoms[explained[i].second];
         const Symptom& e = v.symptoms[explained[i].second];
-        out.push_back("explains " + b.name + " on " + b.channel + ": " + num(b.value) + " -> " + num(e.value) + " " +
-                      b.unit);
+        out.push_back("explains " + b.name + " on " + b.channel + ": " + numberText(b.value) + " -> " +
+                      numberText(e.value) + " " + b.unit);
     }
 }
 
@@ -71,22 +68,22 @@ std::vector<std::string> evidenceLines(const DiagnosisData& data, const Assessme
     if (verdict) {
         const Assessment& v = *verdict;
         out.push_back("held-out residual (average of the " + std::to_string(data.heldoutRuns.size()) +
-                      " even runs, not fitted): " + num(baseRms) + " -> " + num(std::sqrt(v.heldoutMs)) +
-                      " m/s^2 RMS, gain " + num(v.gain_pct) + " %");
-        out.push_back("per held-out run gain " + num(v.runs.gain_pct.mean) + " +- " + num(v.runs.gain_pct.standardError) +
-                      " % (mean +- standard error over " + std::to_string(v.runMs.size()) +
-                      " runs); mean square lowered by " + num(v.runs.reduction.mean) + " +- " +
-                      num(v.runs.reduction.standardError) + " (m/s^2)^2, t = " + num(v.runs.t) + " > " +
-                      num(tCritical));
-        out.push_back("BIC " + bic(v.criterion) + " vs base " + bic(base.criterion) + " with " +
-                      std::to_string(v.model->addedParameterCount()) + " added parameter(s), N = " + num(nEff));
+                      " even runs, not fitted): " + numberText(baseRms) + " -> " + numberText(std::sqrt(v.heldoutMs)) +
+                      " m/s^2 RMS, gain " + numberText(v.gain_pct) + " %");
+        out.push_back("per held-out run gain " + numberText(v.runs.gain_pct.mean) + " +- " +
+                      numberText(v.runs.gain_pct.standardError) + " % (mean +- standard error over " + std::to_string(v.runMs.size()) +
+                      " runs); mean square lowered by " + numberText(v.runs.reduction.mean) + " +- " +
+                      numberText(v.runs.reduction.standardError) + " (m/s^2)^2, t = " + numberText(v.runs.t) + " > " +
+                      numberText(tCritical));
+        out.push_back("BIC " + criterionText(v.criterion) + " vs base " + criterionText(base.criterion) + " with " +
+                      std::to_string(v.model->addedParameterCount()) + " added parameter(s), N = " + numberText(nEff));
         channelLines(out, data, base, v);
         explainedLines(out, base, v);
     } else if (best) {
         out.push_back("no candidate earns its parameters on the held-out even runs: the best, " + best->id + ", gains " +
-                      num(best->gain_pct) + " % (per run " + num(best->runs.gain_pct.mean) + " +- " +
-                      num(best->runs.gain_pct.standardError) + " %, t = " + num(best->runs.t) + "), BIC " +
-                      bic(best->criterion) + " vs base " + bic(base.criterion));
+                      numberText(best->gain_pct) + " % (per run " + numberText(best->runs.gain_pct.mean) + " +- " +
+                      numberText(best->runs.gain_pct.standardError) + " %, t = " + numberText(best->runs.t) +
+                      "), BIC " + criterionText(best->criterion) + " vs base " + criterionText(base.criterion));
     } else {
         out.push_back("no candidate extension could be evaluated");
     }

@@ -13,8 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double x) { return formatSignificant(x, kDiagnosisSettings.textDigits); }
-
 /// "40-80 Hz, 80-160 Hz, 160-400 Hz" (or "40 Hz and above" with no top): the high bands
 /// whose envelopes the residual compares.
 std::string highBandsText(const BandSplitSettings& split) {
@@ -22,9 +20,9 @@ std::string highBandsText(const BandSplitSettings& split) {
     std::string text;
     for (std::size_t b = 0; b < edges.size(); ++b) {
         const bool top = b + 1 == edges.size();
-        text += (b ? ", " : "") + num(edges[b]);
-        if (!top) text += "-" + num(edges[b + 1]) + " Hz";
-        else text += split.top_hz > 0 ? "-" + num(split.top_hz) + " Hz" : " Hz and above";
+        text += (b ? ", " : "") + numberText(edges[b]);
+        if (!top) text += "-" + numberText(edges[b + 1]) + " Hz";
+        else text += split.top_hz > 0 ? "-" + numberText(split.top_hz) + " Hz" : " Hz and above";
     }
     return text;
 }
@@ -82,7 +80,7 @@ nlohmann::json calibrationJson(const DiagnosisResult& r, const Assessment& a) {
     return nlohmann::json{{"model", a.id.empty() ? "base" : a.id},
                           {"algorithm", "cobyla"},
                           {"objective", "mean square band-split residual of every channel against the odd runs (below " +
-                                            num(split.split_hz) + " Hz: sample by sample against their aligned "
+                                            numberText(split.split_hz) + " Hz: sample by sample against their aligned "
                                             "average; in each band of " + highBandsText(split) +
                                             ": the envelope of their mean band power, noise floor removed)"},
                           {"evaluations", a.fit.evaluations},
@@ -136,10 +134,11 @@ nlohmann::json heldoutJson(const DiagnosisResult& r) {
             {"effective_sample_count", r.nEff},
             {"integrator_accuracy", r.integratorAccuracy},
             {"run_alignment", alignmentJson(data)},
-            {"residual", "band-split: below " + num(split.split_hz) + " Hz sample by sample against the runs' average, in "
-                         "each band of " + highBandsText(split) + " the RMS envelope of the runs' mean band power (" +
-                         num(1e3 * split.smoothing_s) + " ms smoothing, noise floor of [" + num(split.quietBegin_s) +
-                         ", " + num(split.quietEnd_s) + "] s removed); a single run or model as one run"},
+            {"residual", "band-split: below " + numberText(split.split_hz) +
+                             " Hz sample by sample against the runs' average, in each band of " + highBandsText(split) +
+                             " the RMS envelope of the runs' mean band power (" + numberText(1e3 * split.smoothing_s) +
+                             " ms smoothing, noise floor of [" + numberText(split.quietBegin_s) + ", " +
+                             numberText(split.quietEnd_s) + "] s removed); a single run or model as one run"},
             {"criterion", "BIC = N ln(mean square held-out residual) + k ln(N)"},
             {"verdict_rule", "lowest BIC below the base model's, held-out gain >= minimum_gain_pct, and the mean over the "
                              "held-out runs of the reduction of each run's mean square residual > t_critical standard "

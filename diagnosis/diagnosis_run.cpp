@@ -33,9 +33,6 @@ namespace {
 constexpr const DiagnosisSettings& kS = kDiagnosisSettings;
 using Say = std::function<void(const std::string&)>;
 
-std::string num(double x) { return formatSignificant(x, kS.textDigits); }
-std::string bic(double x) { return formatSignificant(x, kS.criterionDigits); }
-
 /// The vehicle at the diagnosis's accuracy, its file, and the measured data, split.
 struct DiagnosisInputs {
     VehicleSpec vehicle;
@@ -157,10 +154,11 @@ Judgement judge(const Assessment& base, std::vector<Assessment>& done, std::size
     for (std::size_t i = 0; i < done.size(); ++i) {
         Assessment& a = done[i];
         a.significant = v.significant[i];
-        say("candidate " + a.id + ": held-out gain " + num(a.gain_pct) + " %, per-run " + num(a.runs.gain_pct.mean) +
-            " +- " + num(a.runs.gain_pct.standardError) + " % (mean square " + num(a.runs.reduction.mean) + " +- " +
-            num(a.runs.reduction.standardError) + " lower, t = " + num(a.runs.t) + "), BIC " + bic(a.criterion) +
-            " (base " + bic(base.criterion) + ")");
+        say("candidate " + a.id + ": held-out gain " + numberText(a.gain_pct) + " %, per-run " +
+            numberText(a.runs.gain_pct.mean) + " +- " + numberText(a.runs.gain_pct.standardError) +
+            " % (mean square " + numberText(a.runs.reduction.mean) + " +- " +
+            numberText(a.runs.reduction.standardError) + " lower, t = " + numberText(a.runs.t) + "), BIC " +
+            criterionText(a.criterion) + " (base " + criterionText(base.criterion) + ")");
     }
     if (v.cause) j.verdict = &done[*v.cause];
     if (v.best) j.best = &done[*v.best];
@@ -213,7 +211,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
     const std::vector<double> warm(base.fit.physical.begin(), base.fit.physical.begin() + static_cast<long>(map.size()));
     const double nEff = effectiveSampleCount(data, base.outcome.run.channels, data.heldoutAverage);
     base.criterion = heldoutCriterion(base.heldoutMs, base.k, nEff);
-    say("base model: held-out rms " + num(std::sqrt(base.heldoutMs)) + " m/s^2, effective samples " + num(nEff));
+    say("base model: held-out rms " + numberText(std::sqrt(base.heldoutMs)) + " m/s^2, effective samples " +
+        numberText(nEff));
 
     // 2. The candidates, fitted in parallel.
     std::vector<Assessment> done = fitCandidates(

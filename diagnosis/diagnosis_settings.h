@@ -8,7 +8,10 @@
 ///     band_split_residual.h;
 ///   - the base parameters: data/diagnosis/base-parameters*.json (diagnosis_base_parameters.h).
 
+#include "common/number_format.h"
+
 #include <array>
+#include <string>
 
 namespace forkbench {
 
@@ -135,5 +138,11 @@ struct DiagnosisSettings {
 
 /// The diagnosis's settings (there is one method; nothing reads them from a file).
 inline constexpr DiagnosisSettings kDiagnosisSettings{};
+
+/// A number in the diagnosis's evidence, progress and method texts (textDigits digits).
+inline std::string numberText(double x) { return formatSignificant(x, kDiagnosisSettings.textDigits); }
+
+/// A BIC in those texts (criterionDigits digits: BICs differ in their last digits).
+inline std::string criterionText(double x) { return formatSignificant(x, kDiagnosisSettings.criterionDigits); }
 
 }  // namespace forkbench
