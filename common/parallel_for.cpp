@@ -18,7 +18,8 @@ std::vector<std::exception_ptr> parallelForEach(std::size_t n, int jobs, const s
             }
         }
     };
-    const std::size_t threads = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(jobs, 1)), n));
+    const std::size_t wanted = static_cast<std::size_t>(std::max(jobs, 1));
+    const std::size_t threads = std::min(wanted, std::max<std::size_t>(n, 1));
     std::vector<std::thread> pool;
     for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
     worker();
