@@ -4,6 +4,7 @@
 #include "calibration/calibration_settings.h"
 #include "common/number_format.h"
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -20,10 +21,18 @@ std::string defaultSignalChannels() {
 int runCalibrate(CalibrationRunOptions run) {
     run.progress = [](const std::string& m) { std::cerr << "calibrate: " << m << "\n"; };
     const CalibrationRunSummary s = runCalibration(run);
-    std::cout << "calibrate: " << run.algorithm << " / " << run.objective << ": pk1 " << s.pk1Error_pct
-              << " %, pk2 " << s.pk2Error_pct << " %, pitch " << s.pitchError_pct << " % after " << s.evaluations
-              << " evaluations (" << s.reused << " from history.csv) in " << s.wallTime_s << " s -> "
-              << run.outFolder << "\n";
+    std::cout << "calibrate: " << s.algorithm << " / " << run.objective << ": pk1 " << formatSignificant(s.pk1Error_pct, 3)
+              << " %, pk2 " << formatSignificant(s.pk2Error_pct, 3) << " %, pitch "
+              << formatSignificant(s.pitchError_pct, 3) << " %";
+    if (std::isfinite(s.bounceError_pct)) std::cout << ", bounce " << formatSignificant(s.bounceError_pct, 3) << " %";
+    std::cout << " after " << s.evaluations << " evaluations (" << s.reused << " from history.csv) in "
+              << formatSignificant(s.wallTime_s, 3) << " s";
+    if (!s.failedTargets.empty()) {
+        std::cout << "; FAILED on";
+        for (const std::string& t : s.failedTargets) std::cout << " " << t;
+    }
+    if (!s.verdict.empty()) std::cout << "; " << s.verdict;
+    std::cout << " -> " << run.outFolder << "\n";
     return 0;
 }
 }  // namespace
@@ -46,22 +55,26 @@ void addCalibrateCommand(CLI::App& root, CommandAction& action) {
     addTestOption(*cmd, args->testFolder);
     addOutFolderOption(*cmd, args->outFolder);
     cmd->add_option("--spec", args->specFile,
-                    "calibration spec (JSON); default: the bundled data/calibration/published.json");
+                    "calibration spec (JSON); default: the bundled data/calibration/record.json for the record "
+                    "objective, data/calibration/published.json for the others");
     cmd->add_option("--algorithm", args->algorithm,
                     "cobyla (NLopt COBYLA), auglag (NLopt AUGLAG + LD_MMA, finite-difference gradients), isres "
                     "(stochastic ranking evolution strategy, parallel generations), mlsl (multistart of COBYLA "
-                    "searches from a low-discrepancy sample), ipopt (Ipopt, finite-difference gradients)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"cobyla", "auglag", "isres", "mlsl", "ipopt"}));
+                    "searches from a low-discrepancy sample), ipopt (Ipopt, finite-difference gradients) for the "
+                    "published and signal objectives; lm (Levenberg-Marquardt, Ceres Solver, parallel "
+                    "finite-difference Jacobian) for the record objective. Default: lm for record, cobyla otherwise")
+        ->check(CLI::IsMember({"lm", "cobyla", "auglag", "isres", "mlsl", "ipopt"}));
     cmd->add_option("--objective", args->objective,
-                    "published (the study's pk1 objective) or signal (least squares of the spec's channels, " +
+                    "record (the default: least squares of the FL_az, RL_az and CH_az records low-passed at " +
+                        formatNumber(k.recordLowpass_hz) + " Hz and of pk1, pk2 and both body lines, fitted on the "
+                        "odd runs and judged on the even runs), published (the study's pk1 objective) or signal (least squares of the spec's channels, " +
                         defaultSignalChannels() + " by default, against average.csv on [t_f - " +
                         formatNumber(-k.signalBeginAfterFrontImpact_s) + " s, t_r + " +
                         formatNumber(k.signalEndAfterRearImpact_s) +
                         " s]) with pk1 as a constraint too; the published constraints on pk2 and pitch hold for "
                         "both")
         ->capture_default_str()
-        ->check(CLI::IsMember({"published", "signal"}));
+        ->check(CLI::IsMember({"record", "published", "signal"}));
     addJobsOption(*cmd, args->jobs,
                   "threads for parallel evaluations (finite-difference gradients, ISRES generations, MLSL samples "
                   "and searches)");

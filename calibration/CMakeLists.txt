@@ -5,8 +5,10 @@
 # identifiability.cpp holds the Eigen code of the calibration (no SimTK namespace there).
 set(FORKBENCH_DEFAULT_SPEC_FILE ${PROJECT_SOURCE_DIR}/data/calibration/published.json)
 file(READ ${FORKBENCH_DEFAULT_SPEC_FILE} FORKBENCH_DEFAULT_SPEC_JSON)
+set(FORKBENCH_RECORD_SPEC_FILE ${PROJECT_SOURCE_DIR}/data/calibration/record.json)
+file(READ ${FORKBENCH_RECORD_SPEC_FILE} FORKBENCH_RECORD_SPEC_JSON)
 configure_file(default_calibration_spec.h.in ${CMAKE_CURRENT_BINARY_DIR}/default_calibration_spec.h @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FORKBENCH_DEFAULT_SPEC_FILE})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FORKBENCH_DEFAULT_SPEC_FILE} ${FORKBENCH_RECORD_SPEC_FILE})
 
 add_library(forkbench_calibration
   calibration_spec.cpp
@@ -24,8 +26,14 @@ add_library(forkbench_calibration
   chosen_point_check.cpp
   calibration_result.cpp
   calibration_run.cpp
+  calibration_output.cpp
+  record_objective.cpp
+  heldout_record.cpp
+  record_calibration.cpp
+  least_squares.cpp
+  confidence_intervals.cpp
 )
 target_include_directories(forkbench_calibration PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(forkbench_calibration PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(forkbench_calibration PUBLIC forkbench_measurement forkbench_bench forkbench_loads forkbench_common Eigen3::Eigen
-  PRIVATE NLopt::nlopt PkgConfig::IPOPT Threads::Threads)
+  PRIVATE NLopt::nlopt PkgConfig::IPOPT Ceres::ceres Threads::Threads)

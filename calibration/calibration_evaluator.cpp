@@ -18,6 +18,19 @@ BatchEvaluator CalibrationEvaluator::batchEvaluator() {
     return [this](int stream, const std::vector<std::vector<double>>& z) { return evaluate(stream, z); };
 }
 
+ResidualBatchEvaluator CalibrationEvaluator::residualEvaluator() {
+    return [this](const std::vector<std::vector<double>>& z) {
+        evaluate(0, z);
+        std::vector<ResidualValue> out;
+        std::lock_guard<std::mutex> lock(mutex_);
+        for (const auto& zi : z) {
+            const Evaluation& e = points_.at(problem_.map().toPhysical(zi)).evaluation;
+            out.push_back({e.ok, e.residuals});
+        }
+        return out;
+    };
+}
+
 std::vector<PointValue> CalibrationEvaluator::evaluate(int stream, const std::vector<std::vector<double>>& z) {
     std::vector<std::vector<double>> physical;
     for (const auto& zi : z) physical.push_back(problem_.map().toPhysical(zi));
@@ -31,7 +44,8 @@ std::vector<PointValue> CalibrationEvaluator::evaluate(int stream, const std::ve
             bool claimedEarlierInBatch = false;
             for (std::size_t k : toSimulate) claimedEarlierInBatch = claimedEarlierInBatch || physical[k] == physical[i];
             if (claimedEarlierInBatch) continue;
-            if (auto row = history_.find(physical[i])) {
+            const bool historyServes = problem_.kind() != ObjectiveKind::Record;
+            if (auto row = historyServes ? history_.find(physical[i]) : std::nullopt) {
                 ++reused_;
                 ++nextStep_[stream];
                 points_.emplace(physical[i], *row);

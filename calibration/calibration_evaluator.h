@@ -3,8 +3,10 @@
 /// values, answers points already in history.csv from it, simulates the others on up to
 /// `jobs` threads, appends each to history.csv as it finishes and reports progress.
 /// Every distinct point gets its (stream, step) at request time, in batch order, so the
-/// numbering does not depend on which thread finishes first.
+/// numbering does not depend on which thread finishes first. history.csv keeps no residual
+/// vectors, so the record objective's points are simulated again on --resume.
 #include "calibration/evaluation_cache.h"
+#include "calibration/least_squares.h"
 #include "calibration/objective.h"
 #include "calibration/optimizer.h"
 #include "common/stopwatch.h"
@@ -26,6 +28,8 @@ public:
     /// The BatchEvaluator contract (optimizer.h); thread-safe.
     std::vector<PointValue> evaluate(int stream, const std::vector<std::vector<double>>& z);
     BatchEvaluator batchEvaluator();
+    /// The same points as residual vectors (the record objective's least squares, stream 0).
+    ResidualBatchEvaluator residualEvaluator();
 
     /// Every distinct point this run asked for, in (stream, step) order.
     std::vector<HistoryRow> points() const;

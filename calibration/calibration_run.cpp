@@ -2,9 +2,13 @@
 
 #include "bench/vehicle_file.h"
 #include "calibration/calibration_evaluator.h"
+#include "calibration/calibration_output.h"
+#include "calibration/record_calibration.h"
 #include "calibration/calibration_result.h"
 #include "calibration/chosen_point_check.h"
 #include "calibration/evaluation_cache.h"
+#include "calibration/heldout_record.h"
+#include "measurement/run_split.h"
 #include "calibration/objective.h"
 #include "calibration/optimizer.h"
 #include "calibration/parameter_map.h"
@@ -26,55 +30,6 @@ namespace forkbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open file");
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string hex(std::uint64_t v) {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
-    return text;
-}
-
-void removeIfExists(const fs::path& p) {
-    std::error_code ec;
-    fs::remove(p, ec);
-}
-
-/// Prepares the output folder: with --resume, checks that resume.json's fingerprint is
-/// this run's inputs' (--resume continues only the same problem); removes the result files
-/// of an earlier run and writes resume.json.
-void prepareOutputFolder(const CalibrationRunOptions& o, const CalibrationSpec& spec, const std::string& specText) {
-    const fs::path out(o.outFolder);
-    makeDirectories(out.string());
-    const std::string inputs = readVehicleJsonInlined(o.vehicleFile).dump() + "\n" + specText + "\n" +
-                               readText((fs::path(o.testFolder) / "test.json").string()) + "\n" +
-                               readText((fs::path(o.testFolder) / "average.csv").string()) + "\n" + o.algorithm +
-                               "\n" + o.objective;
-    const std::string print = hex(fingerprint(inputs));
-    const fs::path resumeFile = out / "resume.json";
-    if (o.resume && fs::exists(resumeFile)) {
-        const nlohmann::json r = readJsonFile(resumeFile.string());
-        const std::string previous = r.value("fingerprint", std::string());
-        if (previous != print)
-            throw InputError(resumeFile.string() + ": fingerprint: \"" + previous +
-                             "\" was written for other inputs (vehicle, spec, dataset, algorithm or objective) than "
-                             "this run's \"" + print + "\": run without --resume or use another --out");
-    }
-    for (const char* stale : {"calibration.json", "calibration.infeasible.json", "vehicle.calibrated.json", "timing.json"})
-        removeIfExists(out / stale);
-    writeJsonFile(resumeFile.string(), {{"fingerprint", print},
-                                        {"algorithm", o.algorithm},
-                                        {"objective", o.objective},
-                                        {"vehicle", o.vehicleFile},
-                                        {"test", o.testFolder},
-                                        {"spec", o.specFile.empty() ? std::string(spec.file) : o.specFile}});
-}
 
 OptimizerSettings optimizerSettings(const CalibrationSpec& spec, ObjectiveKind kind,
                                     const std::optional<int>& maxEvaluations) {
@@ -121,7 +76,26 @@ CalibrationRunSummary summarise(const CalibrationResult& result, const Calibrati
 
 }  // namespace
 
-CalibrationRunSummary runCalibration(const CalibrationRunOptions& o) {
+std::string resolveCalibrationAlgorithm(const std::string& algorithm, const std::string& objective) {
+    const ObjectiveKind kind = parseObjectiveKind(objective);
+    if (algorithm.empty()) return kind == ObjectiveKind::Record ? "lm" : "cobyla";
+    if (kind == ObjectiveKind::Record && algorithm != "lm")
+        throw InputError("--algorithm: \"" + algorithm +
+                         "\" does not solve the record objective (a least-squares problem): use lm");
+    if (kind != ObjectiveKind::Record && algorithm == "lm")
+        throw InputError("--algorithm: lm solves the record objective only (the " + objective +
+                         " objective has constraints): use cobyla, auglag, isres, mlsl or ipopt");
+    return algorithm;
+}
+
+CalibrationRunSummary runCalibration(const CalibrationRunOptions& options) {
+    CalibrationRunOptions o = options;
+    o.algorithm = resolveCalibrationAlgorithm(o.algorithm, o.objective);
+    if (parseObjectiveKind(o.objective) == ObjectiveKind::Record) {
+        CalibrationRunSummary s = runRecordCalibration(o);
+        s.algorithm = o.algorithm;
+        return s;
+    }
     const Stopwatch clock;
     auto say = [&](const std::string& m) {
         if (o.progress) o.progress(m);
@@ -132,14 +106,14 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& o) {
     const VehicleSpec vehicle = readVehicleSpec(o.vehicleFile);
     const MeasuredDataset dataset = readMeasuredDataset(o.testFolder);
     const CalibrationSpec spec = o.specFile.empty() ? readDefaultCalibrationSpec() : readCalibrationSpec(o.specFile);
-    const std::string specText = o.specFile.empty() ? defaultCalibrationSpecText() : readText(o.specFile);
+    const std::string specText = o.specFile.empty() ? defaultCalibrationSpecText() : readCalibrationInput(o.specFile);
     const ParameterMap map(spec, vehicle);
     const MeasuredTargets measured = calcMeasuredTargets(dataset, vehicle.wheelbase_m());
     const CalibrationProblem problem(vehicle, dataset.test, measured, map, spec, kind);
     const std::size_t n = map.size();
 
     const fs::path out(o.outFolder);
-    prepareOutputFolder(o, spec, specText);
+    prepareCalibrationOutput(o, spec, specText);
     EvaluationHistory history((out / "history.csv").string(), map.names(), o.resume, problem.constraintCount());
     if (o.resume) say(std::to_string(history.resumedRows()) + " finished evaluations in history.csv");
 
@@ -197,9 +171,31 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& o) {
     const CalibrationAcceptance& acc = result.acceptance;
     result.warnings = calibrationWarnings(result, tol);
     result.evaluations = static_cast<int>(evaluator.points().size());
-    const nlohmann::json resultJson = calibrationJson(result, map, spec, measured);
+    nlohmann::json resultJson = calibrationJson(result, map, spec, measured);
+    // Never better on paper and worse in fact: the held-out record before and after, with the
+    // record objective's conditioning, whenever the dataset has runs to hold out.
+    std::optional<HeldoutRecordCheck> heldout;
+    std::string noHeldout;
+    try {
+        const RunSplit split = splitRunsOddEven(dataset, measured.windows, "the held-out check");
+        const RecordTargets targets = makeRecordTargets(dataset, split, vehicle.wheelbase_m(), spec.record);
+        heldout = checkHeldoutRecord(targets, spec.record, initialSim.channels, initialSim.features, runs.whole.channels,
+                                     runs.whole.features);
+        resultJson["record"] = heldoutRecordJson(*heldout, targets, spec.record);
+        resultJson["heldout_worse"] = heldout->worse;
+        resultJson["verdict"] = heldout->verdict;
+        if (heldout->worse)
+            resultJson["warnings"].insert(resultJson["warnings"].begin(), "the calibrated model is " + heldout->verdict);
+    } catch (const InputError& e) {  // no runs to hold out, or no body lines in them
+        resultJson["record"] = nullptr;
+        resultJson["heldout_worse"] = nullptr;
+        resultJson["verdict"] = std::string("no held-out check: ") + e.what();
+    }
 
     CalibrationRunSummary summary = summarise(result, evaluator);
+    summary.algorithm = o.algorithm;
+    summary.verdict = resultJson["verdict"].get<std::string>();
+    summary.heldoutWorse = heldout && heldout->worse;
     const long allSteps = evaluator.integratorSteps() + initialSim.steps + runs.integratorSteps();
     summary.wallTime_s = clock.elapsed_s();
     writeJsonFile((out / "timing.json").string(),

@@ -15,7 +15,9 @@
 /// vehicle, and throws ComputationError (exit code 1).
 #include "calibration/calibration_spec.h"
 
+#include <cmath>
 #include <functional>
+#include <vector>
 #include <optional>
 #include <string>
 
@@ -25,9 +27,12 @@ struct CalibrationRunOptions {
     std::string vehicleFile;
     std::string testFolder;
     std::string outFolder = "forkbench-out/calibrate";
-    std::string specFile;             ///< empty: the bundled data/calibration/published.json
-    std::string algorithm = "cobyla";
-    std::string objective = "published";
+    /// empty: the bundled data/calibration/record.json (record objective) or
+    /// data/calibration/published.json (published and signal objectives)
+    std::string specFile;
+    /// empty: "lm" for the record objective, "cobyla" for the others
+    std::string algorithm;
+    std::string objective = "record";
     int jobs = 1;
     std::optional<int> maxEvaluations;  ///< overrides the spec's optimiser.max_evaluations
     bool resume = false;
@@ -40,9 +45,19 @@ struct CalibrationRunSummary {
     int simulated = 0;                ///< of which simulated by this process
     int reused = 0;                   ///< of which answered from history.csv (--resume)
     double pk1Error_pct = 0, pk2Error_pct = 0, pitchError_pct = 0;
+    double bounceError_pct = std::nan("");  ///< record objective only
     double wallTime_s = 0;
     std::string status;
+    std::string algorithm;                 ///< the one that ran
+    bool heldoutWorse = false;             ///< the calibrated record is worse on the even runs
+    std::string verdict;                   ///< heldout_record.h's one line (empty without runs)
+    std::vector<std::string> failedTargets;  ///< record objective: targets outside tolerance
 };
+
+/// The algorithm a run uses: `algorithm`, or the objective's default when empty.
+/// @throws InputError for lm with another objective than record, or record with another
+/// algorithm than lm.
+std::string resolveCalibrationAlgorithm(const std::string& algorithm, const std::string& objective);
 
 /// @throws InputError (exit 2) for bad inputs, ComputationError (exit 1) for a failed or
 /// infeasible calibration.

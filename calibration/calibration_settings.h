@@ -80,6 +80,41 @@ struct CalibrationSettings {
     double signalBeginAfterFrontImpact_s = -0.05;
     double signalEndAfterRearImpact_s = 0.8;
 
+    // --- The record objective (record_objective.h; the default of calibrate) ---------------
+    /// The record is compared below 12 Hz: the study finds nothing relevant above it, and the
+    /// body lines (3-4 Hz), the rebounds and their decay lie well below.
+    double recordLowpass_hz = 12.0;
+    /// Order of the single-pass design of the zero-phase Butterworth (the rig's convention,
+    /// bench/bump_test.h): order 8 and -6 dB at the cut after the forward-backward pass.
+    int recordLowpassOrder = 4;
+    /// The record residuals every 5 ms (200 Hz): 16 samples per period at 12 Hz, so the
+    /// filtered shape is resolved; finer adds only correlated samples.
+    double recordResidualStep_s = 0.005;
+    /// The project's targets for the features (tighter than the study's 10 / 10 / 5 %): a
+    /// feature at its tolerance weighs as much as one channel's record wholly wrong.
+    double recordPk1Tolerance_pct = 3.0;
+    double recordPk2Tolerance_pct = 3.0;
+    double recordPitchTolerance_pct = 1.0;
+    double recordBounceTolerance_pct = 3.0;
+    /// The record block weighs 1 (its sum of squares is the mean over the channels of the
+    /// squared relative RMS error); the feature block weighs 1 per feature at tolerance.
+    double recordWeight = 1.0;
+    double featureWeight = 1.0;
+    /// A body line the simulated record does not show counts as ten tolerances off.
+    double lineFailureResidual = 10.0;
+    /// Levenberg-Marquardt (Ceres): iterations at most, and the stops on convergence: a
+    /// relative cost change below 1e-3 or a step below 1e-3 in optimiser coordinates (a 0.1 %
+    /// change of a parameter: below the simulation's own noise).
+    int lmMaxIterations = 25;
+    double lmFunctionTolerance = 1e-3;
+    double lmParameterTolerance = 1e-3;
+    double lmGradientTolerance = 1e-10;
+    /// Confidence intervals: 95 % (two-sided normal quantile 1.96); a parameter is fixed by
+    /// the data when its interval spans less than half its bound range in optimiser
+    /// coordinates.
+    double confidenceQuantile = 1.96;
+    double identifiedIntervalFraction = 0.5;
+
     // --- Identifiability (identifiability.h) --------------------------------------------------
     /// A singular value counts towards the rank when at least 1 % of the largest (and at
     /// least minSensitivity).

@@ -137,6 +137,26 @@ CalibrationSpec parseCalibrationSpec(const nlohmann::json& doc, const std::strin
         s.endAfterRearImpact_s = o->getNumber("end_after_rear_impact_s", s.endAfterRearImpact_s, -10.0, 10.0);
         o->rejectUnknownKeys();
     }
+    if (auto o = root.findObject("record")) {
+        RecordObjectiveSpec& s = spec.record;
+        if (o->has("channels")) s.channels = o->getStringArray("channels");
+        if (s.channels.empty()) throw InputError(o->where("channels") + ": at least one channel is needed");
+        s.beginAfterFrontImpact_s = o->getNumber("begin_after_front_impact_s", s.beginAfterFrontImpact_s, -10.0, 10.0);
+        s.endAfterRearImpact_s = o->getNumber("end_after_rear_impact_s", s.endAfterRearImpact_s, -10.0, 10.0);
+        s.lowpass_hz = o->getNumber("lowpass_hz", s.lowpass_hz, 0.1, 1e4);
+        if (o->has("lowpass_order")) s.lowpassOrder = o->getInteger("lowpass_order", 1, 10);
+        s.residualStep_s = o->getNumber("residual_step_s", s.residualStep_s, 1e-5, 1.0);
+        s.pk1Tolerance_pct = o->getNumber("pk1_tolerance_pct", s.pk1Tolerance_pct, 1e-3, 100.0);
+        s.pk2Tolerance_pct = o->getNumber("pk2_tolerance_pct", s.pk2Tolerance_pct, 1e-3, 100.0);
+        s.pitchTolerance_pct = o->getNumber("pitch_tolerance_pct", s.pitchTolerance_pct, 1e-3, 100.0);
+        s.bounceTolerance_pct = o->getNumber("bounce_tolerance_pct", s.bounceTolerance_pct, 1e-3, 100.0);
+        s.recordWeight = o->getNumber("record_weight", s.recordWeight, 0.0, 1e6);
+        s.featureWeight = o->getNumber("feature_weight", s.featureWeight, 0.0, 1e6);
+        if (o->has("max_iterations")) s.maxIterations = o->getInteger("max_iterations", 1, 10000);
+        s.functionTolerance = o->getNumber("function_tolerance", s.functionTolerance, 1e-12, 1.0);
+        s.parameterTolerance = o->getNumber("parameter_tolerance", s.parameterTolerance, 1e-12, 1.0);
+        o->rejectUnknownKeys();
+    }
     if (auto o = root.findObject("identifiability")) {
         IdentifiabilitySpec& s = spec.identifiability;
         s.relativeSingularValue = o->getNumber("relative_singular_value", s.relativeSingularValue, 0.0, 1.0);
@@ -161,6 +181,15 @@ const std::string& defaultCalibrationSpecText() {
 
 CalibrationSpec readDefaultCalibrationSpec() {
     return readCalibrationSpecText(defaultCalibrationSpecText(), kDefaultCalibrationSpecName);
+}
+
+const std::string& defaultRecordCalibrationSpecText() {
+    static const std::string text = kDefaultRecordSpecJson;
+    return text;
+}
+
+CalibrationSpec readDefaultRecordCalibrationSpec() {
+    return readCalibrationSpecText(defaultRecordCalibrationSpecText(), kDefaultRecordSpecName);
 }
 
 }  // namespace forkbench

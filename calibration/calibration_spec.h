@@ -71,6 +71,28 @@ struct SignalObjectiveSpec {
     double endAfterRearImpact_s = kCalibrationSettings.signalEndAfterRearImpact_s;
 };
 
+/// The record objective (record_objective.h): the channels' records low-passed and
+/// compared sample by sample on [t_f + b, t_r + e], plus pk1, pk2 and both body lines,
+/// fitted on the odd runs' average and judged on the even runs'.
+struct RecordObjectiveSpec {
+    std::vector<std::string> channels = std::vector<std::string>(std::begin(kCalibrationSettings.signalChannels),
+                                                                 std::end(kCalibrationSettings.signalChannels));
+    double beginAfterFrontImpact_s = kCalibrationSettings.signalBeginAfterFrontImpact_s;
+    double endAfterRearImpact_s = kCalibrationSettings.signalEndAfterRearImpact_s;
+    double lowpass_hz = kCalibrationSettings.recordLowpass_hz;
+    int lowpassOrder = kCalibrationSettings.recordLowpassOrder;
+    double residualStep_s = kCalibrationSettings.recordResidualStep_s;
+    double pk1Tolerance_pct = kCalibrationSettings.recordPk1Tolerance_pct;
+    double pk2Tolerance_pct = kCalibrationSettings.recordPk2Tolerance_pct;
+    double pitchTolerance_pct = kCalibrationSettings.recordPitchTolerance_pct;
+    double bounceTolerance_pct = kCalibrationSettings.recordBounceTolerance_pct;
+    double recordWeight = kCalibrationSettings.recordWeight;
+    double featureWeight = kCalibrationSettings.featureWeight;
+    int maxIterations = kCalibrationSettings.lmMaxIterations;
+    double functionTolerance = kCalibrationSettings.lmFunctionTolerance;
+    double parameterTolerance = kCalibrationSettings.lmParameterTolerance;
+};
+
 struct IdentifiabilitySpec {
     /// A singular value counts towards the rank when at least this fraction of the largest.
     double relativeSingularValue = kCalibrationSettings.relativeSingularValue;
@@ -85,6 +107,7 @@ struct CalibrationSpec {
     TargetTolerances tolerances;
     OptimiserSpec optimiser;
     SignalObjectiveSpec signal;
+    RecordObjectiveSpec record;
     IdentifiabilitySpec identifiability;
 };
 
@@ -101,6 +124,9 @@ CalibrationSpec readCalibrationSpecText(const std::string& text, const std::stri
 CalibrationSpec readDefaultCalibrationSpec();
 /// Its JSON text.
 const std::string& defaultCalibrationSpecText();
+/// The bundled spec of the record objective, data/calibration/record.json, and its text.
+CalibrationSpec readDefaultRecordCalibrationSpec();
+const std::string& defaultRecordCalibrationSpecText();
 
 /// The parts of a parameter name: kind "contact" (axle, surface, term) or "hub" (axle, term).
 struct ParameterName {

@@ -15,6 +15,10 @@ PointSimulation simulatePoint(const CalibrationProblem& problem, const std::vect
         p.targets = problem.targetsOf(o);
         p.residuals = problem.signalResiduals(o.run.channels);
         p.steps = o.run.steps;
+        if (whole) {
+            p.channels = o.run.channels;
+            p.features = recordFeaturesOf(o);
+        }
         p.ok = true;
     } catch (const ComputationError& e) {
         p.failure = e.what();

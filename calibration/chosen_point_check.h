@@ -21,6 +21,8 @@ struct PointSimulation {
     TargetValues targets;
     std::vector<double> residuals;  ///< CalibrationProblem::signalResiduals
     long steps = 0;
+    TimeHistory channels;           ///< the simulated record (whole-record runs only)
+    RecordFeatures features;        ///< its pk1, pk2 and body lines (whole-record runs only)
 };
 
 PointSimulation simulatePoint(const CalibrationProblem& problem, const std::vector<double>& physical, bool whole);

@@ -11,10 +11,13 @@ namespace forkbench {
 ObjectiveKind parseObjectiveKind(const std::string& name) {
     if (name == "published") return ObjectiveKind::Published;
     if (name == "signal") return ObjectiveKind::Signal;
-    throw InputError("--objective: unknown objective \"" + name + "\" (expected published or signal)");
+    if (name == "record") return ObjectiveKind::Record;
+    throw InputError("--objective: unknown objective \"" + name + "\" (expected record, published or signal)");
 }
 
-std::string objectiveName(ObjectiveKind kind) { return kind == ObjectiveKind::Published ? "published" : "signal"; }
+std::string objectiveName(ObjectiveKind kind) {
+    return kind == ObjectiveKind::Published ? "published" : kind == ObjectiveKind::Signal ? "signal" : "record";
+}
 
 MeasuredTargets calcMeasuredTargets(const MeasuredDataset& dataset, double wheelbase_m) {
     const SignalFeatures f = extractFeatures(dataset.average, dataset.test, wheelbase_m);
@@ -85,12 +88,16 @@ CalibrationProblem::CalibrationProblem(VehicleSpec base, TestDefinition test, Me
     }
 }
 
+void CalibrationProblem::setRecordTargets(std::shared_ptr<const RecordTargets> targets) { record_ = std::move(targets); }
+
 SimulationOutcome CalibrationProblem::simulate(const std::vector<double>& physical, bool wholeRecord) const {
     const VehicleSpec v = map_.apply(base_, physical);
     SimulationOptions options;
-    options.computeModes = true;
-    options.identifyPitchSignal = false;
-    return simulateBumpTest(v, wholeRecord ? test_ : shortTest_, options);
+    options.computeModes = wholeRecord || kind_ != ObjectiveKind::Record;
+    // The record objective compares the body lines identified from the signals, which need
+    // the whole record (the two lines 0.6 Hz apart are resolved only over several seconds).
+    options.identifyPitchSignal = kind_ == ObjectiveKind::Record || wholeRecord;
+    return simulateBumpTest(v, wholeRecord || kind_ == ObjectiveKind::Record ? test_ : shortTest_, options);
 }
 
 std::vector<double> CalibrationProblem::signalResiduals(const TimeHistory& channels) const {
@@ -115,6 +122,15 @@ TargetValues CalibrationProblem::targetsOf(const SimulationOutcome& o) const {
     v.pk1_mps2 = o.pk1.value_mps2;
     v.pk2_mps2 = o.pk2.value_mps2;
     v.pitch_hz = o.pitchModal_hz;
+    if (kind_ == ObjectiveKind::Record && record_) {
+        const RecordFeatures f = recordFeaturesOf(o);
+        v.pitch_hz = f.linesFound ? f.pitch_hz : std::nan("");
+        v.bounce_hz = f.linesFound ? f.bounce_hz : std::nan("");
+        double sum = 0;
+        for (double x : recordResiduals(*record_, spec_.record, o.run.channels, f)) sum += x * x;
+        v.signalResidual = sum;
+        return v;
+    }
     double sum = 0;
     for (double x : signalResiduals(o.run.channels)) sum += x * x;
     v.signalResidual = sum;
@@ -122,12 +138,13 @@ TargetValues CalibrationProblem::targetsOf(const SimulationOutcome& o) const {
 }
 
 double CalibrationProblem::objectiveOf(const TargetValues& v) const {
-    if (kind_ == ObjectiveKind::Signal) return v.signalResidual;
+    if (kind_ == ObjectiveKind::Signal || kind_ == ObjectiveKind::Record) return v.signalResidual;
     const double e = (v.pk1_mps2 - measured_.pk1_mps2) / measured_.pk1_mps2;
     return e * e;
 }
 
 std::vector<double> CalibrationProblem::constraintsOf(const TargetValues& v) const {
+    if (kind_ == ObjectiveKind::Record) return {};
     const double ePitch = (v.pitch_hz - measured_.pitch_hz) / measured_.pitch_hz /
                           (spec_.optimiser.pitchConstraintTolerance_pct / 100.0);
     const double ePk2 = (v.pk2_mps2 - measured_.pk2_mps2) / measured_.pk2_mps2 /
@@ -147,6 +164,10 @@ Evaluation CalibrationProblem::evaluate(const std::vector<double>& physical) con
     Evaluation e;
     try {
         const SimulationOutcome o = simulate(physical, false);
+        if (kind_ == ObjectiveKind::Record) {
+            if (!record_) throw ComputationError("record objective: no targets set");
+            e.residuals = recordResiduals(*record_, spec_.record, o.run.channels, recordFeaturesOf(o));
+        }
         e.values = targetsOf(o);
         e.objective = objectiveOf(e.values);
         e.constraints = constraintsOf(e.values);

@@ -19,16 +19,19 @@
 #include "measurement/features.h"
 #include "measurement/measured_dataset.h"
 #include "calibration/parameter_map.h"
+#include "calibration/record_objective.h"
 #include "measurement/simulation.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace forkbench {
 
-enum class ObjectiveKind { Published, Signal };
+enum class ObjectiveKind { Published, Signal, Record };
 
-/// "published" or "signal". @throws InputError for anything else.
+/// "published", "signal" or "record" (record_objective.h: the default of calibrate).
+/// @throws InputError for anything else.
 ObjectiveKind parseObjectiveKind(const std::string& name);
 std::string objectiveName(ObjectiveKind kind);
 
@@ -44,7 +47,8 @@ MeasuredTargets calcMeasuredTargets(const MeasuredDataset& dataset, double wheel
 
 struct TargetValues {
     double pk1_mps2 = 0, pk2_mps2 = 0, pitch_hz = 0;
-    double signalResidual = 0;  ///< the signal objective's value
+    double signalResidual = 0;  ///< the signal objective's value (the record objective's for record)
+    double bounce_hz = 0;       ///< record objective: the in-phase line (pitch_hz is then the antiphase line)
 };
 
 struct Evaluation {
@@ -53,6 +57,7 @@ struct Evaluation {
     TargetValues values;
     double objective = 0;
     std::vector<double> constraints;  ///< {c_pitch, c_pk2} (+ c_pk1 for signal); <= 0 feasible
+    std::vector<double> residuals;    ///< the record objective's residual vector (empty otherwise)
     long steps = 0;
     double wall_s = 0;
 
@@ -66,8 +71,16 @@ public:
     CalibrationProblem(VehicleSpec base, TestDefinition test, MeasuredTargets measured, ParameterMap map,
                        CalibrationSpec spec, ObjectiveKind kind);
 
-    /// 2 for the published objective (pitch, pk2), 3 for the signal one (+ pk1).
-    int constraintCount() const { return kind_ == ObjectiveKind::Signal ? 3 : 2; }
+    /// The record objective: its targets from the dataset's odd / even runs.
+    /// @throws InputError as makeRecordTargets.
+    void setRecordTargets(std::shared_ptr<const RecordTargets> targets);
+    const RecordTargets* recordTargets() const { return record_.get(); }
+
+    /// 2 for the published objective (pitch, pk2), 3 for the signal one (+ pk1), none for
+    /// the record one (least squares, unconstrained but for the bounds).
+    int constraintCount() const {
+        return kind_ == ObjectiveKind::Signal ? 3 : kind_ == ObjectiveKind::Record ? 0 : 2;
+    }
     /// Objective and constraints given to the optimiser for a failed simulation.
     static constexpr double kFailurePenalty = kCalibrationSettings.failurePenalty;
 
@@ -75,7 +88,9 @@ public:
     /// simulation gives ok = false and the penalty values (the optimiser steps away).
     Evaluation evaluate(const std::vector<double>& physical) const;
 
-    /// The whole record, modes included (initial and calibrated reports, identifiability).
+    /// The whole record, modes included (initial and calibrated reports, identifiability);
+    /// the record objective's evaluations simulate the whole record with the signal
+    /// identification of the body lines and without the modes.
     /// @throws ComputationError
     SimulationOutcome simulate(const std::vector<double>& physical, bool wholeRecord) const;
 
@@ -103,6 +118,7 @@ private:
     ObjectiveKind kind_;
     std::size_t signalBegin_ = 0, signalEnd_ = 0;  ///< sample range [begin, end)
     std::vector<double> signalScale_;              ///< sqrt(C sum_k m_ck^2) per channel
+    std::shared_ptr<const RecordTargets> record_;
 };
 
 }  // namespace forkbench

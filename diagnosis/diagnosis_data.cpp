@@ -1,6 +1,6 @@
 #include "diagnosis/diagnosis_data.h"
 #include "diagnosis/diagnosis_settings.h"
-#include "measurement/run_alignment.h"
+#include "measurement/run_split.h"
 #include "common/errors.h"
 
 #include <algorithm>
@@ -12,12 +12,6 @@ namespace forkbench {
 
 DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase_m, double evalRecord_s,
                                 double windowEndAfterRear_s) {
-    if (dataset.runs.size() < 2) {
-        std::ostringstream msg;
-        msg << dataset.test.folder << "/runs: " << dataset.runs.size()
-            << " run(s); the diagnosis needs at least two, to hold the even runs out of every fit";
-        throw InputError(msg.str());
-    }
     DiagnosisData d;
     d.test = dataset.test;
     d.average = dataset.average;
@@ -41,13 +35,13 @@ DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase
     while (d.end < avg.sampleCount() && avg.time_s[d.end] <= end_s + 1e-6 * step) ++d.end;
     for (const Channel& c : avg.channels) d.channels.push_back(c.name);
 
-    AlignedRuns aligned = alignRunsOnImpacts(dataset.runs, d.windows);
-    d.runs = std::move(aligned.runs);
-    d.runOffsets = std::move(aligned.offsets);
-    std::vector<const TimeHistory*> odd, even;
-    for (std::size_t r = 0; r < d.runs.size(); ++r) (r % 2 == 0 ? odd : even).push_back(&d.runs[r]);
-    d.fitAverage = averageRuns(odd);
-    d.heldoutAverage = averageRuns(even);
+    RunSplit split = splitRunsOddEven(dataset, d.windows, "the diagnosis");
+    d.runOffsets = std::move(split.offsets);
+    d.fitAverage = std::move(split.fitAverage);
+    d.heldoutAverage = std::move(split.heldoutAverage);
+    d.runs = std::move(split.runs);  // the odd / even pointers stay valid: the vector's buffer moves
+    const std::vector<const TimeHistory*>& odd = split.odd;
+    const std::vector<const TimeHistory*>& even = split.even;
     d.split.samples = d.evalTest.sampleCount();
     d.split.top_hz = d.test.lowpass_hz;  // above it the rig's filter leaves no signal to compare
     d.split.quietBegin_s = kDiagnosisSettings.quietBegin_s;

@@ -11,6 +11,7 @@ add_library(forkbench_measurement
   features.cpp
   feature_spectra.cpp
   run_alignment.cpp
+  run_split.cpp
   obstacle_clearance.cpp
   simulation.cpp
 )

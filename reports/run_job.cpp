@@ -13,6 +13,7 @@
 #include "reports/run_manifest.h"
 #include "reports/simulation_outputs.h"
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <thread>
@@ -44,8 +45,8 @@ RunStepOutcome runLoadsStep(const RunJobContext& c) {
     return {true, runLoadsCommand(a)};
 }
 
-/// The study's model updating (the calibrate command's defaults: bundled spec, COBYLA,
-/// published objective) on every core.
+/// Model updating with the calibrate command's defaults (the record objective, bundled
+/// data/calibration/record.json, Levenberg-Marquardt) on every core.
 RunStepOutcome runCalibrateStep(const RunJobContext& c) {
     CalibrationRunOptions o;
     o.vehicleFile = c.arguments.vehicle;
@@ -54,15 +55,24 @@ RunStepOutcome runCalibrateStep(const RunJobContext& c) {
     o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     o.progress = [&](const std::string& m) { c.progress("calibrate: " + m); };
     const CalibrationRunSummary s = runCalibration(o);
-    return {true, std::to_string(s.evaluations) + " evaluations, " + (s.feasible ? "feasible" : "infeasible") +
-                      ": pk1 " + formatFixed(s.pk1Error_pct, 2) + " %, pk2 " + formatFixed(s.pk2Error_pct, 2) +
-                      " %, pitch " + formatFixed(s.pitchError_pct, 2) + " % in " + formatFixed(s.wallTime_s, 1) + " s"};
+    std::string failed;
+    for (const std::string& t : s.failedTargets) failed += " " + t;
+    return {true, s.algorithm + ", " + std::to_string(s.evaluations) + " evaluations: pk1 " +
+                      formatFixed(s.pk1Error_pct, 2) + " %, pk2 " + formatFixed(s.pk2Error_pct, 2) + " %, pitch " +
+                      formatFixed(s.pitchError_pct, 2) + " %" +
+                      (std::isfinite(s.bounceError_pct) ? ", bounce " + formatFixed(s.bounceError_pct, 2) + " %" : "") +
+                      (failed.empty() ? "" : "; FAILED on" + failed) + "; " + s.verdict + " in " +
+                      formatFixed(s.wallTime_s, 1) + " s"};
 }
 
-/// The diagnosis (the diagnose command's defaults: the full, not the fast, mode) on every core.
+/// The diagnosis (the diagnose command's defaults: the full, not the fast, mode) on every
+/// core, starting from the calibrated vehicle when the calibration wrote one: what the
+/// diagnosis finds missing must be missing from the best model, not from the uncalibrated one.
 RunStepOutcome runDiagnoseStep(const RunJobContext& c) {
     DiagnosisRunOptions o;
-    o.vehicleFile = c.arguments.vehicle;
+    const fs::path calibrated = fs::path(c.outFolder) / "calibrate" / "vehicle.calibrated.json";
+    std::error_code ec;
+    o.vehicleFile = fs::is_regular_file(calibrated, ec) ? calibrated.string() : c.arguments.vehicle;
     o.testFolder = c.arguments.test;
     o.outFolder = (fs::path(c.outFolder) / "diagnose").string();
     o.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

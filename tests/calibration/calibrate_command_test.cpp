@@ -68,6 +68,13 @@ TEST_F(CalibrateCommand, BadOptionsExitTwo) {
     EXPECT_EQ(runForkbench({"calibrate", "--vehicle", v, "--test", t, "--algorithm", "simplex"}, dir + "/a").code, 2);
     EXPECT_EQ(runForkbench({"calibrate", "--vehicle", v, "--test", t, "--objective", "rms"}, dir + "/b").code, 2);
     EXPECT_EQ(runForkbench({"calibrate", "--vehicle", v, "--test", t, "--jobs", "0"}, dir + "/c").code, 2);
+    // The record objective is a least-squares problem (lm); lm solves nothing else.
+    const auto cobylaOnRecord = runForkbench({"calibrate", "--vehicle", v, "--test", t, "--algorithm", "cobyla"}, dir + "/e");
+    EXPECT_EQ(cobylaOnRecord.code, 2);
+    EXPECT_NE(cobylaOnRecord.err.find("use lm"), std::string::npos) << cobylaOnRecord.err;
+    EXPECT_EQ(runForkbench({"calibrate", "--vehicle", v, "--test", t, "--algorithm", "lm", "--objective", "published"},
+                           dir + "/f").code,
+              2);
     const auto help = runForkbench({"calibrate", "--help"}, dir + "/d");
     EXPECT_EQ(help.code, 0);
     EXPECT_NE(help.out.find("--resume"), std::string::npos);

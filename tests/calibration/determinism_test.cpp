@@ -79,7 +79,7 @@ TEST_F(Determinism, ShortCalibrateTwiceGivesByteIdenticalFiles) {
         {"name": "contact.front.obstacle.Cmax", "lower_factor": 0.25, "upper_factor": 4}]})");
     for (const std::string run : {"a", "b"})
         this->run({"calibrate", "--vehicle", synthetic::kBundledVehicle, "--test", data, "--spec", dir + "/spec.json",
-                   "--out", dir + "/" + run, "--max-evals", "3"},
+                   "--out", dir + "/" + run, "--max-evals", "3", "--objective", "published"},
                   "calibrate_" + run);
     expectIdenticalResults(dir + "/a", dir + "/b");
 }

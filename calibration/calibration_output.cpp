@@ -1,0 +1,69 @@
+#include "calibration/calibration_output.h"
+
+#include "bench/vehicle_file.h"
+#include "calibration/evaluation_cache.h"
+#include "common/errors.h"
+#include "common/file_output.h"
+#include "common/json_input.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace forkbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string hex(std::uint64_t v) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+    return text;
+}
+
+void removeIfExists(const fs::path& p) {
+    std::error_code ec;
+    fs::remove(p, ec);
+}
+
+}  // namespace
+
+std::string readCalibrationInput(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot open file");
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+
+void prepareCalibrationOutput(const CalibrationRunOptions& o, const CalibrationSpec& spec, const std::string& specText) {
+    const fs::path out(o.outFolder);
+    makeDirectories(out.string());
+    const std::string inputs = readVehicleJsonInlined(o.vehicleFile).dump() + "\n" + specText + "\n" +
+                               readCalibrationInput((fs::path(o.testFolder) / "test.json").string()) + "\n" +
+                               readCalibrationInput((fs::path(o.testFolder) / "average.csv").string()) + "\n" + o.algorithm +
+                               "\n" + o.objective;
+    const std::string print = hex(fingerprint(inputs));
+    const fs::path resumeFile = out / "resume.json";
+    if (o.resume && fs::exists(resumeFile)) {
+        const nlohmann::json r = readJsonFile(resumeFile.string());
+        const std::string previous = r.value("fingerprint", std::string());
+        if (previous != print)
+            throw InputError(resumeFile.string() + ": fingerprint: \"" + previous +
+                             "\" was written for other inputs (vehicle, spec, dataset, algorithm or objective) than "
+                             "this run's \"" + print + "\": run without --resume or use another --out");
+    }
+    for (const char* stale : {"calibration.json", "calibration.infeasible.json", "vehicle.calibrated.json", "timing.json"})
+        removeIfExists(out / stale);
+    writeJsonFile(resumeFile.string(), {{"fingerprint", print},
+                                        {"algorithm", o.algorithm},
+                                        {"objective", o.objective},
+                                        {"vehicle", o.vehicleFile},
+                                        {"test", o.testFolder},
+                                        {"spec", o.specFile.empty() ? std::string(spec.file) : o.specFile}});
+}
+
+}  // namespace forkbench

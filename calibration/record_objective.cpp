@@ -1,0 +1,244 @@
+#include "calibration/record_objective.h"
+
+#include "common/errors.h"
+#include "loads/butterworth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace forkbench {
+
+namespace {
+
+double relativeError_pct(double model, double measured) { return 100.0 * (model - measured) / measured; }
+
+/// Mean and sample standard deviation of the finite values.
+std::pair<double, double> meanAndStdDev(const std::vector<double>& v) {
+    double sum = 0;
+    int n = 0;
+    for (double x : v)
+        if (std::isfinite(x)) sum += x, ++n;
+    if (n < 2) return {n ? sum : 0.0, 0.0};
+    const double mean = sum / n;
+    double ss = 0;
+    for (double x : v)
+        if (std::isfinite(x)) ss += (x - mean) * (x - mean);
+    return {mean, std::sqrt(ss / (n - 1))};
+}
+
+double rmsOf(const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x * x;
+    return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
+}
+
+}  // namespace
+
+RecordFeatures calcRecordFeatures(const TimeHistory& record, const TestDefinition& test, double wheelbase_m) {
+    RecordFeatures f;
+    const FeatureDefinition definition;
+    const FeatureWindows w =
+        calcFeatureWindows(test, wheelbase_m, record.time_s.back() + record.sampleStep(), definition);
+    const auto& fl = record.get(definition.peakChannel).values;
+    f.pk1_mps2 = findMaximum(record.time_s, fl, w.pk1Begin_s, w.pk1End_s, false).value_mps2;
+    f.pk2_mps2 = findMaximum(record.time_s, fl, w.pk2Begin_s, w.pk2End_s, true).value_mps2;
+    try {
+        std::vector<double> onsets{w.frontImpact_s};
+        if (w.rearImpact_s < w.recordEnd_s) onsets.push_back(w.rearImpact_s);
+        const PitchIdentification id = identifyPitchAndBounce(record, w.frontImpact_s, onsets, definition.pitch);
+        f.linesFound = true;
+        f.pitch_hz = id.pitch_hz;
+        f.bounce_hz = id.bounce_hz;
+        f.patternConsistent = id.patternConsistent;
+    } catch (const ComputationError& e) {
+        f.linesError = e.what();
+    }
+    return f;
+}
+
+RecordFeatures recordFeaturesOf(const SimulationOutcome& o) {
+    RecordFeatures f;
+    f.pk1_mps2 = o.pk1.value_mps2;
+    f.pk2_mps2 = o.pk2.value_mps2;
+    if (o.pitchSignal) {
+        f.linesFound = true;
+        f.pitch_hz = o.pitchSignal->pitch_hz;
+        f.bounce_hz = o.pitchSignal->bounce_hz;
+        f.patternConsistent = o.pitchSignal->patternConsistent;
+    } else {
+        f.linesError = o.pitchSignalError;
+    }
+    return f;
+}
+
+std::vector<std::vector<double>> conditionRecord(const RecordTargets& t, const RecordObjectiveSpec& spec,
+                                                 const TimeHistory& record) {
+    if (t.samples.empty() || record.sampleCount() <= t.samples.back()) {
+        std::ostringstream msg;
+        msg << "record objective: the record has " << record.sampleCount() << " samples, the window [" << t.window_begin_s
+            << ", " << t.window_end_s << "] s needs " << (t.samples.empty() ? 0 : t.samples.back() + 1);
+        throw ComputationError(msg.str());
+    }
+    const double rate_hz = 1.0 / record.sampleStep();
+    std::vector<std::vector<double>> out;
+    for (const std::string& name : t.channels) {
+        const std::vector<double> filtered = lowpassZeroPhase(record.get(name).values, rate_hz, spec.lowpass_hz,
+                                                              spec.lowpassOrder);
+        std::vector<double> picked;
+        picked.reserve(t.samples.size());
+        for (std::size_t k : t.samples) picked.push_back(filtered[k]);
+        out.push_back(std::move(picked));
+    }
+    return out;
+}
+
+RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& split, double wheelbase_m,
+                                const RecordObjectiveSpec& spec) {
+    RecordTargets t;
+    const TestDefinition& test = dataset.test;
+    const TimeHistory& avg = split.fitAverage;
+    const double step = avg.sampleStep();
+    t.windows = calcFeatureWindows(test, wheelbase_m, avg.time_s.back() + step);
+    t.channels = spec.channels;
+    for (const std::string& c : t.channels)
+        if (!avg.find(c)) throw InputError(test.folder + "/average.csv: the record objective's channel \"" + c +
+                                           "\" is not a column (calibration spec record.channels)");
+    t.window_begin_s = t.windows.frontImpact_s + spec.beginAfterFrontImpact_s;
+    t.window_end_s = t.windows.rearImpact_s + spec.endAfterRearImpact_s;
+    if (!(t.window_begin_s >= 0 && t.window_end_s <= avg.time_s.back() && t.window_begin_s < t.window_end_s)) {
+        std::ostringstream msg;
+        msg << "calibration spec: record: the window [t_f + " << spec.beginAfterFrontImpact_s << ", t_r + "
+            << spec.endAfterRearImpact_s << "] = [" << t.window_begin_s << ", " << t.window_end_s
+            << "] s must lie inside the record [0, " << avg.time_s.back() << "] s of " << test.folder;
+        throw InputError(msg.str());
+    }
+    const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(spec.residualStep_s / step)));
+    for (std::size_t k = 0; k < avg.sampleCount(); ++k)
+        if (avg.time_s[k] >= t.window_begin_s - 1e-6 * step && avg.time_s[k] <= t.window_end_s + 1e-6 * step &&
+            (t.samples.empty() || k - t.samples.front() >= stride * t.samples.size()))
+            t.samples.push_back(k);
+
+    t.fit = conditionRecord(t, spec, split.fitAverage);
+    t.heldout = conditionRecord(t, spec, split.heldoutAverage);
+    for (const auto& c : t.fit) t.fitRms.push_back(rmsOf(c));
+    for (const auto& c : t.heldout) t.heldoutRms.push_back(rmsOf(c));
+    for (std::size_t c = 0; c < t.channels.size(); ++c)
+        if (!(t.fitRms[c] > 0))
+            throw InputError(test.folder + ": the record objective's channel \"" + t.channels[c] +
+                             "\" is zero throughout the window");
+    t.fitRuns = static_cast<int>(split.odd.size());
+    t.heldoutRuns = static_cast<int>(split.even.size());
+    t.fitFeatures = calcRecordFeatures(split.fitAverage, test, wheelbase_m);
+    t.heldoutFeatures = calcRecordFeatures(split.heldoutAverage, test, wheelbase_m);
+    if (!t.fitFeatures.linesFound)
+        throw InputError(test.folder + ": the odd runs' average shows no two body lines for the record objective: " +
+                         t.fitFeatures.linesError);
+
+    // Noise of each residual from the odd runs' scatter.
+    const double n = static_cast<double>(split.odd.size());
+    const double C = static_cast<double>(t.channels.size());
+    const double correlationInflation =
+        std::sqrt(std::max(1.0, 1.0 / (static_cast<double>(stride) * step) / (2.0 * spec.lowpass_hz)));
+    std::vector<std::vector<std::vector<double>>> perRun;  // run, channel, sample
+    for (const TimeHistory* r : split.odd) perRun.push_back(conditionRecord(t, spec, *r));
+    for (std::size_t c = 0; c < t.channels.size(); ++c) {
+        const double K = static_cast<double>(t.samples.size());
+        const double scale = spec.recordWeight / (t.fitRms[c] * std::sqrt(K * C));
+        for (std::size_t k = 0; k < t.samples.size(); ++k) {
+            std::vector<double> v;
+            for (const auto& run : perRun) v.push_back(run[c][k]);
+            t.noise.push_back(meanAndStdDev(v).second / std::sqrt(n) * correlationInflation * scale);
+        }
+    }
+    std::vector<double> pk1, pk2, pitch, bounce;
+    int missing = 0;
+    for (const TimeHistory* r : split.odd) {
+        const RecordFeatures f = calcRecordFeatures(*r, test, wheelbase_m);
+        pk1.push_back(f.pk1_mps2);
+        pk2.push_back(f.pk2_mps2);
+        pitch.push_back(f.linesFound ? f.pitch_hz : NAN);
+        bounce.push_back(f.linesFound ? f.bounce_hz : NAN);
+        if (!f.linesFound) ++missing;
+    }
+    if (missing)
+        t.notes.push_back(std::to_string(missing) + " of the odd runs show no two body lines on their own; the "
+                          "lines' scatter comes from the others");
+    const RecordFeatures& m = t.fitFeatures;
+    const double wf = spec.featureWeight;
+    t.noise.push_back(meanAndStdDev(pk1).second / std::sqrt(n) * wf / (m.pk1_mps2 * spec.pk1Tolerance_pct / 100));
+    t.noise.push_back(meanAndStdDev(pk2).second / std::sqrt(n) * wf / (m.pk2_mps2 * spec.pk2Tolerance_pct / 100));
+    const double nLines = std::max(1.0, n - missing);
+    t.noise.push_back(meanAndStdDev(pitch).second / std::sqrt(nLines) * wf /
+                      (m.pitch_hz * spec.pitchTolerance_pct / 100));
+    t.noise.push_back(meanAndStdDev(bounce).second / std::sqrt(nLines) * wf /
+                      (m.bounce_hz * spec.bounceTolerance_pct / 100));
+    return t;
+}
+
+std::size_t recordResidualCount(const RecordTargets& t) { return t.channels.size() * t.samples.size() + 4; }
+
+std::vector<double> recordResiduals(const RecordTargets& t, const RecordObjectiveSpec& spec,
+                                    const TimeHistory& simulated, const RecordFeatures& f) {
+    const std::vector<std::vector<double>> s = conditionRecord(t, spec, simulated);
+    std::vector<double> r;
+    r.reserve(recordResidualCount(t));
+    const double C = static_cast<double>(t.channels.size());
+    const double K = static_cast<double>(t.samples.size());
+    for (std::size_t c = 0; c < t.channels.size(); ++c) {
+        const double scale = spec.recordWeight / (t.fitRms[c] * std::sqrt(K * C));
+        for (std::size_t k = 0; k < t.samples.size(); ++k) r.push_back((s[c][k] - t.fit[c][k]) * scale);
+    }
+    const RecordFeatures& m = t.fitFeatures;
+    const double wf = spec.featureWeight;
+    r.push_back(wf * relativeError_pct(f.pk1_mps2, m.pk1_mps2) / spec.pk1Tolerance_pct);
+    r.push_back(wf * relativeError_pct(f.pk2_mps2, m.pk2_mps2) / spec.pk2Tolerance_pct);
+    if (f.linesFound) {
+        r.push_back(wf * relativeError_pct(f.pitch_hz, m.pitch_hz) / spec.pitchTolerance_pct);
+        r.push_back(wf * relativeError_pct(f.bounce_hz, m.bounce_hz) / spec.bounceTolerance_pct);
+    } else {
+        r.push_back(wf * kCalibrationSettings.lineFailureResidual);
+        r.push_back(wf * kCalibrationSettings.lineFailureResidual);
+    }
+    for (double x : r)
+        if (!std::isfinite(x)) throw ComputationError("record objective: a residual is not finite");
+    return r;
+}
+
+RecordComparison compareRecord(const RecordTargets& t, const RecordObjectiveSpec& spec, const TimeHistory& simulated,
+                               const RecordFeatures& f, bool heldout) {
+    const std::vector<std::vector<double>> s = conditionRecord(t, spec, simulated);
+    const auto& m = heldout ? t.heldout : t.fit;
+    const auto& mRms = heldout ? t.heldoutRms : t.fitRms;
+    const RecordFeatures& mf = heldout ? t.heldoutFeatures : t.fitFeatures;
+    RecordComparison out;
+    for (std::size_t c = 0; c < t.channels.size(); ++c) {
+        const std::size_t K = t.samples.size();
+        double se = 0, ms = 0, mm = 0, sm = 0, ss = 0, mmx = 0;
+        for (std::size_t k = 0; k < K; ++k) {
+            se += (s[c][k] - m[c][k]) * (s[c][k] - m[c][k]);
+            ms += s[c][k];
+            mm += m[c][k];
+        }
+        ms /= K;
+        mm /= K;
+        for (std::size_t k = 0; k < K; ++k) {
+            sm += (s[c][k] - ms) * (m[c][k] - mm);
+            ss += (s[c][k] - ms) * (s[c][k] - ms);
+            mmx += (m[c][k] - mm) * (m[c][k] - mm);
+        }
+        const double rms = std::sqrt(se / K);
+        out.rms_mps2.push_back(rms);
+        out.correlation.push_back(ss > 0 && mmx > 0 ? sm / std::sqrt(ss * mmx) : 0.0);
+        out.relativeMeanSquare += (rms / mRms[c]) * (rms / mRms[c]) / static_cast<double>(t.channels.size());
+    }
+    out.features = f;
+    out.pk1Error_pct = relativeError_pct(f.pk1_mps2, mf.pk1_mps2);
+    out.pk2Error_pct = relativeError_pct(f.pk2_mps2, mf.pk2_mps2);
+    out.pitchError_pct = f.linesFound && mf.linesFound ? relativeError_pct(f.pitch_hz, mf.pitch_hz) : NAN;
+    out.bounceError_pct = f.linesFound && mf.linesFound ? relativeError_pct(f.bounce_hz, mf.bounce_hz) : NAN;
+    out.patternMatches = f.linesFound && mf.linesFound && f.pitchAboveBounce() == mf.pitchAboveBounce();
+    return out;
+}
+
+}  // namespace forkbench
