@@ -19,6 +19,7 @@ forkbench_add_test_executable(calibration_long_tests
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/calibration_recovery_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/calibrate_resume_test.cpp
-  LIBRARIES forkbench_calibration)
+    ${CMAKE_CURRENT_LIST_DIR}/record_calibration_test.cpp
+  LIBRARIES forkbench_calibration forkbench_test_support)
 add_dependencies(calibration_command_tests forkbench)
 add_dependencies(calibration_long_tests forkbench)
