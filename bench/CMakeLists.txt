@@ -2,6 +2,7 @@
 # headers includes bench/simbody.h (NDEBUG guard). Eigen-only code stays in files that
 # never open the SimTK namespace (Simbody's catch-all operator!= breaks Eigen 3.4).
 add_library(forkbench_bench
+  mass_balance.cpp
   mass_properties.cpp
   mesh_mass_properties.cpp
   tmeasy_vertical.cpp

@@ -5,6 +5,7 @@
 #include "bench/vehicle_spec.h"
 
 #include "bench/extensions/model_extension.h"
+#include "bench/mass_balance.h"
 #include "bench/vehicle_file.h"
 #include "bench/vehicle_spec_readers.h"
 #include "common/errors.h"
@@ -102,6 +103,7 @@ VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path)
     root.allow("source");
     spec.gravity_mps2 = root.getNumber("gravity_mps2", 9.81, 0.0, 100.0);
     spec.bodies = readArraySection<BodySpec>(root, "bodies", path, readBody);
+    if (const auto balance = root.findObject("mass_balance")) spec.mass_balance = readMassBalance(*balance);
     spec.joints = readArraySection<JointSpec>(root, "joints", path, readJoint);
     spec.bushings = readArraySection<BushingSpec>(root, "bushings", path, readBushing);
     spec.stations = readArraySection<WheelStationSpec>(root, "wheel_stations", path, readStation);
@@ -155,6 +157,8 @@ VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path)
     }
     root.rejectUnknownKeys();
     validateVehicleSpec(spec);
+    // The balance needs the wheel centres (joints, stations); extensions see the solved masses.
+    updateMassProperties(spec);
     applyExtensions(spec, extensions, path + ": extensions");
     return spec;
 }

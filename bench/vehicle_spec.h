@@ -5,7 +5,9 @@
 /// centre; tyres undeformed and touching the ground). SI units; JSON keys carry them.
 #include "bench/mass_properties.h"
 
+#include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,8 +15,34 @@ namespace forkbench {
 
 struct BodySpec {
     std::string name;
-    MassProperties mass;                ///< COM and inertia in the vehicle frame
+    /// COM and inertia in the vehicle frame: the parts combined (or `explicit_mass`), then
+    /// the inertia scales applied (assembleBodyMass, mass_balance.h).
+    MassProperties mass;
     std::vector<SolidPart> parts;       ///< the solids it was built from (may be empty)
+    /// Factors on the central roll (Ixx) and pitch (Iyy) inertia after assembly, realised by
+    /// stretching the mass distribution laterally (fore-aft): mass_balance.h. 1: none.
+    double Ixx_scale = 1;
+    double Iyy_scale = 1;
+    /// A body without parts: its mass properties as the file gives them, before the scales.
+    MassProperties explicit_mass;
+};
+
+/// A part of a body, "<body>/<part>" in the vehicle file.
+struct PartRef {
+    std::string body;
+    std::string part;
+};
+
+/// The weighed figures a vehicle's masses must reproduce, and the two parts whose masses are
+/// solved to do it (bench/mass_balance.h; "mass_balance" in the vehicle file).
+struct MassBalanceSpec {
+    double total_mass_kg = 0;
+    /// From weighed axle loads (front, rear) or else a documented COM x.
+    bool from_axle_loads = true;
+    double front_axle_kg = 0;
+    double rear_axle_kg = 0;
+    double com_x_m = 0;                 ///< when !from_axle_loads
+    std::array<PartRef, 2> solved_parts;
 };
 
 /// A joint's mobilizer, by its name in the vehicle file: "free" (6 dof), "weld" (0),
@@ -188,6 +216,8 @@ struct VehicleSpec {
     std::string file;                   ///< the entry file it was read from
     double gravity_mps2 = 9.81;
     std::vector<BodySpec> bodies;
+    /// Held total mass and COM x (none: the parts' masses are taken as given).
+    std::optional<MassBalanceSpec> mass_balance;
     std::vector<JointSpec> joints;
     std::vector<BushingSpec> bushings;
     std::vector<WheelStationSpec> stations;

@@ -2,6 +2,7 @@
 // joints between them.
 #include "bench/vehicle_spec_readers.h"
 
+#include "bench/mass_balance.h"
 #include "bench/mesh_mass_properties.h"
 #include "common/errors.h"
 #include "common/named_choice.h"
@@ -130,24 +131,30 @@ BodySpec readBody(const JsonObject& o) {
     }
     const bool meshBody = o.has("mesh");
     const bool explicitMass = !meshBody && o.has("mass_kg");
+    MassProperties assembled;
     if (meshBody) {
         if (!pieces.empty())
             throw InputError(o.where("mesh") + ": give either \"parts\" or a body \"mesh\", not both");
         b.parts.push_back(readMeshSolid(o, b.name));
-        b.mass = calcSolidMassProperties(b.parts.back());
+        assembled = calcSolidMassProperties(b.parts.back());
     } else if (explicitMass) {
         if (!pieces.empty())
             throw InputError(o.where("mass_kg") + ": give either \"parts\" or mass_kg/com_m/inertia_kgm2, not both");
-        b.mass.mass_kg = o.getPositive("mass_kg");
-        b.mass.com_m = o.getVec3("com_m");
-        b.mass.inertia_kgm2 = readInertia(o, "inertia_kgm2");
+        b.explicit_mass.mass_kg = o.getPositive("mass_kg");
+        b.explicit_mass.com_m = o.getVec3("com_m");
+        b.explicit_mass.inertia_kgm2 = readInertia(o, "inertia_kgm2");
+        assembled = b.explicit_mass;
     } else if (!pieces.empty()) {
-        b.mass = combineMassProperties(pieces);
+        assembled = combineMassProperties(pieces);
     } else {
         throw InputError(o.where() + ": body \"" + b.name + "\" needs \"parts\" or mass_kg, com_m and inertia_kgm2");
     }
-    const std::string why = checkInertiaPhysical(b.mass.inertia_kgm2);
+    const std::string why = checkInertiaPhysical(assembled.inertia_kgm2);
     if (!why.empty()) throw InputError(o.where(explicitMass ? "inertia_kgm2" : "parts") + ": " + why);
+    // Factors on the central roll and pitch inertia (mass_balance.h); a calibration writes them.
+    b.Ixx_scale = o.getNumber("Ixx_scale", 1.0, 1e-6, 100.0);
+    b.Iyy_scale = o.getNumber("Iyy_scale", 1.0, 1e-6, 100.0);
+    assembleBodyMass(b, o.where());
     o.rejectUnknownKeys();
     return b;
 }

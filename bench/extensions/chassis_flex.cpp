@@ -54,6 +54,10 @@ public:
         BodySpec& chassis = spec.updBody("chassis");
         if (chassis.parts.empty())
             throw InputError(spec.file + ": extension " + id() + " needs the chassis given as parts to split its mass");
+        // A scaled inertia is a property of the whole body: the two halves cannot share it.
+        if (chassis.Ixx_scale != 1.0 || chassis.Iyy_scale != 1.0)
+            throw InputError(spec.file + ": extension " + id() +
+                             " cannot split a chassis whose inertia is scaled (Ixx_scale, Iyy_scale must be 1)");
         const double cut = -spec.wheelbase_m() / 2;  // mid-wheelbase, vehicle frame
         std::vector<SolidPart> front, rear;
         for (const auto& p : chassis.parts) splitBox(p, cut, front, rear);
@@ -61,7 +65,10 @@ public:
             throw InputError(spec.file + ": extension " + id() + ": the chassis parts do not span mid-wheelbase");
         chassis.parts = front;
         chassis.mass = massOf(front);
-        BodySpec rearBody{"chassis_rear", massOf(rear), rear};
+        BodySpec rearBody;
+        rearBody.name = "chassis_rear";
+        rearBody.mass = massOf(rear);
+        rearBody.parts = rear;
         const double z = rearBody.mass.com_m[2];
         // Whatever hangs on the chassis behind the cut now hangs on its rear part.
         for (auto& j : spec.joints)

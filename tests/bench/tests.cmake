@@ -1,6 +1,7 @@
 forkbench_add_test_executable(bench_tests
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/mass_properties_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/mass_balance_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/mesh_mass_properties_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/tmeasy_vertical_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/mevea_2t_test.cpp
