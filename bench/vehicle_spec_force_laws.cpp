@@ -68,12 +68,15 @@ void readImpactNormalLaw(const JsonObject& o, ContactLawSpec& c) {
     c.full_damping_depth_m = o.getPositive("full_damping_depth_m");
 }
 
-/// The TMeasy law from the "tmeasy" object: either the load-deflection table or the two
-/// stiffnesses, and the damping.
+/// The TMeasy law from the "tmeasy" object: the parabola's a1 and a2, the load-deflection
+/// table or the two stiffnesses; and the damping.
 void readTmeasyNormalLaw(const JsonObject& o, ContactLawSpec& c) {
     const JsonObject t = o.getObject("tmeasy");
     try {
-        if (t.has("load_deflection_table")) {
+        if (t.has("a1_N_per_m")) {  // the parabola itself (a calibrated vehicle file writes it)
+            c.tmeasy.a1_N_per_m = t.getPositive("a1_N_per_m");
+            c.tmeasy.a2_N_per_m2 = t.getNumber("a2_N_per_m2", 0.0, 1e300);
+        } else if (t.has("load_deflection_table")) {
             const JsonObject table = t.getObject("load_deflection_table");
             c.tmeasy = fitTmeasyVertical(table.getNumberArray("deflection_m"), table.getNumberArray("load_N"));
             table.rejectUnknownKeys();

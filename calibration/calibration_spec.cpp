@@ -36,19 +36,30 @@ ParameterSpec readParameter(const JsonObject& o) {
     ParameterSpec p;
     p.field = o.path();
     p.name = o.getString("name");
-    parseParameterName(p.name, o.where("name"));
+    const bool position = parseParameterName(p.name, o.where("name")).isPosition();
     p.lower = optionalNumber(o, "lower", -1e300, 1e300);
     p.upper = optionalNumber(o, "upper", -1e300, 1e300);
     p.lowerFactor = optionalNumber(o, "lower_factor", 0.0, 1e300);
     p.upperFactor = optionalNumber(o, "upper_factor", 0.0, 1e300);
-    for (const char* side : {"lower", "upper"}) {
-        const bool absolute = std::string(side) == "lower" ? p.lower.has_value() : p.upper.has_value();
-        const bool factor = std::string(side) == "lower" ? p.lowerFactor.has_value() : p.upperFactor.has_value();
-        if (absolute && factor)
-            throw InputError(o.where(side) + ": give either \"" + side + "\" or \"" + side +
-                             "_factor\", not both");
-        if (!absolute && !factor)
-            throw InputError(o.where(side) + ": required field is missing (or \"" + side + "_factor\")");
+    p.lowerOffset = optionalNumber(o, "lower_offset", -1e300, 1e300);
+    p.upperOffset = optionalNumber(o, "upper_offset", -1e300, 1e300);
+    for (const std::string side : {"lower", "upper"}) {
+        const bool lower = side == "lower";
+        const int given = (lower ? p.lower : p.upper).has_value() + (lower ? p.lowerFactor : p.upperFactor).has_value() +
+                          (lower ? p.lowerOffset : p.upperOffset).has_value();
+        if (position && (lower ? p.lowerFactor : p.upperFactor))
+            throw InputError(o.where(side + "_factor") + ": \"" + p.name +
+                             "\" is a position: give \"" + side + "\" (absolute, m) or \"" + side +
+                             "_offset\" (from the vehicle file's value, m), not a factor");
+        if (!position && (lower ? p.lowerOffset : p.upperOffset))
+            throw InputError(o.where(side + "_offset") + ": offsets are for positions (mass.<body>.<part>.<x|z>); give \"" +
+                             side + "\" or \"" + side + "_factor\"");
+        if (given > 1)
+            throw InputError(o.where(side) + ": give either \"" + side + "\" or \"" + side + "_" +
+                             (position ? "offset" : "factor") + "\", not both");
+        if (given == 0)
+            throw InputError(o.where(side) + ": required field is missing (or \"" + side + "_" +
+                             (position ? "offset" : "factor") + "\")");
     }
     if (p.lowerFactor && !(*p.lowerFactor > 0))
         throw InputError(o.where("lower_factor") + ": value 0 must be positive");
@@ -63,7 +74,16 @@ ParameterSpec readParameter(const JsonObject& o) {
             << *p.upperFactor;
         throw InputError(msg.str());
     }
-    p.scale = o.getChoice("scale", {"log", "linear"}, "log") == "log" ? ParameterScale::Log : ParameterScale::Linear;
+    if (p.lowerOffset && p.upperOffset && *p.lowerOffset > *p.upperOffset) {
+        std::ostringstream msg;
+        msg << o.where("lower_offset") << ": lower_offset " << *p.lowerOffset << " is greater than upper_offset "
+            << *p.upperOffset;
+        throw InputError(msg.str());
+    }
+    const std::string scale = o.getChoice("scale", {"log", "linear"}, position ? "linear" : "log");
+    if (position && scale == "log")
+        throw InputError(o.where("scale") + ": \"" + p.name + "\" is a position (any sign): its scale is \"linear\"");
+    p.scale = scale == "log" ? ParameterScale::Log : ParameterScale::Linear;
     o.allow("description");
     o.rejectUnknownKeys();
     return p;
@@ -74,18 +94,34 @@ ParameterSpec readParameter(const JsonObject& o) {
 ParameterName parseParameterName(const std::string& name, const std::string& where) {
     const std::vector<std::string> parts = split(name, '.');
     ParameterName n;
-    if (parts.size() == 4 && parts[0] == "contact" && findTerm(kContactSurfaces, parts[2]) &&
-        findTerm(kContactTerms, parts[3]) && !parts[1].empty()) {
-        n = {parts[0], parts[1], parts[2], parts[3]};
+    n.kind = parts[0];
+    const bool contactTerm = parts.size() == 4 && (findTerm(kContactTerms, parts[3]) || findTerm(kContactAliases, parts[3]));
+    if (parts.size() == 4 && parts[0] == "contact" && findTerm(kContactSurfaces, parts[2]) && contactTerm &&
+        !parts[1].empty()) {
+        n.axle = parts[1];
+        n.surface = parts[2];
+        n.term = parts[3];
         return n;
     }
     if (parts.size() == 3 && parts[0] == "hub" && findTerm(kHubTerms, parts[2]) && !parts[1].empty()) {
-        n = {parts[0], parts[1], "", parts[2]};
+        n.axle = parts[1];
+        n.term = parts[2];
         return n;
     }
+    if (parts[0] == "mass" && parts.size() >= 3 && !parts[1].empty()) {
+        const MassTerm* term = findTerm(kMassTerms, parts.back());
+        const bool part = parts.size() == 4 && !parts[2].empty();
+        if (term && term->partTerm == part && parts.size() <= 4) {
+            n.body = parts[1];
+            n.part = part ? parts[2] : "";
+            n.term = parts.back();
+            return n;
+        }
+    }
     throw InputError(where + ": unknown parameter \"" + name + "\" (expected contact.<axle>.<" +
-                     termNames(kContactSurfaces) + ">.<" + termNames(kContactTerms) + "> or hub.<axle>.<" +
-                     termNames(kHubTerms) + ">)");
+                     termNames(kContactSurfaces) + ">.<" + termNames(kContactTerms) + "|" +
+                     termNames(kContactAliases) + ">, hub.<axle>.<" + termNames(kHubTerms) + ">, mass.<body>.<part>.<" +
+                     massTermNames(true) + "> or mass.<body>.<" + massTermNames(false) + ">)");
 }
 
 namespace {

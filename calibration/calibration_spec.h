@@ -5,13 +5,28 @@
 /// errors (they are typos); every error names the file, the field and the value.
 ///
 /// Parameter names (the study's homologous rule: one value per axle):
-///   contact.<axle>.<ground|obstacle>.<K|Cmax|m|dmax>   the IMPACT law of that contact
+///   contact.<axle>.<ground|obstacle>.<term>            a term of that contact's laws:
+///       IMPACT normal law  K | Cmax | m | dmax
+///       TMeasy normal law  a1 | a2 | d                  (Fz = a1 dz + a2 dz^2 + d ddz/dt)
+///       LuGre friction     sigma0 | sigma1 | sigma2 | vs
+///     or a law-following alias: stiffness (K, or a1 on TMeasy), damping (Cmax, or d), so
+///     one spec calibrates a vehicle on either normal law. A term of a law the contact does
+///     not use is an error naming the law it uses.
 ///   hub.<axle>.<Ktx|Kty|Ktz|Ctx|Cty|Ctz|Krx|Kry|Krz|Crx|Cry|Crz>
 ///                                                      the hub bushings of every wheel
 ///                                                      station on that axle
+///   mass.<body>.<part>.<x|z>                           the part's centre in the vehicle
+///     frame [m] (a mesh part: its mesh_position_m moves by as much); the vehicle's
+///     mass_balance re-solves its two parts' masses for every value. Linear scale only; its
+///     optimiser unit is a quarter of the bound range, so a value of 0 is fine.
+///   mass.<body>.<Ixx_scale|Iyy_scale>                  a factor on the body's central roll
+///     (pitch) inertia after assembly (bench/mass_balance.h); initial value the file's
+///     (default 1).
 /// Bounds per side: absolute ("lower", "upper") or relative to the vehicle file's value
-/// ("lower_factor", "upper_factor"), not both. The defaults of the settings below, with
-/// their reasons: calibration_settings.h.
+/// ("lower_factor", "upper_factor"), not both. A position takes absolute bounds or offsets
+/// from the file's value ("lower_offset", "upper_offset"), never factors (a factor of a
+/// coordinate depends on where the origin lies); offsets are for positions only. The
+/// defaults of the settings below, with their reasons: calibration_settings.h.
 #include "calibration/calibration_settings.h"
 
 #include <cstdint>
@@ -29,7 +44,8 @@ struct ParameterSpec {
     std::string field;                  ///< "parameters[3]" for messages
     std::optional<double> lower, upper;              ///< absolute bounds
     std::optional<double> lowerFactor, upperFactor;  ///< relative to the initial value
-    ParameterScale scale = ParameterScale::Log;
+    std::optional<double> lowerOffset, upperOffset;  ///< added to the initial value (positions)
+    ParameterScale scale = ParameterScale::Log;      ///< linear for positions
 };
 
 /// The published acceptance tolerances (the study: pk1 +-10 %, pk2 +-10 %, pitch +-5 %).
@@ -113,7 +129,8 @@ struct CalibrationSpec {
 
 /// @throws InputError naming the file, the field and the value: unknown keys, duplicate
 /// parameter names, a name outside the grammar above, bounds given twice or not at all,
-/// non-positive factors, lower > upper.
+/// non-positive factors, lower > upper, factors on a position or offsets elsewhere, log
+/// scaling of a position.
 CalibrationSpec readCalibrationSpec(const std::string& path);
 
 /// The same from JSON text; `file` names it in messages.
@@ -128,9 +145,13 @@ const std::string& defaultCalibrationSpecText();
 CalibrationSpec readDefaultRecordCalibrationSpec();
 const std::string& defaultRecordCalibrationSpecText();
 
-/// The parts of a parameter name: kind "contact" (axle, surface, term) or "hub" (axle, term).
+/// The parts of a parameter name: kind "contact" (axle, surface, term), "hub" (axle, term)
+/// or "mass" (body, part, term; part empty for an inertia scale).
 struct ParameterName {
     std::string kind, axle, surface, term;
+    std::string body, part;
+    /// A part's position (mass.<body>.<part>.<x|z>): linear, absolute bounds or offsets.
+    bool isPosition() const { return kind == "mass" && !part.empty(); }
 };
 
 /// @throws InputError (quoting `where`) for a name outside the grammar.

@@ -1,5 +1,6 @@
 #include "calibration/parameter_map.h"
 
+#include "bench/mass_balance.h"
 #include "common/errors.h"
 #include "common/json_input.h"
 
@@ -12,24 +13,51 @@ namespace forkbench {
 
 namespace {
 
-/// The table rows of a parameter name (parseParameterName has checked that they exist).
-void resolveTerm(BoundParameter& b) {
-    if (b.parts.kind == "contact") {
-        b.surface = findTerm(kContactSurfaces, b.parts.surface);
-        b.contact = findTerm(kContactTerms, b.parts.term);
-        b.unit = b.contact->unit;
-    } else {
-        b.hub = findTerm(kHubTerms, b.parts.term);
-        b.unit = b.hub->unit;
+std::string lawName(ContactTermLaw law) {
+    switch (law) {
+    case ContactTermLaw::Impact: return "impact";
+    case ContactTermLaw::Tmeasy: return "tmeasy";
+    case ContactTermLaw::Lugre: return "lugre";
     }
+    return "";
 }
 
-/// The value of a contact term in an axle's contacts, of a hub term in a bushing law
-/// (const or not, as the argument).
-template <class Axle>
-auto& contactValue(Axle& axle, const BoundParameter& b) {
-    return (axle.*(b.surface->law)).*(b.contact->value);
+/// The table rows of a parameter name (parseParameterName has checked that they exist); a
+/// contact alias or term is resolved against the law the vehicle's contact uses.
+void resolveTerm(BoundParameter& b, const VehicleSpec& v, const std::string& where) {
+    const ParameterName& n = b.parts;
+    if (n.kind == "hub") {
+        b.hub = findTerm(kHubTerms, n.term);
+        b.unit = b.hub->unit;
+        return;
+    }
+    if (n.kind == "mass") {
+        b.mass = findTerm(kMassTerms, n.term);
+        b.unit = b.mass->unit;
+        return;
+    }
+    b.surface = findTerm(kContactSurfaces, n.surface);
+    const auto it = v.contacts.find(n.axle);
+    if (it == v.contacts.end())
+        throw InputError(where + ": the vehicle " + v.file + " has no tyre_contacts axle \"" + n.axle + "\"");
+    const ContactLawSpec& law = it->second.*(b.surface->law);
+    const ContactTermLaw normal = law.normal_law == NormalLaw::Tmeasy ? ContactTermLaw::Tmeasy : ContactTermLaw::Impact;
+    if (const ContactAlias* alias = findTerm(kContactAliases, n.term))
+        b.contact = findTerm(kContactTerms, normal == ContactTermLaw::Tmeasy ? alias->tmeasyTerm : alias->impactTerm);
+    else
+        b.contact = findTerm(kContactTerms, n.term);
+    b.unit = b.contact->unit;
+    if (b.contact->law == ContactTermLaw::Lugre && law.friction_law != FrictionLaw::Lugre)
+        throw InputError(where + ": " + b.name + ": this contact uses the " + toString(law.friction_law) +
+                         " friction law, not lugre (in " + v.file + "); its LuGre terms " +
+                         contactTermNames(ContactTermLaw::Lugre) + " need \"friction_law\": \"lugre\"");
+    if (b.contact->law != ContactTermLaw::Lugre && b.contact->law != normal)
+        throw InputError(where + ": " + b.name + ": this contact uses the " + lawName(normal) +
+                         " normal law (terms " + contactTermNames(normal) + ", or stiffness|damping) in " + v.file);
 }
+
+/// The value of a contact term in an axle's contacts, of a hub term in a bushing law.
+double& contactValue(AxleContactSpec& axle, const BoundParameter& b) { return b.contact->value(axle.*(b.surface->law)); }
 template <class Law>
 auto& hubValue(Law& law, const BoundParameter& b) {
     return (law.*(b.hub->vector))[b.hub->axis];
@@ -42,14 +70,39 @@ std::vector<std::string> hubBushingsOf(const VehicleSpec& v, const std::string& 
     return names;
 }
 
+/// The part a mass term names, or an InputError quoting `where`.
+SolidPart& massPart(VehicleSpec& v, const ParameterName& n, const std::string& where) {
+    BodySpec* body = nullptr;
+    for (auto& b : v.bodies)
+        if (b.name == n.body) body = &b;
+    if (!body) throw InputError(where + ": the vehicle " + v.file + " has no body \"" + n.body + "\"");
+    SolidPart* found = nullptr;
+    int matches = 0;
+    for (auto& p : body->parts)
+        if (p.name == n.part) {
+            found = &p;
+            ++matches;
+        }
+    if (matches != 1)
+        throw InputError(where + ": body \"" + n.body + "\" of the vehicle " + v.file + " has " +
+                         (matches == 0 ? std::string("no part") : std::to_string(matches) + " parts") + " named \"" +
+                         n.part + "\"");
+    return *found;
+}
+
 /// The value of a parameter in a vehicle (hub terms must agree across the axle).
 double readValue(const VehicleSpec& v, const BoundParameter& b, const std::string& where) {
     const ParameterName& n = b.parts;
     if (b.contact) {
-        auto it = v.contacts.find(n.axle);
-        if (it == v.contacts.end())
-            throw InputError(where + ": the vehicle " + v.file + " has no tyre_contacts axle \"" + n.axle + "\"");
-        return contactValue(it->second, b);
+        AxleContactSpec axle = v.contacts.at(n.axle);
+        return contactValue(axle, b);
+    }
+    if (b.mass) {
+        VehicleSpec& u = const_cast<VehicleSpec&>(v);  // only read
+        if (b.mass->partTerm) return massPart(u, n, where).center_m[b.mass->axis];
+        for (const auto& body : v.bodies)
+            if (body.name == n.body) return b.mass->axis == 0 ? body.Ixx_scale : body.Iyy_scale;
+        throw InputError(where + ": the vehicle " + v.file + " has no body \"" + n.body + "\"");
     }
     const std::vector<std::string> bushings = hubBushingsOf(v, n.axle);
     if (bushings.empty())
@@ -69,6 +122,21 @@ double readValue(const VehicleSpec& v, const BoundParameter& b, const std::strin
     }
     return value;
 }
+
+/// The object of a body or of one of its parts in a vehicle file's JSON: a body-level mesh
+/// is its own part, named as the body.
+nlohmann::json& partJson(nlohmann::json& vehicle, const std::string& body, const std::string& part) {
+    for (auto& b : vehicle.at("bodies")) {
+        if (b.value("name", std::string()) != body) continue;
+        if (part.empty() || (b.contains("mesh") && part == body && !b.contains("parts"))) return b;
+        for (auto& p : b.at("parts"))
+            if (p.value("name", std::string()) == part) return p;
+    }
+    throw InputError("vehicle file: no body/part \"" + body + "/" + part + "\" to write");
+}
+
+/// How many mass parameters a map may check at every corner of their box (2^n applies).
+constexpr std::size_t kMaxCornerCheckedMassParameters = 6;
 
 }  // namespace
 
@@ -110,24 +178,26 @@ std::vector<double> upperZ(const std::vector<ParameterCoordinate>& c) {
     return z;
 }
 
-ParameterMap::ParameterMap(const CalibrationSpec& spec, const VehicleSpec& vehicle) {
+ParameterMap::ParameterMap(const CalibrationSpec& spec, const VehicleSpec& vehicle) : vehicle_(vehicle) {
+    std::vector<std::string> massFields;
     for (const ParameterSpec& p : spec.parameters) {
         const std::string where = spec.file + ": " + p.field;
         BoundParameter b;
         b.name = p.name;
         b.parts = parseParameterName(p.name, where + ".name");
         b.scale = p.scale;
-        resolveTerm(b);
+        resolveTerm(b, vehicle, where + ".name");
         b.initial = readValue(vehicle, b, where + ".name");
-        b.lower = p.lower ? *p.lower : b.initial * *p.lowerFactor;
-        b.upper = p.upper ? *p.upper : b.initial * *p.upperFactor;
+        b.lower = p.lower ? *p.lower : p.lowerOffset ? b.initial + *p.lowerOffset : b.initial * *p.lowerFactor;
+        b.upper = p.upper ? *p.upper : p.upperOffset ? b.initial + *p.upperOffset : b.initial * *p.upperFactor;
+        const bool position = b.parts.isPosition();
         std::ostringstream msg;
         if (b.scale == ParameterScale::Log && !(b.initial > 0)) {
             msg << where << ": parameter \"" << b.name << "\" has the value " << b.initial << " in " << vehicle.file
                 << ": log scaling needs a positive value (use \"scale\": \"linear\")";
             throw InputError(msg.str());
         }
-        if (b.scale == ParameterScale::Linear && b.initial == 0) {
+        if (b.scale == ParameterScale::Linear && b.initial == 0 && !position) {
             msg << where << ": parameter \"" << b.name << "\" is 0 in " << vehicle.file
                 << ": linear scaling is relative to the initial value, which must not be 0";
             throw InputError(msg.str());
@@ -135,6 +205,11 @@ ParameterMap::ParameterMap(const CalibrationSpec& spec, const VehicleSpec& vehic
         if (b.lower > b.upper) {
             msg << where << ": bounds of \"" << b.name << "\": lower " << b.lower << " is greater than upper "
                 << b.upper;
+            throw InputError(msg.str());
+        }
+        if (position && !(b.lower < b.upper)) {
+            msg << where << ": bounds of \"" << b.name << "\": lower and upper are both " << b.lower
+                << " m: a position without a range is no unknown";
             throw InputError(msg.str());
         }
         if (b.scale == ParameterScale::Log && !(b.lower > 0)) {
@@ -146,9 +221,44 @@ ParameterMap::ParameterMap(const CalibrationSpec& spec, const VehicleSpec& vehic
                 << ") is outside the bounds [" << b.lower << ", " << b.upper << "]";
             throw InputError(msg.str());
         }
+        if (b.mass) massFields.push_back(where);
         parameters_.push_back(b);
     }
     coordinates_ = coordinates(initialPhysical(), LinearScaling::RelativeToOrigin, 1.0);
+    // The optimiser may go anywhere in the box: the mass balance must hold at its corners
+    // (a solved mass stays positive, an inertia scale above its limit). The solved masses
+    // are affine in the positions of the other parts, so the corners bound them there.
+    std::vector<std::size_t> mass;
+    for (std::size_t i = 0; i < parameters_.size(); ++i)
+        if (parameters_[i].mass) mass.push_back(i);
+    if (mass.empty()) return;
+    std::vector<std::vector<double>> corners;
+    const std::vector<double> initial = initialPhysical();
+    if (mass.size() <= kMaxCornerCheckedMassParameters) {
+        for (std::size_t bits = 0; bits < (std::size_t(1) << mass.size()); ++bits) {
+            std::vector<double> x = initial;
+            for (std::size_t k = 0; k < mass.size(); ++k)
+                x[mass[k]] = (bits >> k) & 1 ? parameters_[mass[k]].upper : parameters_[mass[k]].lower;
+            corners.push_back(x);
+        }
+    } else {  // too many corners: each bound alone
+        for (std::size_t k : mass)
+            for (double bound : {parameters_[k].lower, parameters_[k].upper}) {
+                std::vector<double> x = initial;
+                x[k] = bound;
+                corners.push_back(x);
+            }
+    }
+    for (const auto& x : corners) {
+        try {
+            apply(vehicle, x);
+        } catch (const InputError& e) {
+            std::string fields;
+            for (const auto& f : massFields) fields += (fields.empty() ? "" : ", ") + f;
+            throw InputError(fields + ": the bounds of the mass parameters reach a vehicle the mass balance cannot hold: " +
+                             e.what());
+        }
+    }
 }
 
 std::vector<std::string> ParameterMap::names() const {
@@ -168,7 +278,8 @@ std::vector<ParameterCoordinate> ParameterMap::coordinates(const std::vector<dou
     std::vector<ParameterCoordinate> c;
     for (std::size_t i = 0; i < parameters_.size(); ++i) {
         const BoundParameter& p = parameters_[i];
-        c.emplace_back(p.scale, origin.at(i), p.lower, p.upper, linear, unit);
+        c.emplace_back(p.scale, origin.at(i), p.lower, p.upper, p.parts.isPosition() ? LinearScaling::QuarterRange : linear,
+                       unit);
     }
     return c;
 }
@@ -187,12 +298,27 @@ VehicleSpec ParameterMap::apply(const VehicleSpec& base, const std::vector<doubl
         throw InputError("ParameterMap::apply: " + std::to_string(physical.size()) + " values for " +
                          std::to_string(parameters_.size()) + " parameters");
     VehicleSpec v = base;
+    std::ostringstream massValues;  // for messages: "mass.chassis.counterweight.x = -2.7, ..."
     for (std::size_t i = 0; i < parameters_.size(); ++i) {
         const BoundParameter& p = parameters_[i];
         if (p.contact) {
             contactValue(v.contacts.at(p.parts.axle), p) = physical[i];
+        } else if (p.mass) {
+            massValues << (massValues.tellp() > 0 ? ", " : "") << p.name << " = " << physical[i];
+            if (p.mass->partTerm)
+                massPart(v, p.parts, p.name).center_m[p.mass->axis] = physical[i];
+            else
+                (p.mass->axis == 0 ? v.updBody(p.parts.body).Ixx_scale : v.updBody(p.parts.body).Iyy_scale) =
+                    physical[i];
         } else {
             for (const std::string& b : hubBushingsOf(v, p.parts.axle)) hubValue(v.updBushing(b).law, p) = physical[i];
+        }
+    }
+    if (massValues.tellp() > 0) {
+        try {
+            updateMassProperties(v);
+        } catch (const InputError& e) {
+            throw InputError(massValues.str() + ": " + e.what());
         }
     }
     validateVehicleSpec(v);
@@ -200,11 +326,38 @@ VehicleSpec ParameterMap::apply(const VehicleSpec& base, const std::vector<doubl
 }
 
 void ParameterMap::applyToJson(nlohmann::json& vehicle, const std::vector<double>& physical) const {
+    const VehicleSpec applied = apply(vehicle_, physical);
+    bool massTerms = false;
     for (std::size_t i = 0; i < parameters_.size(); ++i) {
         const BoundParameter& p = parameters_[i];
         const ParameterName& n = p.parts;
         if (p.contact) {
-            vehicle.at("tyre_contacts").at(n.axle).at(p.surface->name)[p.contact->jsonKey] = physical[i];
+            nlohmann::json& contact = vehicle.at("tyre_contacts").at(n.axle).at(p.surface->name);
+            nlohmann::json& target = *p.contact->jsonObject ? contact.at(p.contact->jsonObject) : contact;
+            target[p.contact->jsonKey] = physical[i];
+            if (p.contact->law == ContactTermLaw::Tmeasy && std::string(p.contact->name) != "d") {
+                // a1 or a2 calibrated: the parabola itself replaces the table or stiffnesses it came from.
+                const TmeasyVerticalSpec& t = (applied.contacts.at(n.axle).*(p.surface->law)).tmeasy;
+                for (const char* key : {"load_deflection_table", "stiffness_at_payload_N_per_m",
+                                        "stiffness_at_twice_payload_N_per_m"})
+                    target.erase(key);
+                target["a1_N_per_m"] = t.a1_N_per_m;
+                target["a2_N_per_m2"] = t.a2_N_per_m2;
+            }
+            continue;
+        }
+        if (p.mass) {
+            massTerms = true;
+            nlohmann::json& o = partJson(vehicle, n.body, n.part);
+            if (!p.mass->partTerm) {
+                o[p.mass->jsonKey] = physical[i];
+            } else if (o.contains("mesh")) {  // the mesh moves with its position
+                const double before = readValue(vehicle_, p, p.name);
+                if (!o.contains("mesh_position_m")) o["mesh_position_m"] = {0.0, 0.0, 0.0};
+                o["mesh_position_m"][p.mass->axis] = o["mesh_position_m"][p.mass->axis].get<double>() + physical[i] - before;
+            } else {
+                o["center_m"][p.mass->axis] = physical[i];
+            }
             continue;
         }
         std::vector<std::string> bushings;
@@ -215,6 +368,16 @@ void ParameterMap::applyToJson(nlohmann::json& vehicle, const std::vector<double
             const std::string key = p.hub->jsonKey;
             if (!b.contains(key)) b[key] = {0.0, 0.0, 0.0};
             b[key][p.hub->axis] = physical[i];
+        }
+    }
+    if (massTerms && applied.mass_balance) {  // the solved masses, so the file holds what was simulated
+        for (const PartRef& ref : applied.mass_balance->solved_parts) {
+            nlohmann::json& o = partJson(vehicle, ref.body, ref.part);
+            ParameterName n;
+            n.body = ref.body;
+            n.part = ref.part;
+            o.erase("density_kg_per_m3");
+            o["mass_kg"] = massPart(const_cast<VehicleSpec&>(applied), n, "mass_balance").mass_kg;
         }
     }
 }

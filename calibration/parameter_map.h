@@ -6,8 +6,13 @@
 ///   linear scale: z = (x - x0) / |x0|     x = x0 + |x0| z
 /// (ParameterCoordinate below with LinearScaling::RelativeToOrigin and unit 1; the
 /// diagnosis scales its coordinates otherwise with the same code, diagnosis_candidate.h).
+/// A position (mass.<body>.<part>.<x|z>) is always scaled by a quarter of its bound range
+/// (LinearScaling::QuarterRange): its value may be 0, and a relative change of a coordinate
+/// means nothing.
 /// Applying values follows the study's homologous rule: a hub term is written to the hub
-/// bushing of every wheel station on its axle; contacts are per axle already.
+/// bushing of every wheel station on its axle; contacts are per axle already. Mass terms
+/// move parts or scale inertias, and then the vehicle's mass balance is solved again
+/// (bench/mass_balance.h) so the weighed total and COM x hold for every parameter set.
 #include "bench/vehicle_spec.h"
 #include "calibration/calibration_spec.h"
 #include "calibration/parameter_terms.h"
@@ -26,11 +31,13 @@ struct BoundParameter {
     double initial = 0;            ///< from the vehicle file
     double lower = 0, upper = 0;   ///< physical bounds
     std::string unit;              ///< e.g. "N/m^m", "N s/m", "N/m"
-    /// The term's rows in parameter_terms.h: surface and contact for kind "contact", hub
-    /// for kind "hub" (the others null).
+    /// The term's rows in parameter_terms.h: surface and contact for kind "contact" (an
+    /// alias resolved to the row of the contact's normal law), hub for kind "hub", mass for
+    /// kind "mass" (the others null).
     const ContactSurface* surface = nullptr;
     const ContactTerm* contact = nullptr;
     const HubTerm* hub = nullptr;
+    const MassTerm* mass = nullptr;
 };
 
 /// How a linear-scaled coordinate is normalised.
@@ -66,9 +73,11 @@ std::vector<double> upperZ(const std::vector<ParameterCoordinate>& c);
 class ParameterMap {
 public:
     /// @throws InputError naming the spec file and field: a parameter the vehicle does not
-    /// have (no such axle, no hub bushing on it), hub bushings of one axle that differ in
-    /// the term, resolved bounds with lower > upper or not around the initial value,
-    /// log scaling of a non-positive value.
+    /// have (no such axle, no hub bushing on it, no such body or part), a contact term of a
+    /// law the contact does not use, hub bushings of one axle that differ in the term,
+    /// resolved bounds with lower > upper or not around the initial value, log scaling of a
+    /// non-positive value, a position with an empty range, mass bounds whose corners the
+    /// mass balance cannot hold (a solved mass <= 0, an inertia scale below its limit).
     ParameterMap(const CalibrationSpec& spec, const VehicleSpec& vehicle);
 
     std::size_t size() const { return parameters_.size(); }
@@ -87,14 +96,19 @@ public:
     std::vector<ParameterCoordinate> coordinates(const std::vector<double>& origin, LinearScaling linear,
                                                  double unit) const;
 
-    /// A copy of `base` with the values written in (and re-validated).
+    /// A copy of `base` with the values written in, the mass balance solved again if a mass
+    /// term is among them, and re-validated.
+    /// @throws InputError naming the mass parameters' values for a set the balance cannot hold.
     VehicleSpec apply(const VehicleSpec& base, const std::vector<double>& physical) const;
-    /// Writes the values into a vehicle file's JSON (subsystem sections already inlined).
+    /// Writes the values into a vehicle file's JSON (subsystem sections already inlined) of
+    /// the vehicle the map was built for, with the masses the balance solves for them, so
+    /// the file reads back to apply(vehicle, physical).
     void applyToJson(nlohmann::json& vehicle, const std::vector<double>& physical) const;
 
 private:
     std::vector<BoundParameter> parameters_;
     std::vector<ParameterCoordinate> coordinates_;
+    VehicleSpec vehicle_;  ///< the vehicle the map was built for (applyToJson's solved masses)
 };
 
 }  // namespace forkbench

@@ -10,19 +10,55 @@
 
 namespace forkbench {
 
-/// A term of a contact's IMPACT law: contact.<axle>.<surface>.<name>.
+/// The law a contact term belongs to: the contact's normal law (IMPACT or TMeasy) or its
+/// friction law (LuGre). A term of a law the contact does not use is an error.
+enum class ContactTermLaw { Impact, Tmeasy, Lugre };
+
+/// A term of a contact law: contact.<axle>.<surface>.<name>.
 struct ContactTerm {
     const char* name;
-    const char* jsonKey;            ///< in tyre_contacts.<axle>.<surface> of the vehicle file
+    ContactTermLaw law;
+    const char* jsonObject;         ///< "" (a key of the contact itself) or its sub-object: "tmeasy", "lugre"
+    const char* jsonKey;            ///< in tyre_contacts.<axle>.<surface>[.<jsonObject>] of the vehicle file
     const char* unit;
-    double ContactLawSpec::*value;  ///< the field of the contact law
+    double& (*value)(ContactLawSpec&);  ///< the field of the contact law
 };
 
 inline constexpr ContactTerm kContactTerms[] = {
-    {"K", "stiffness_N_per_m_pow", "N/m^m", &ContactLawSpec::stiffness_N_per_m_pow},
-    {"Cmax", "damping_max_N_s_per_m", "N s/m", &ContactLawSpec::damping_max_N_s_per_m},
-    {"m", "exponent", "1", &ContactLawSpec::exponent},
-    {"dmax", "full_damping_depth_m", "m", &ContactLawSpec::full_damping_depth_m},
+    {"K", ContactTermLaw::Impact, "", "stiffness_N_per_m_pow", "N/m^m",
+     [](ContactLawSpec& c) -> double& { return c.stiffness_N_per_m_pow; }},
+    {"Cmax", ContactTermLaw::Impact, "", "damping_max_N_s_per_m", "N s/m",
+     [](ContactLawSpec& c) -> double& { return c.damping_max_N_s_per_m; }},
+    {"m", ContactTermLaw::Impact, "", "exponent", "1", [](ContactLawSpec& c) -> double& { return c.exponent; }},
+    {"dmax", ContactTermLaw::Impact, "", "full_damping_depth_m", "m",
+     [](ContactLawSpec& c) -> double& { return c.full_damping_depth_m; }},
+    {"a1", ContactTermLaw::Tmeasy, "tmeasy", "a1_N_per_m", "N/m",
+     [](ContactLawSpec& c) -> double& { return c.tmeasy.a1_N_per_m; }},
+    {"a2", ContactTermLaw::Tmeasy, "tmeasy", "a2_N_per_m2", "N/m^2",
+     [](ContactLawSpec& c) -> double& { return c.tmeasy.a2_N_per_m2; }},
+    {"d", ContactTermLaw::Tmeasy, "tmeasy", "damping_N_s_per_m", "N s/m",
+     [](ContactLawSpec& c) -> double& { return c.tmeasy.damping_N_s_per_m; }},
+    {"sigma0", ContactTermLaw::Lugre, "lugre", "sigma0_per_m", "1/m",
+     [](ContactLawSpec& c) -> double& { return c.lugre.sigma0_per_m; }},
+    {"sigma1", ContactTermLaw::Lugre, "lugre", "sigma1_s_per_m", "s/m",
+     [](ContactLawSpec& c) -> double& { return c.lugre.sigma1_s_per_m; }},
+    {"sigma2", ContactTermLaw::Lugre, "lugre", "sigma2_s_per_m", "s/m",
+     [](ContactLawSpec& c) -> double& { return c.lugre.sigma2_s_per_m; }},
+    {"vs", ContactTermLaw::Lugre, "lugre", "stribeck_velocity_mps", "m/s",
+     [](ContactLawSpec& c) -> double& { return c.lugre.stribeck_velocity_mps; }},
+};
+
+/// A law-following name: the stiffness or damping term of whichever normal law the
+/// contact uses, so one spec calibrates a vehicle on either law.
+struct ContactAlias {
+    const char* name;
+    const char* impactTerm;
+    const char* tmeasyTerm;
+};
+
+inline constexpr ContactAlias kContactAliases[] = {
+    {"stiffness", "K", "a1"},
+    {"damping", "Cmax", "d"},
 };
 
 /// A surface of an axle's contacts: its name is also its key in tyre_contacts.<axle>.
@@ -61,6 +97,23 @@ inline constexpr HubTerm kHubTerms[] = {
     {"Crz", "damping_rotation_N_m_s_per_rad", "N m s/rad", &BushingLawSpec::damping_rotation_N_m_s_per_rad, 2},
 };
 
+/// A mass term: mass.<body>.<part>.<name> (a part's centre, vehicle frame) or
+/// mass.<body>.<name> (a factor on the body's central inertia, bench/mass_balance.h).
+struct MassTerm {
+    const char* name;
+    bool partTerm;                  ///< names a part (position) rather than a body (inertia scale)
+    int axis;                       ///< position: 0 x, 2 z; scale: 0 roll (Ixx), 1 pitch (Iyy)
+    const char* jsonKey;            ///< a scale's key on the body in the vehicle file
+    const char* unit;
+};
+
+inline constexpr MassTerm kMassTerms[] = {
+    {"x", true, 0, "", "m"},
+    {"z", true, 2, "", "m"},
+    {"Ixx_scale", false, 0, "Ixx_scale", "1"},
+    {"Iyy_scale", false, 1, "Iyy_scale", "1"},
+};
+
 /// The row named `name` of a table above, or nullptr.
 template <class Row, std::size_t N>
 const Row* findTerm(const Row (&table)[N], const std::string& name) {
@@ -74,6 +127,22 @@ template <class Row, std::size_t N>
 std::string termNames(const Row (&table)[N]) {
     std::string names;
     for (const Row& row : table) names += std::string(names.empty() ? "" : "|") + row.name;
+    return names;
+}
+
+/// The contact terms of one law joined by '|', e.g. "a1|a2|d".
+inline std::string contactTermNames(ContactTermLaw law) {
+    std::string names;
+    for (const ContactTerm& row : kContactTerms)
+        if (row.law == law) names += std::string(names.empty() ? "" : "|") + row.name;
+    return names;
+}
+
+/// The mass terms of a part (true) or of a body (false) joined by '|'.
+inline std::string massTermNames(bool partTerm) {
+    std::string names;
+    for (const MassTerm& row : kMassTerms)
+        if (row.partTerm == partTerm) names += std::string(names.empty() ? "" : "|") + row.name;
     return names;
 }
 

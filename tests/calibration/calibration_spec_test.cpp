@@ -102,3 +102,44 @@ TEST(CalibrationSpec, BoundsGivenTwiceOrNotAtAllAndDuplicates) {
     EXPECT_NE(errorOf("{\"parameters\": []}").find("at least one parameter"), std::string::npos);
     EXPECT_NE(errorOf("{\"parameters\": [").find("not valid JSON"), std::string::npos);
 }
+
+TEST(CalibrationSpec, MassAndLawTermsFollowTheGrammar) {
+    const CalibrationSpec s = readCalibrationSpecText(
+        specWith(R"({"name": "mass.chassis.counterweight.x", "lower": -2.9, "upper": -2.6},
+                   {"name": "mass.chassis.Iyy_scale", "lower_factor": 0.7, "upper_factor": 1.3},
+                   {"name": "contact.front.ground.stiffness", "lower_factor": 0.5, "upper_factor": 2},
+                   {"name": "contact.rear.ground.sigma0", "lower_factor": 0.5, "upper_factor": 2})"),
+        "spec.json");
+    EXPECT_EQ(s.parameters[0].scale, ParameterScale::Linear);
+    EXPECT_EQ(s.parameters[1].scale, ParameterScale::Log);
+    const ParameterName n = parseParameterName("mass.chassis.counterweight.z", "test");
+    EXPECT_EQ(n.kind, "mass");
+    EXPECT_EQ(n.body, "chassis");
+    EXPECT_EQ(n.part, "counterweight");
+    EXPECT_EQ(n.term, "z");
+    EXPECT_TRUE(n.isPosition());
+    EXPECT_FALSE(parseParameterName("mass.chassis.Ixx_scale", "test").isPosition());
+    for (const char* bad : {"mass.chassis.x", "mass.chassis.counterweight.Iyy_scale", "mass.chassis.counterweight.y",
+                            "contact.front.ground.a3"})
+        EXPECT_NE(errorOf(specWith(std::string("{\"name\": \"") + bad + "\", \"lower\": 1, \"upper\": 2}"))
+                      .find("unknown parameter"),
+                  std::string::npos)
+            << bad;
+}
+
+TEST(CalibrationSpec, PositionsTakeAbsoluteBoundsOrOffsetsNeverFactorsOrLog) {
+    std::string e = errorOf(specWith(R"({"name": "mass.chassis.counterweight.x", "lower_factor": 0.9, "upper": -2})"));
+    EXPECT_NE(e.find("spec.json: parameters[0].lower_factor: \"mass.chassis.counterweight.x\" is a position"),
+              std::string::npos)
+        << e;
+    e = errorOf(specWith(R"({"name": "mass.chassis.counterweight.x", "lower": -3, "upper": -2, "scale": "log"})"));
+    EXPECT_NE(e.find("parameters[0].scale"), std::string::npos) << e;
+    e = errorOf(specWith(R"({"name": "hub.front.Ktz", "lower_offset": -1, "upper": 2})"));
+    EXPECT_NE(e.find("parameters[0].lower_offset: offsets are for positions"), std::string::npos) << e;
+    e = errorOf(specWith(R"({"name": "mass.chassis.counterweight.x", "lower_offset": 0.1, "upper_offset": -0.1})"));
+    EXPECT_NE(e.find("lower_offset 0.1 is greater than upper_offset -0.1"), std::string::npos) << e;
+    const CalibrationSpec s = readCalibrationSpecText(
+        specWith(R"({"name": "mass.chassis.counterweight.z", "lower_offset": -0.1, "upper_offset": 0.05})"), "spec.json");
+    EXPECT_DOUBLE_EQ(*s.parameters[0].lowerOffset, -0.1);
+    EXPECT_DOUBLE_EQ(*s.parameters[0].upperOffset, 0.05);
+}
