@@ -70,13 +70,14 @@ std::vector<std::string> hubBushingsOf(const VehicleSpec& v, const std::string& 
     return names;
 }
 
-/// The part a mass term names, or an InputError quoting `where`.
-SolidPart& massPart(VehicleSpec& v, const ParameterName& n, const std::string& where) {
-    BodySpec* body = nullptr;
+/// The part a mass term names (const or not, as the vehicle), or an InputError quoting `where`.
+template <class Vehicle>
+auto& massPart(Vehicle& v, const ParameterName& n, const std::string& where) {
+    decltype(&v.bodies.front()) body = nullptr;
     for (auto& b : v.bodies)
         if (b.name == n.body) body = &b;
     if (!body) throw InputError(where + ": the vehicle " + v.file + " has no body \"" + n.body + "\"");
-    SolidPart* found = nullptr;
+    decltype(&body->parts.front()) found = nullptr;
     int matches = 0;
     for (auto& p : body->parts)
         if (p.name == n.part) {
@@ -98,8 +99,7 @@ double readValue(const VehicleSpec& v, const BoundParameter& b, const std::strin
         return contactValue(axle, b);
     }
     if (b.mass) {
-        VehicleSpec& u = const_cast<VehicleSpec&>(v);  // only read
-        if (b.mass->partTerm) return massPart(u, n, where).center_m[b.mass->axis];
+        if (b.mass->partTerm) return massPart(v, n, where).center_m[b.mass->axis];
         for (const auto& body : v.bodies)
             if (body.name == n.body) return b.mass->axis == 0 ? body.Ixx_scale : body.Iyy_scale;
         throw InputError(where + ": the vehicle " + v.file + " has no body \"" + n.body + "\"");
@@ -377,7 +377,7 @@ void ParameterMap::applyToJson(nlohmann::json& vehicle, const std::vector<double
             n.body = ref.body;
             n.part = ref.part;
             o.erase("density_kg_per_m3");
-            o["mass_kg"] = massPart(const_cast<VehicleSpec&>(applied), n, "mass_balance").mass_kg;
+            o["mass_kg"] = massPart(applied, n, "mass_balance").mass_kg;
         }
     }
 }

@@ -3,6 +3,7 @@
 // from the bodies' figures (data/vehicles/traigo80/README.md), not program output.
 #include "bench/mass_balance.h"
 
+#include "bench/vehicle_file.h"
 #include "common/errors.h"
 #include "common/json_input.h"
 
@@ -41,6 +42,20 @@ std::string errorWithBalance(const std::string& balance) {
     text << in.rdbuf();
     nlohmann::json doc = nlohmann::json::parse(text.str());
     doc["mass_balance"] = nlohmann::json::parse(balance);
+    try {
+        readVehicleSpecText(doc.dump(), kTraigo);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+/// The Traigo 80 with every subsystem inlined and its chassis edited by `edit`: the error
+/// of reading it, or "" (the file is named as the real one).
+template <class Edit>
+std::string errorWithChassis(Edit edit) {
+    nlohmann::json doc = readVehicleJsonInlined(kTraigo);
+    edit(doc["bodies"][0]);
     try {
         readVehicleSpecText(doc.dump(), kTraigo);
     } catch (const InputError& e) {
@@ -176,4 +191,12 @@ TEST(InertiaScale, ProductsOfInertiaAreThoseOfTheStretchedBody) {
             EXPECT_NEAR(scaled.inertia_kgm2[i][j], stretched.inertia_kgm2[i][j], 1e-12) << i << j;
     EXPECT_NEAR(scaled.inertia_kgm2[0][1], -2.0 * std::sqrt(2.0), 1e-12);
     EXPECT_NEAR(scaled.inertia_kgm2[1][1], 6.0, 1e-12);
+}
+
+TEST(InertiaScale, ReadFromTheBodyAndBelowItsLimitNamesFileAndBody) {
+    EXPECT_EQ(errorWithChassis([](nlohmann::json& chassis) { chassis["Iyy_scale"] = 0.8; }), "");
+    const std::string e = errorWithChassis([](nlohmann::json& chassis) { chassis["Iyy_scale"] = 0.01; });
+    EXPECT_NE(e.find("vehicle.json: bodies[0]: Iyy_scale 0.01 is below its limit"), std::string::npos) << e;
+    const std::string r = errorWithChassis([](nlohmann::json& chassis) { chassis["Ixx_scale"] = 0.1; });
+    EXPECT_NE(r.find("Ixx_scale 0.1 is below its limit"), std::string::npos) << r;
 }
