@@ -101,6 +101,9 @@ VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path)
     spec.name = root.getString("name");
     root.allow("description");
     root.allow("source");
+    // The vehicle's own calibration unknowns (what is estimated, not weighed, with bounds
+    // from its layout): read by the calibration spec (calibration_spec.h), not the model.
+    root.allow("calibration_unknowns");
     spec.gravity_mps2 = root.getNumber("gravity_mps2", 9.81, 0.0, 100.0);
     spec.bodies = readArraySection<BodySpec>(root, "bodies", path, readBody);
     if (const auto balance = root.findObject("mass_balance")) spec.mass_balance = readMassBalance(*balance);

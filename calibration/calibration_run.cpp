@@ -105,7 +105,8 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& options) {
     const ObjectiveKind kind = parseObjectiveKind(o.objective);
     const VehicleSpec vehicle = readVehicleSpec(o.vehicleFile);
     const MeasuredDataset dataset = readMeasuredDataset(o.testFolder);
-    const CalibrationSpec spec = o.specFile.empty() ? readDefaultCalibrationSpec() : readCalibrationSpec(o.specFile);
+    CalibrationSpec spec = o.specFile.empty() ? readDefaultCalibrationSpec() : readCalibrationSpec(o.specFile);
+    appendVehicleUnknowns(spec, o.vehicleFile);
     const std::string specText = o.specFile.empty() ? defaultCalibrationSpecText() : readCalibrationInput(o.specFile);
     const ParameterMap map(spec, vehicle);
     const MeasuredTargets measured = calcMeasuredTargets(dataset, vehicle.wheelbase_m());

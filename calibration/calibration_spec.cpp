@@ -1,5 +1,7 @@
 #include "calibration/calibration_spec.h"
 
+#include "bench/vehicle_file.h"
+
 #include "calibration/parameter_terms.h"
 #include "common/errors.h"
 #include "common/json_input.h"
@@ -139,6 +141,7 @@ CalibrationSpec parseCalibrationSpec(const nlohmann::json& doc, const std::strin
         spec.parameters.push_back(std::move(p));
     }
     if (spec.parameters.empty()) throw InputError(root.where("parameters") + ": at least one parameter is needed");
+    if (root.has("include_vehicle_unknowns")) spec.includeVehicleUnknowns = root.getBool("include_vehicle_unknowns");
 
     if (auto t = root.findObject("tolerances")) {
         spec.tolerances.pk1_pct = t->getNumber("pk1_pct", spec.tolerances.pk1_pct, 1e-6, 1e3);
@@ -217,6 +220,19 @@ const std::string& defaultCalibrationSpecText() {
 
 CalibrationSpec readDefaultCalibrationSpec() {
     return readCalibrationSpecText(defaultCalibrationSpecText(), kDefaultCalibrationSpecName);
+}
+
+void appendVehicleUnknowns(CalibrationSpec& spec, const std::string& vehicleFile) {
+    if (!spec.includeVehicleUnknowns) return;
+    const nlohmann::json doc = readVehicleJsonInlined(vehicleFile);
+    const JsonObject root(doc, vehicleFile, "");
+    std::set<std::string> names;
+    for (const ParameterSpec& p : spec.parameters) names.insert(p.name);
+    for (const JsonObject& o : root.getObjectArray("calibration_unknowns", false)) {
+        o.allow("source");
+        ParameterSpec p = readParameter(o);
+        if (names.insert(p.name).second) spec.parameters.push_back(std::move(p));
+    }
 }
 
 const std::string& defaultRecordCalibrationSpecText() {

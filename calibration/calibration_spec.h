@@ -120,6 +120,9 @@ struct CalibrationSpec {
     std::string file;
     std::string description;
     std::vector<ParameterSpec> parameters;
+    /// Append the vehicle file's "calibration_unknowns" (its mass properties with bounds
+    /// from its layout, see appendVehicleUnknowns) to `parameters`.
+    bool includeVehicleUnknowns = false;
     TargetTolerances tolerances;
     OptimiserSpec optimiser;
     SignalObjectiveSpec signal;
@@ -144,6 +147,12 @@ const std::string& defaultCalibrationSpecText();
 /// The bundled spec of the record objective, data/calibration/record.json, and its text.
 CalibrationSpec readDefaultRecordCalibrationSpec();
 const std::string& defaultRecordCalibrationSpecText();
+
+/// Appends the vehicle file's "calibration_unknowns" array (entries as the spec's
+/// "parameters", same rules) to spec.parameters when spec.includeVehicleUnknowns; a name the
+/// spec already has keeps the spec's entry. Without the array nothing is added.
+/// @throws InputError naming the vehicle file and the field.
+void appendVehicleUnknowns(CalibrationSpec& spec, const std::string& vehicleFile);
 
 /// The parts of a parameter name: kind "contact" (axle, surface, term), "hub" (axle, term)
 /// or "mass" (body, part, term; part empty for an inertia scale).

@@ -86,7 +86,8 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
     checkRunLimits(o.jobs, o.maxEvaluations);
     const VehicleSpec vehicle = readVehicleSpec(o.vehicleFile);
     const MeasuredDataset dataset = readMeasuredDataset(o.testFolder);
-    const CalibrationSpec spec = o.specFile.empty() ? readDefaultRecordCalibrationSpec() : readCalibrationSpec(o.specFile);
+    CalibrationSpec spec = o.specFile.empty() ? readDefaultRecordCalibrationSpec() : readCalibrationSpec(o.specFile);
+    appendVehicleUnknowns(spec, o.vehicleFile);
     const std::string specText = o.specFile.empty() ? defaultRecordCalibrationSpecText() : readCalibrationInput(o.specFile);
     const RecordObjectiveSpec& rs = spec.record;
     const ParameterMap map(spec, vehicle);
