@@ -16,6 +16,7 @@ add_library(forkbench_reports
   page_spectra.cpp
   page_loads.cpp
   page_calibration.cpp
+  page_calibration_parameters.cpp
   page_diagnosis.cpp
   test_report.cpp
   run_job.cpp

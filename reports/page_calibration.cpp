@@ -1,6 +1,8 @@
-// The model-updating page: calibrate/calibration.json and history.csv, top to bottom the
-// headline, the warnings, the targets, the parameters between their bounds and the objective
-// history.
+// The first model-updating page: calibrate/calibration.json, top to bottom the headline, the
+// verdict on held-out data with the failed targets, the warnings, the targets (pk1, pk2, both
+// body lines and their order), the records before and after per channel and half, and the FL
+// hub's vertical force before and after. The parameters and the objective history follow on
+// the next page (page_calibration_parameters.cpp).
 #include "reports/page_json_cells.h"
 #include "reports/report_pages.h"
 
@@ -14,31 +16,88 @@ using nlohmann::json;
 
 namespace {
 
-Cell passCell(const json& target) {
-    if (!target.contains("pass") || !target["pass"].is_boolean()) return {"-"};
-    const bool pass = target["pass"].get<bool>();
-    return {pass ? "pass" : "fail", pass ? Colour::PassFill : Colour::FailFill, Font::SansBold};
+/// `j[key]` when it is an object, else an empty object: the record section is optional and so
+/// are its parts.
+const json& member(const json& j, const char* key) {
+    static const json empty = json::object();
+    return j.is_object() && j.contains(key) && j[key].is_object() ? j[key] : empty;
 }
 
-/// "algorithm cobyla, objective published, 42 evaluations, result feasible", red when not.
+/// "algorithm lm, objective record, 42 evaluations, converged, result feasible", red when not.
 void drawCalibrationHeadline(PdfDocument& doc, const json& cal, double top) {
     const bool feasible = cal.contains("feasible") && cal["feasible"].is_boolean() && cal["feasible"].get<bool>();
+    std::string converged;
+    if (cal.contains("converged") && cal["converged"].is_boolean())
+        converged = cal["converged"].get<bool>() ? ", converged" : ", NOT converged";
     doc.text(PageLayout::left, top - 4,
              "algorithm " + jsonText(cal, "algorithm") + ", objective " + jsonText(cal, "objective") + ", " +
-                 jsonText(cal, "evaluations") + " evaluations, result " + (feasible ? "feasible" : "NOT feasible"),
+                 jsonText(cal, "evaluations") + " evaluations" + converged + ", result " +
+                 (feasible ? "feasible" : "NOT feasible"),
              TextSize::heading, 0.0, Font::SansBold, feasible ? Colour::Black : Colour::Red);
 }
 
-/// The warnings of calibration.json under the headline: those about one parameter are summed
-/// up in one line (the parameter table's identifiable column shows which), the others are
+/// The targets the calibrated model misses: calibration.json's "targets_failed" when it has
+/// one, else those whose "pass" is false (the published layout has no list).
+std::vector<std::string> listFailedTargets(const json& cal) {
+    std::vector<std::string> out;
+    if (cal.contains("targets_failed") && cal["targets_failed"].is_array()) {
+        for (const auto& t : cal["targets_failed"])
+            if (t.is_string()) out.push_back(t.get<std::string>());
+        return out;
+    }
+    for (const auto& [name, t] : member(cal, "targets").items())
+        if (t.is_object() && t.contains("pass") && t["pass"].is_boolean() && !t["pass"].get<bool>()) out.push_back(name);
+    return out;
+}
+
+/// The box under the headline: the held-out verdict (red when the calibrated model is worse
+/// on the runs the fit did not see) and the failed targets. Returns the y below it.
+double drawVerdictBox(PdfDocument& doc, const json& cal, const std::optional<HeldoutJudgement>& heldout, double top) {
+    // Wrapped a little narrower than the box: the glyph widths are estimates, bold ones run wide.
+    const double L = PageLayout::left, R = PageLayout::right, width = 0.94 * (R - L - 6);
+    const bool worse = heldout && heldout->worse;
+    const std::string verdict =
+        heldout ? heldout->verdict
+                : "no held-out check in calibration.json (objective " + jsonText(cal, "objective") +
+                      "): judged only on the runs it was fitted to";
+    const std::vector<std::string> failed = listFailedTargets(cal);
+    std::string targets = "all targets within their tolerances";
+    if (!failed.empty()) {
+        targets = "failed targets:";
+        for (const auto& f : failed) targets += " " + f;
+    }
+    const double h = TextSize::heading, pitch = PdfDocument::kLineSpacing * h;
+    const auto verdictLines = static_cast<double>(PdfDocument::wrapText(width, verdict, h, Font::SansBold).size());
+    const auto targetLines = static_cast<double>(PdfDocument::wrapText(width, targets, TextSize::body).size());
+    const Box box{L, top - 4.0 - pitch * verdictLines - PdfDocument::kLineSpacing * TextSize::body * targetLines, R, top};
+    const Colour fill = worse ? Colour::FailFill : heldout ? Colour::PassFill : Colour::NoteFill;
+    doc.fill(box, fill);
+    doc.stroke(box, {worse ? Colour::Red : Colour::Grey, worse ? 1.2 : 0.5, 1});
+    const double y = doc.paragraph(L + 3, top - 2.8, width, verdict, h, Font::SansBold, worse ? Colour::Red : Colour::Black);
+    doc.paragraph(L + 3, y, width, targets, TextSize::body, failed.empty() ? Font::Sans : Font::SansBold,
+                  failed.empty() ? Colour::Black : Colour::Red);
+    return box.bottom;
+}
+
+/// Whether a warning repeats what the verdict box already says (the held-out verdict, a
+/// failed target), so that the list below keeps to the rest.
+bool repeatsVerdictBox(const std::string& message, const std::optional<HeldoutJudgement>& heldout) {
+    if (heldout && !heldout->verdict.empty() && message.find(heldout->verdict) != std::string::npos) return true;
+    return message.rfind("failed on target ", 0) == 0;
+}
+
+/// The warnings of calibration.json under the verdict box: those about one parameter are summed
+/// up in one line (the parameter table's 95 % interval column shows which), the others are
 /// shown, at most a few. Returns the top for the tables below.
-double drawCalibrationWarnings(PdfDocument& doc, const json& cal, double top) {
+double drawCalibrationWarnings(PdfDocument& doc, const json& cal, const std::optional<HeldoutJudgement>& heldout,
+                               double top) {
     std::vector<std::string> general;
     std::size_t aboutParameters = 0;
     if (cal.contains("warnings") && cal["warnings"].is_array())
         for (const auto& w : cal["warnings"]) {
             if (!w.is_string()) continue;
             const std::string message = w.get<std::string>();
+            if (repeatsVerdictBox(message, heldout)) continue;
             bool parameter = false;
             if (cal.contains("parameters") && cal["parameters"].is_array())
                 for (const auto& p : cal["parameters"])
@@ -56,160 +115,286 @@ double drawCalibrationWarnings(PdfDocument& doc, const json& cal, double top) {
     }
     if (aboutParameters > 0)
         general.push_back(std::to_string(aboutParameters) +
-                          " parameters the data cannot fix separately (identifiable: no; the reasons are in "
+                          " parameters the data cannot fix separately (not fixed on the next page; the reasons are in "
                           "calibration.json)");
-    double noteY = top - 9;
+    double noteY = top - 3;
     for (const auto& w : general)
         noteY = doc.paragraph(PageLayout::left, noteY, PageLayout::right - PageLayout::left, "warning: " + w,
                               TextSize::small, Font::Sans, Colour::Red) -
                 1.0;
-    return noteY + 9;
+    return noteY + 1.5;
 }
 
-/// The targets, pk1, pk2 and pitch_hz first, then any others: measured, initial and
-/// calibrated value, error against its tolerance, pass. Returns the table's bottom.
+Cell passCell(const json& target) {
+    if (!target.contains("pass") || !target["pass"].is_boolean()) return {"-"};
+    const bool pass = target["pass"].get<bool>();
+    return {pass ? "pass" : "fail", pass ? Colour::PassFill : Colour::FailFill, Font::SansBold};
+}
+
+/// An error cell, green within the tolerance and red outside; plain when either is unknown.
+Cell errorCell(double error, double tolerance) {
+    if (!std::isfinite(error)) return {"-"};
+    if (!std::isfinite(tolerance)) return {formatPercent(error, 2)};
+    return {formatPercent(error, 2), std::abs(error) <= tolerance ? Colour::PassFill : Colour::FailFill};
+}
+
+/// A target's row label: the body lines say which mode shape they are, since the pattern is
+/// judged by it.
+std::string targetLabel(const std::string& name) {
+    if (name == "pk1" || name == "pk2") return name + " [m/s²]";
+    if (name == "pitch_hz") return "pitch [Hz], antiphase";
+    if (name == "bounce_hz") return "bounce [Hz], in phase";
+    return name;
+}
+
+std::vector<Cell> numericTargetRow(const std::string& name, const json& t) {
+    const double tolerance = jsonNumber(t, "tolerance_pct");
+    return {{targetLabel(name)},
+            {formatSignificant(jsonNumber(t, "measured"), 4)},
+            {formatSignificant(jsonNumber(t, "initial"), 4)},
+            errorCell(jsonNumber(t, "initial_error_pct"), tolerance),
+            {formatSignificant(jsonNumber(t, "calibrated"), 4), Colour::White, Font::SansBold},
+            errorCell(jsonNumber(t, "error_pct"), tolerance),
+            {std::isfinite(tolerance) ? "±" + formatFixed(tolerance, 1) + " %" : "-"},
+            passCell(t)};
+}
+
+/// "pitch > bounce" from a features object of the record section (pitch_above_bounce), or
+/// empty when the lines were not found there.
+std::string lineOrder(const json& features) {
+    if (!features.contains("pitch_above_bounce") || !features["pitch_above_bounce"].is_boolean()) return "";
+    return features["pitch_above_bounce"].get<bool>() ? "pitch > bounce" : "pitch < bounce";
+}
+
+/// The pattern row: which line lies above in the truck, the initial and the calibrated model,
+/// and whether each model has the truck's order.
+std::vector<Cell> patternRow(const json& pattern, const json& record) {
+    auto matchCell = [&](const char* key) -> Cell {
+        if (!pattern.contains(key) || !pattern[key].is_boolean()) return {"-"};
+        const bool ok = pattern[key].get<bool>();
+        return {ok ? "same order" : "reversed", ok ? Colour::PassFill : Colour::FailFill};
+    };
+    auto modelOrder = [&](const char* model, const char* matchKey) {
+        const std::string order = lineOrder(member(member(member(record, "fit"), model), "features"));
+        if (!order.empty()) return order;
+        const bool measuredAbove = pattern.value("measured_pitch_above_bounce", true);
+        if (!pattern.contains(matchKey) || !pattern[matchKey].is_boolean()) return std::string("-");
+        const bool above = pattern[matchKey].get<bool>() ? measuredAbove : !measuredAbove;
+        return std::string(above ? "pitch > bounce" : "pitch < bounce");
+    };
+    std::string measured = "-";
+    if (pattern.contains("measured_pitch_above_bounce") && pattern["measured_pitch_above_bounce"].is_boolean())
+        measured = pattern["measured_pitch_above_bounce"].get<bool>() ? "pitch > bounce" : "pitch < bounce";
+    return {{"line order"},
+            {measured},
+            {modelOrder("initial", "initial_matches")},
+            matchCell("initial_matches"),
+            {modelOrder("calibrated", "calibrated_matches"), Colour::White, Font::SansBold},
+            matchCell("calibrated_matches"),
+            {"same order"},
+            passCell(pattern)};
+}
+
+/// The targets: pk1, pk2, pitch_hz and bounce_hz first, then any others, then the order of the
+/// two body lines when calibration.json judges it. Returns the table's bottom.
 double drawTargetTable(PdfDocument& doc, const json& cal, double top) {
-    std::vector<std::pair<std::string, json>> orderedTargets;
-    if (cal.contains("targets") && cal["targets"].is_object()) {
-        for (const char* known : {"pk1", "pk2", "pitch_hz"})
-            if (cal["targets"].contains(known)) orderedTargets.emplace_back(known, cal["targets"][known]);
-        for (const auto& [name, t] : cal["targets"].items())
-            if (name != "pk1" && name != "pk2" && name != "pitch_hz") orderedTargets.emplace_back(name, t);
-    }
-    std::vector<std::vector<Cell>> targets;
-    for (const auto& [name, t] : orderedTargets) {
-        const double error = jsonNumber(t, "error_pct");
-        const double tolerance = jsonNumber(t, "tolerance_pct");
-        const bool pass = t.value("pass", false);
-        targets.push_back({{name},
-                           {formatSignificant(jsonNumber(t, "measured"), 4)},
-                           {formatSignificant(jsonNumber(t, "initial"), 4)},
-                           {formatSignificant(jsonNumber(t, "calibrated"), 4)},
-                           {formatPercent(error, 2), pass ? Colour::PassFill : Colour::FailFill},
-                           {"±" + formatFixed(tolerance, 1) + " %"},
-                           passCell(t)});
-    }
-    return doc.table(PageLayout::left, top - 10,
-                     {{"target", 26, 0}, {"measured", 24, 1}, {"initial", 24, 1}, {"calibrated", 24, 1},
-                      {"error", 22, 1}, {"tolerance", 20, 1}, {"pass", 14, 0.5}},
-                     targets, 4.0, TextSize::table);
-}
-
-/// The parameters, each with a bar from its lower to its upper bound (log scale for positive
-/// bounds) marking the initial and the calibrated value. Returns the table's bottom.
-double drawParameterTable(PdfDocument& doc, const json& cal, double above) {
-    std::vector<std::vector<Cell>> params;
-    std::vector<json> shown;
-    if (cal.contains("parameters") && cal["parameters"].is_array())
-        for (const auto& p : cal["parameters"]) {
-            const bool identifiable = p.value("identifiable", true);
-            params.push_back({{jsonText(p, "name")},
-                              {formatSignificant(jsonNumber(p, "lower"), 3)},
-                              {formatSignificant(jsonNumber(p, "initial"), 3)},
-                              {formatSignificant(jsonNumber(p, "calibrated"), 3), Colour::White, Font::SansBold},
-                              {formatSignificant(jsonNumber(p, "upper"), 3)},
-                              {identifiable ? "yes" : "no", identifiable ? Colour::White : Colour::FailFill},
-                              {""}});
-            shown.push_back(p);
-        }
-    const std::size_t maxRows = 24;
-    capRows(params, maxRows, "calibration.json");
-    const double rowHeight = 3.9, barLeft = PageLayout::left + 145, barRight = PageLayout::right - 3;
-    const double paramTop = above - 8;
-    doc.text(PageLayout::left, paramTop + 2.5, "Parameters (bar: lower to upper bound, log scale; ○ initial, ● calibrated)",
+    const json& targets = member(cal, "targets");
+    const char* const known[] = {"pk1", "pk2", "pitch_hz", "bounce_hz"};
+    std::vector<std::vector<Cell>> rows;
+    for (const char* name : known)
+        if (targets.contains(name)) rows.push_back(numericTargetRow(name, targets[name]));
+    for (const auto& [name, t] : targets.items())
+        if (std::find(std::begin(known), std::end(known), name) == std::end(known) && name != "pattern" && t.is_object())
+            rows.push_back(numericTargetRow(name, t));
+    if (targets.contains("pattern") && targets["pattern"].is_object())
+        rows.push_back(patternRow(targets["pattern"], member(cal, "record")));
+    doc.text(PageLayout::left, top - 4, "Targets (fitted half; error = (model - measured) / measured)",
              TextSize::heading, 0.0, Font::SansBold);
-    const double bottom =
-        doc.table(PageLayout::left, paramTop,
-                  {{"parameter", 50, 0}, {"lower", 17, 1}, {"initial", 17, 1}, {"calibrated", 20, 1}, {"upper", 17, 1},
-                   {"identifiable", 22, 0.5}, {"", PageLayout::right - PageLayout::left - 143, 0}},
-                  params, rowHeight, TextSize::table);
-    for (std::size_t k = 0; k < shown.size() && k < params.size(); ++k) {
-        const double lo = jsonNumber(shown[k], "lower"), hi = jsonNumber(shown[k], "upper");
-        if (!(hi > lo)) continue;
-        const bool useLog = lo > 0;
-        auto place = [&](double v) {
-            const double f = useLog ? (std::log(v) - std::log(lo)) / (std::log(hi) - std::log(lo)) : (v - lo) / (hi - lo);
-            return barLeft + std::clamp(f, 0.0, 1.0) * (barRight - barLeft);
-        };
-        const double yc = paramTop - rowHeight * (static_cast<double>(k) + 1.5);
-        doc.line(barLeft, yc, barRight, yc, {Colour::Grey, 0.8, 1});
-        const double initial = jsonNumber(shown[k], "initial"), calibrated = jsonNumber(shown[k], "calibrated");
-        if (std::isfinite(initial)) doc.text(place(initial), yc, "○", 2.4, 0.5, Font::Sans, Colour::DarkGrey);
-        if (std::isfinite(calibrated)) doc.text(place(calibrated), yc, "●", 2.4, 0.5, Font::Sans, Colour::Red);
-    }
-    return bottom;
+    return doc.table(PageLayout::left, top - 7,
+                     {{"target", 34, 0}, {"measured", 24, 1}, {"initial", 24, 1}, {"error", 19, 1},
+                      {"calibrated", 26, 1}, {"error", 19, 1}, {"tolerance", 20, 1}, {"pass", 14, 0.5}},
+                     rows, 4.0, TextSize::table);
 }
 
-/// The objective of every evaluation in history.csv (feasible and infeasible apart) and the
-/// best feasible one so far, in `box`; a "not run" box when there is no history to plot.
-void drawObjectiveHistory(PdfDocument& doc, const std::optional<CsvTable>& h, const Box& box) {
-    int objective = -1;
-    if (h)
-        for (std::size_t k = 0; k < h->header.size() && objective < 0; ++k)
-            if (h->header[k].rfind("objective", 0) == 0) objective = static_cast<int>(k);
-    if (!h || objective < 0 || h->rows.empty() || box.height() < 25) {
-        if (box.height() >= 25)
-            drawNotRun(doc, box, "Objective history",
-                       h ? "history.csv has no objective column" : "no calibrate/history.csv");
-        return;
+/// One sentence on the held-out half's features: the lines measured there and the calibrated
+/// model's errors against them, so that the body lines are judged on unseen runs too.
+std::string describeHeldoutFeatures(const json& record) {
+    const json& measured = member(member(record, "measured"), "heldout");
+    const json& calibrated = member(member(record, "heldout"), "calibrated");
+    if (measured.empty() || calibrated.empty()) return "";
+    auto hz = [](double x) { return formatFixed(x, 3) + " Hz"; };
+    std::string s = "Held-out half (even runs), measured: pk1 " + formatFixed(jsonNumber(measured, "pk1_mps2"), 2) +
+                    " m/s², pk2 " + formatFixed(jsonNumber(measured, "pk2_mps2"), 2) + " m/s², pitch " +
+                    hz(jsonNumber(measured, "pitch_hz")) + ", bounce " + hz(jsonNumber(measured, "bounce_hz"));
+    const std::string order = lineOrder(measured);
+    if (!order.empty()) s += " (" + order + ")";
+    s += "; calibrated model there: pk1 " + formatPercent(jsonNumber(calibrated, "pk1_error_pct"), 1) + ", pk2 " +
+         formatPercent(jsonNumber(calibrated, "pk2_error_pct"), 1) + ", pitch " +
+         formatPercent(jsonNumber(calibrated, "pitch_error_pct"), 1) + ", bounce " +
+         formatPercent(jsonNumber(calibrated, "bounce_error_pct"), 1) + ", line order " +
+         (calibrated.value("pattern_matches", false) ? "as measured" : "REVERSED") + ".";
+    return s;
+}
+
+/// The pitch line is the one whose front and rear hubs move in antiphase; then the held-out
+/// features. Returns the y below.
+double drawTargetNotes(PdfDocument& doc, const json& cal, double top) {
+    std::string note = "pitch: the body line whose front and rear hubs move in antiphase";
+    note += member(cal, "targets").contains("bounce_hz") ? "; bounce: in phase." : ".";
+    const std::string heldout = describeHeldoutFeatures(member(cal, "record"));
+    if (!heldout.empty()) note += " " + heldout;
+    return doc.paragraph(PageLayout::left, top - 2.5, PageLayout::right - PageLayout::left, note, TextSize::small,
+                         Font::Sans, Colour::DarkGrey);
+}
+
+/// The calibrated value against the initial one: green when the residual fell, red when it rose.
+Cell residualCell(double initial, double calibrated, int decimals) {
+    const Colour fill = !(std::isfinite(initial) && std::isfinite(calibrated)) ? Colour::White
+                        : calibrated <= initial                                ? Colour::PassFill
+                                                                               : Colour::FailFill;
+    return {formatFixed(calibrated, decimals), fill, Font::SansBold};
+}
+
+/// The change of a residual in percent, "-" when it cannot be formed.
+Cell changeCell(double initial, double calibrated) {
+    if (!(std::isfinite(initial) && std::isfinite(calibrated)) || initial == 0) return {"-"};
+    return {formatPercent(100.0 * (calibrated / initial - 1.0), 1)};
+}
+
+std::vector<Cell> channelRow(const std::string& channel, const std::string& half, const json& h) {
+    const double before = jsonNumber(h, "rms_initial_mps2"), after = jsonNumber(h, "rms_calibrated_mps2");
+    return {{channel},
+            {half},
+            {formatFixed(jsonNumber(h, "measured_rms_mps2"), 3)},
+            {formatFixed(before, 3)},
+            residualCell(before, after, 3),
+            changeCell(before, after),
+            {formatFixed(jsonNumber(h, "correlation_initial"), 3)},
+            {formatFixed(jsonNumber(h, "correlation_calibrated"), 3), Colour::White, Font::SansBold}};
+}
+
+/// The summary row of one half: the relative RMS residual over all channels (the square root
+/// of the record's relative mean square), the number the held-out verdict compares.
+std::vector<Cell> relativeRow(const std::string& half, const json& halfJson) {
+    auto relative = [&](const char* model) {
+        const double ms = jsonNumber(member(halfJson, model), "relative_mean_square");
+        return ms >= 0 ? std::sqrt(ms) : NAN;
+    };
+    const double before = relative("initial"), after = relative("calibrated");
+    return {{"all, relative", Colour::White, Font::SansItalic}, {half}, {"1"}, {formatFixed(before, 3)},
+            residualCell(before, after, 3), changeCell(before, after), {""}, {""}};
+}
+
+/// Before and after for every channel of the record section, on the fitted and the held-out
+/// half. Returns the table's bottom; a note when calibration.json has no record section.
+double drawRecordTable(PdfDocument& doc, const json& cal, double top) {
+    const json& record = member(cal, "record");
+    const std::string heading = "Records: RMS of (model - measured) [m/s²] and correlation r, initial → calibrated";
+    doc.text(PageLayout::left, top - 5, heading, TextSize::heading, 0.0, Font::SansBold);
+    if (!record.contains("channels") || !record["channels"].is_array() || record["channels"].empty())
+        return doc.paragraph(PageLayout::left, top - 9, PageLayout::right - PageLayout::left,
+                             "calibration.json has no record section (objective " + jsonText(cal, "objective") +
+                                 "): no comparison of the records before and after.",
+                             TextSize::body, Font::SansItalic, Colour::DarkGrey);
+    const std::string fit = "fitted (odd runs)", heldout = "held out (even runs)";
+    std::vector<std::vector<Cell>> rows;
+    for (const char* half : {"fit", "heldout"}) {
+        for (const auto& ch : record["channels"])
+            rows.push_back(channelRow(jsonText(ch, "channel"), half == std::string("fit") ? fit : heldout,
+                                      member(ch, half)));
+        rows.push_back(relativeRow(half == std::string("fit") ? fit : heldout, member(record, half)));
     }
-    const int evaluation = h->findColumn("evaluation");
-    const int feasibleColumn = h->findColumn("feasible");
-    std::vector<double> xs, ys, xf, yf, bestX, bestY;
-    double best = INFINITY;
-    for (std::size_t r = 0; r < h->rows.size(); ++r) {
-        const double x = evaluation >= 0 ? h->number(r, static_cast<std::size_t>(evaluation)) : static_cast<double>(r + 1);
-        const double v = h->number(r, static_cast<std::size_t>(objective));
-        const std::string f = feasibleColumn >= 0 ? h->rows[r][static_cast<std::size_t>(feasibleColumn)] : "true";
-        const bool ok = f == "true" || f == "1";
-        (ok ? xf : xs).push_back(x);
-        (ok ? yf : ys).push_back(v);
-        if (ok && v < best) best = v;
-        if (std::isfinite(best)) {
-            bestX.push_back(x);
-            bestY.push_back(best);
+    const double bottom = doc.table(PageLayout::left, top - 8,
+                                    {{"channel", 22, 0}, {"half", 32, 0}, {"meas. RMS", 25, 1},
+                                     {"initial", 20, 1}, {"calibrated", 22, 1}, {"change", 17, 1},
+                                     {"r initial", 19, 1}, {"r calibrated", 23, 1}},
+                                    rows, 3.8, TextSize::table);
+    std::string note = "Low-passed records on the window";
+    const json& window = record.contains("window_s") ? record["window_s"] : json();
+    if (window.is_array() && window.size() == 2 && window[0].is_number() && window[1].is_number())
+        note += " " + formatFixed(window[0].get<double>(), 3) + " to " + formatFixed(window[1].get<double>(), 3) + " s";
+    note += "; green: the residual fell, red: it rose. \"all, relative\": sqrt of the mean over the channels of "
+            "(RMS residual / measured RMS)², the held-out verdict's measure.";
+    return doc.paragraph(PageLayout::left, bottom - 2.5, PageLayout::right - PageLayout::left, note, TextSize::small,
+                         Font::Sans, Colour::DarkGrey);
+}
+
+/// The span the calibration compared: the record section's window, else the signal
+/// residual's (the published layout), else the whole record.
+std::pair<double, double> findCalibrationWindow(const json& cal, double recordEnd_s) {
+    for (const char* section : {"record", "signal_residual"}) {
+        const json& s = member(cal, section);
+        if (s.contains("window_s") && s["window_s"].is_array() && s["window_s"].size() == 2 &&
+            s["window_s"][0].is_number() && s["window_s"][1].is_number()) {
+            const double begin = s["window_s"][0].get<double>(), end = s["window_s"][1].get<double>();
+            if (end > begin) return {std::max(0.0, begin), std::min(recordEnd_s, end)};
         }
     }
-    std::vector<double> all = ys;
-    all.insert(all.end(), yf.begin(), yf.end());
-    const double lo = *std::min_element(all.begin(), all.end()), hi = *std::max_element(all.begin(), all.end());
-    const bool useLog = lo > 0 && hi / lo > 20;
-    const double xMax = std::max({xs.empty() ? 1.0 : xs.back(), xf.empty() ? 1.0 : xf.back(), 2.0});
-    Axes axes(doc, box, {0.0, xMax * 1.02, "evaluation"},
-              useLog ? Axis{std::pow(10, std::floor(std::log10(lo))), std::pow(10, std::ceil(std::log10(hi))),
-                            h->header[static_cast<std::size_t>(objective)], true}
-                     : Axis{lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo), h->header[static_cast<std::size_t>(objective)]});
-    axes.drawFrame("objective per evaluation (history.csv)");
-    for (std::size_t k = 0; k < xs.size(); ++k) axes.marker(xs[k], ys[k], "×", Colour::Grey, 2.2);
-    for (std::size_t k = 0; k < xf.size(); ++k) axes.marker(xf[k], yf[k], "●", Colour::Blue, 1.8);
-    axes.line(bestX, bestY, {Colour::Red, 1.0, 1});
-    axes.legend({LegendEntry::marker("feasible", Colour::Blue, "●"),
-                 LegendEntry::marker("infeasible", Colour::Grey, "×"),
-                 LegendEntry::line("best feasible so far", {Colour::Red, 1, 1})},
-                LegendPlace::InsideTopRight);
+    return {0.0, recordEnd_s};
+}
+
+/// The FL hub's vertical force (hub frame) of the vehicle before and after updating over the
+/// compared window, drawn by the loads page's panel.
+void drawHubForceBeforeAfter(PdfDocument& doc, const ReportContext& c, const json& cal, const Box& box) {
+    const auto& in = c.inputs;
+    const std::string channel = "hub_FL_Fz";
+    std::vector<LoadCurve> curves{{&*in.initial.loads, channel, channel + " before updating (simulate/loads.csv)",
+                                   {Colour::Blue, 0.8, 1}}};
+    std::string title = "FL hub vertical force (hub frame), before updating only (no simulate-calibrated/loads.csv)";
+    if (in.calibrated && in.calibrated->loads) {
+        curves.push_back({&*in.calibrated->loads, channel, channel + " after updating (simulate-calibrated/loads.csv)",
+                          {Colour::Red, 0.8, 1}});
+        title = "FL hub vertical force (hub frame), before and after updating";
+    }
+    const auto [begin, end] = findCalibrationWindow(cal, c.analysis.measured.windows.recordEnd_s);
+    const auto axes = drawLoadPanel(doc, box, curves, title, channel + " [kN]", begin, end);
+    if (!axes) return;
+    const FeatureWindows& w = c.analysis.measured.windows;
+    for (const auto& [t, label] : {std::pair<double, const char*>{w.frontImpact_s, "t_f"}, {w.rearImpact_s, "t_r"}})
+        if (t >= begin && t <= end) axes->vline(t, {Colour::DarkGrey, 0.5, 2}, label);
+}
+
+/// The caption says what the objective that ran minimised, read from calibration.json.
+std::string describeObjective(const std::optional<json>& cal) {
+    const std::string objective = cal ? jsonText(*cal, "objective", "") : "";
+    if (objective == "record") {
+        std::string channels;
+        for (const auto& ch : member(*cal, "record").value("channels", json::array()))
+            channels += (channels.empty() ? "" : ", ") + jsonText(ch, "channel");
+        return "The record objective: least squares of the low-passed records" +
+               (channels.empty() ? std::string() : " (" + channels + ")") +
+               " and of the features pk1, pk2 and both body lines (pitch and bounce, with their order). The odd "
+               "runs' average is fitted, the even runs' average is held out: the verdict says whether the "
+               "calibrated model is better or worse on the runs the fit did not see.";
+    }
+    if (objective == "signal")
+        return "The signal objective: least squares of the spec's channels against the measured average on a window "
+               "around the impacts, with pk1, pk2 and the pitch frequency within their tolerances.";
+    return "The study's problem: minimise |pk1 measured - pk1 simulated| subject to the pitch frequency within 5 % "
+           "and pk2 within 10 %, the contact and bushing stiffness and damping within bounds.";
 }
 
 }  // namespace
 
 void drawCalibrationPage(PdfDocument& doc, const ReportContext& c) {
     const auto& in = c.inputs;
-    double top = drawPageFrame(
-        doc, c, "Model updating: parameters, targets, history",
-        "The study's problem: minimise |pk1 measured - pk1 simulated| subject to the pitch frequency within 5 % and "
-        "pk2 within 10 %, the contact and bushing stiffness and damping within bounds. Parameters the data cannot "
-        "fix are flagged not identifiable.",
-        {"calibrate/calibration.json", "calibrate/history.csv", "simulate-calibrated/summary.json"});
+    std::vector<std::string> sources{"calibrate/calibration.json", "simulate/loads.csv"};
+    if (in.calibrated && in.calibrated->loads) sources.push_back("simulate-calibrated/loads.csv");
+    double top = drawPageFrame(doc, c, "Model updating: verdict, targets, records", describeObjective(in.calibration),
+                               sources);
     if (!in.calibration) {
         drawNotRun(doc, {PageLayout::left, top - 70, PageLayout::right, top - 10}, "Calibration", in.calibrationAbsence);
         return;
     }
     const json& cal = *in.calibration;
     drawCalibrationHeadline(doc, cal, top);
-    top = drawCalibrationWarnings(doc, cal, top);
-    const double targetsEnd = drawTargetTable(doc, cal, top);
-    const double parametersEnd = drawParameterTable(doc, cal, targetsEnd);
-    drawObjectiveHistory(doc, in.calibrationHistory,
-                         {PageLayout::plotLeft, PageLayout::contentBottom + 14, PageLayout::plotRight, parametersEnd - 12});
+    top = drawVerdictBox(doc, cal, c.analysis.heldout, top - 8);
+    top = drawCalibrationWarnings(doc, cal, c.analysis.heldout, top - 1.5);
+    top = drawTargetNotes(doc, cal, drawTargetTable(doc, cal, top));
+    top = drawRecordTable(doc, cal, top);
+    const double plotTop = top - 14, plotBottom = PageLayout::contentBottom + 12;
+    if (plotTop - plotBottom >= 25)
+        drawHubForceBeforeAfter(doc, c, cal, {PageLayout::plotLeft, plotBottom, PageLayout::plotRight, plotTop});
 }
 
 }  // namespace forkbench::report

@@ -1,6 +1,7 @@
 #pragma once
 /// Table cells from the open JSON of calibration.json and diagnosis.json, shared by the
-/// calibration page (page_calibration.cpp) and the diagnosis page (page_diagnosis.cpp).
+/// calibration pages (page_calibration.cpp, page_calibration_parameters.cpp) and the diagnosis
+/// page (page_diagnosis.cpp).
 #include "reports/pdf_plot.h"
 
 #include <nlohmann/json.hpp>

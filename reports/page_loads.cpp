@@ -20,39 +20,52 @@ std::vector<double> inKiloNewton(const Channel& c) {
     return out;
 }
 
-struct LoadLine {
-    std::string channel;
-    Colour colour;
-    int style;
-};
+/// The values of `c` at the samples of `time_s` within [begin, end], for the y range.
+std::vector<double> valuesWithin(const std::vector<double>& time_s, const std::vector<double>& c, double begin,
+                                 double end) {
+    std::vector<double> out;
+    for (std::size_t k = 0; k < time_s.size() && k < c.size(); ++k)
+        if (time_s[k] >= begin && time_s[k] <= end) out.push_back(c[k]);
+    return out;
+}
 
-void drawLoadPanel(PdfDocument& doc, const TimeHistory& loads, const Box& box, const std::vector<LoadLine>& lines,
-                   const std::string& title, double end) {
-    std::vector<std::vector<double>> data;
-    std::vector<LoadLine> present;
-    for (const auto& l : lines)
-        if (const Channel* ch = loads.find(l.channel)) {
-            data.push_back(inKiloNewton(*ch));
-            present.push_back(l);
-        }
-    if (present.empty()) {
-        drawNotRun(doc, box, title, "none of its channels is in loads.csv");
-        return;
-    }
-    std::vector<const std::vector<double>*> all;
-    for (const auto& d : data) all.push_back(&d);
-    const auto [lo, hi] = findRange(all, 0.06);
-    Axes axes(doc, box, {0.0, end, "time [s]"}, {lo, hi, "force on the chassis [kN]"});
-    axes.drawFrame(title);
-    std::vector<LegendEntry> legend;
-    for (std::size_t k = 0; k < present.size(); ++k) {
-        axes.line(loads.time_s, data[k], {present[k].colour, 0.7, present[k].style});
-        legend.push_back(LegendEntry::line(present[k].channel, {present[k].colour, 1.0, present[k].style}));
-    }
-    axes.legend(legend, LegendPlace::AboveRow);
+/// Curves of one loads.csv, each labelled with its channel name (the loads page's panels).
+std::vector<LoadCurve> curvesOf(const TimeHistory& loads, const std::vector<std::pair<std::string, Pen>>& lines) {
+    std::vector<LoadCurve> out;
+    for (const auto& [channel, pen] : lines) out.push_back({&loads, channel, channel, pen});
+    return out;
 }
 
 }  // namespace
+
+std::optional<Axes> drawLoadPanel(PdfDocument& doc, const Box& box, const std::vector<LoadCurve>& curves,
+                                  const std::string& title, const std::string& yLabel, double begin, double end) {
+    std::vector<std::vector<double>> data, inSpan;
+    std::vector<const LoadCurve*> present;
+    for (const auto& curve : curves)
+        if (const Channel* ch = curve.loads->find(curve.channel)) {
+            data.push_back(inKiloNewton(*ch));
+            inSpan.push_back(valuesWithin(curve.loads->time_s, data.back(), begin, end));
+            present.push_back(&curve);
+        }
+    if (present.empty()) {
+        drawNotRun(doc, box, title, "none of its channels is in loads.csv");
+        return std::nullopt;
+    }
+    std::vector<const std::vector<double>*> all;
+    for (const auto& d : inSpan) all.push_back(&d);
+    const auto [lo, hi] = findRange(all, 0.06);
+    Axes axes(doc, box, {begin, end, "time [s]"}, {lo, hi, yLabel});
+    axes.drawFrame(title);
+    std::vector<LegendEntry> legend;
+    for (std::size_t k = 0; k < present.size(); ++k) {
+        const Pen& pen = present[k]->pen;
+        axes.line(present[k]->loads->time_s, data[k], pen);
+        legend.push_back(LegendEntry::line(present[k]->label, {pen.colour, 1.0, pen.style}));
+    }
+    axes.legend(legend, LegendPlace::AboveRow);
+    return axes;
+}
 
 void drawLoadsPage(PdfDocument& doc, const ReportContext& c) {
     const auto& in = c.inputs;
@@ -121,17 +134,20 @@ void drawLoadsPage(PdfDocument& doc, const ReportContext& c) {
 
     const TimeHistory& loads = *latest.loads;
     const Box axle{PageLayout::plotLeft, main.bottom - 80, PageLayout::plotRight, main.bottom - 28};
-    drawLoadPanel(doc, loads, axle,
-                  {{"mount_FL_Fz", Colour::Blue, 1}, {"mount_FR_Fz", Colour::Teal, 2}, {"mount_RL_Fz", Colour::Red, 1},
-                   {"mount_RR_Fz", Colour::Orange, 2}, {"pivot_rear_Fz", Colour::Purple, 1}},
-                  "axle mounts and rear-axle pivot, Fz", end);
+    const std::string chassisForce = "force on the chassis [kN]";
+    drawLoadPanel(doc, axle,
+                  curvesOf(loads, {{"mount_FL_Fz", {Colour::Blue, 0.7, 1}}, {"mount_FR_Fz", {Colour::Teal, 0.7, 2}},
+                                   {"mount_RL_Fz", {Colour::Red, 0.7, 1}}, {"mount_RR_Fz", {Colour::Orange, 0.7, 2}},
+                                   {"pivot_rear_Fz", {Colour::Purple, 0.7, 1}}}),
+                  "axle mounts and rear-axle pivot, Fz", chassisForce, 0.0, end);
     const Box body{PageLayout::plotLeft, std::max(PageLayout::contentBottom + 10, axle.bottom - 76), PageLayout::plotRight,
                    axle.bottom - 22};
-    drawLoadPanel(doc, loads, body,
-                  {{"cabin_1_Fz", Colour::Blue, 1}, {"cabin_2_Fz", Colour::Teal, 2}, {"cabin_3_Fz", Colour::Red, 1},
-                   {"cabin_4_Fz", Colour::Orange, 2}, {"battery_Fz", Colour::Brown, 1}, {"mast_Fz", Colour::Purple, 1},
-                   {"mast_Fx", Colour::Green, 3}},
-                  "cabin bearings, battery and mast", end);
+    drawLoadPanel(doc, body,
+                  curvesOf(loads, {{"cabin_1_Fz", {Colour::Blue, 0.7, 1}}, {"cabin_2_Fz", {Colour::Teal, 0.7, 2}},
+                                   {"cabin_3_Fz", {Colour::Red, 0.7, 1}}, {"cabin_4_Fz", {Colour::Orange, 0.7, 2}},
+                                   {"battery_Fz", {Colour::Brown, 0.7, 1}}, {"mast_Fz", {Colour::Purple, 0.7, 1}},
+                                   {"mast_Fx", {Colour::Green, 0.7, 3}}}),
+                  "cabin bearings, battery and mast", chassisForce, 0.0, end);
 }
 
 void drawDurabilityPage(PdfDocument& doc, const ReportContext& c) {

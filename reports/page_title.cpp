@@ -43,8 +43,10 @@ void drawTitlePage(PdfDocument& doc, const ReportContext& c) {
     const std::size_t verdictLines = PdfDocument::wrapText(R - L - 6, a.verdict, TextSize::heading, Font::SansBold).size();
     const Box verdictBox{L, verdictTop - 6.0 - PdfDocument::kLineSpacing * TextSize::heading * static_cast<double>(verdictLines), R,
                          verdictTop};
-    doc.fill(verdictBox, Colour::NoteFill);
-    doc.stroke(verdictBox, {Colour::Grey, 0.5, 1});
+    // A calibration worse on held-out data colours the whole sentence: it is the first thing to know.
+    const bool heldoutWorse = a.heldout && a.heldout->worse;
+    doc.fill(verdictBox, heldoutWorse ? Colour::FailFill : Colour::NoteFill);
+    doc.stroke(verdictBox, {heldoutWorse ? Colour::Red : Colour::Grey, 0.5, 1});
     doc.paragraph(L + 3, verdictTop - 3.5, R - L - 6, a.verdict, TextSize::heading, Font::SansBold);
 
     // What was run on what.

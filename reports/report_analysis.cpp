@@ -50,6 +50,22 @@ std::vector<std::string> listFailures(const std::vector<FeatureComparison>& rows
     return out;
 }
 
+/// The held-out half of calibration.json's record section: sqrt of its relative mean square.
+double heldoutRelativeRms(const nlohmann::json& cal, const char* model) {
+    const double ms = findSummaryNumber(cal, {"record", "heldout", model, "relative_mean_square"});
+    return ms >= 0 ? std::sqrt(ms) : kNaN;
+}
+
+/// "; the calibrated model is worse on held-out data (relative RMS residual 0.41 → 0.52)":
+/// a fit that is better on paper and worse in fact must not read as a success.
+std::string describeHeldout(const HeldoutJudgement& h) {
+    std::string out = std::string("; the calibrated model is ") + (h.worse ? "worse" : "better") + " on held-out data";
+    if (std::isfinite(h.before) && std::isfinite(h.after))
+        out += " (relative RMS residual " + plot::formatSignificant(h.before, 3) + " → " +
+               plot::formatSignificant(h.after, 3) + ")";
+    return out;
+}
+
 std::string makeVerdict(const ReportInputs& in, const ReportAnalysis& a) {
     std::ostringstream s;
     if (in.diagnosis) {
@@ -84,6 +100,7 @@ std::string makeVerdict(const ReportInputs& in, const ReportAnalysis& a) {
     s << " (pk1 ±" << plot::formatFixed(a.features[0].tolerance_pct, 0) << " %, pk2 ±"
       << plot::formatFixed(a.features[1].tolerance_pct, 0) << " %, pitch ±"
       << plot::formatFixed(a.features[2].tolerance_pct, 0) << " %)";
+    if (a.heldout) s << describeHeldout(*a.heldout);
     std::vector<std::string> missing;
     if (!in.calibration) missing.push_back("calibration");
 
@@ -96,6 +113,24 @@ std::string makeVerdict(const ReportInputs& in, const ReportAnalysis& a) {
 }
 
 }  // namespace
+
+std::optional<HeldoutJudgement> readHeldoutJudgement(const nlohmann::json& cal) {
+    const nlohmann::json none;
+    const nlohmann::json& record = cal.contains("record") && cal["record"].is_object() ? cal["record"] : none;
+    // The top-level fields first: the record section is the detail they summarise.
+    const nlohmann::json* source = cal.contains("heldout_worse") && cal["heldout_worse"].is_boolean() ? &cal
+                                   : record.contains("heldout_worse") && record["heldout_worse"].is_boolean()
+                                       ? &record
+                                       : nullptr;
+    if (!source) return std::nullopt;
+    HeldoutJudgement h;
+    h.worse = (*source)["heldout_worse"].get<bool>();
+    if (source->contains("verdict") && (*source)["verdict"].is_string()) h.verdict = (*source)["verdict"].get<std::string>();
+    if (h.verdict.empty()) h.verdict = h.worse ? "WORSE on held-out data" : "better on held-out data";
+    h.before = heldoutRelativeRms(cal, "initial");
+    h.after = heldoutRelativeRms(cal, "calibrated");
+    return h;
+}
 
 double FeatureComparison::initialError_pct() const { return errorPct(initial, measured); }
 double FeatureComparison::calibratedError_pct() const { return errorPct(calibrated, measured); }
@@ -152,6 +187,7 @@ ReportAnalysis analyseReport(const ReportInputs& in) {
     a.features.push_back({"pitch", "Hz", measuredPitch, findSummaryNumber(in.initial.summary, {"features", "pitch_hz"}),
                           summary(in.calibrated, "pitch_hz", "pitch_hz"),
                           toleranceFromCalibration(in, "pitch_hz", study.pitch_pct)});
+    if (in.calibration) a.heldout = readHeldoutJudgement(*in.calibration);
     a.verdict = makeVerdict(in, a);
     return a;
 }

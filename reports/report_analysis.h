@@ -42,11 +42,24 @@ struct FeatureComparison {
     bool calibratedPasses() const;
 };
 
+/// The calibration's check on the runs its fit did not see (calibration.json's "heldout_worse"
+/// and "verdict", or the same fields of its "record" section): the calibration page's verdict
+/// box and the title page's sentence both quote it.
+struct HeldoutJudgement {
+    bool worse = false;
+    std::string verdict;          ///< calibration.json's one line
+    double before = 0, after = 0; ///< held-out relative RMS residual, initial and calibrated model; NaN if absent
+};
+
+/// Empty when calibration.json has no held-out check (e.g. a published-objective file).
+std::optional<HeldoutJudgement> readHeldoutJudgement(const nlohmann::json& calibration);
+
 struct ReportAnalysis {
     ReportFeatures measured;
     ReportFeatures initial;
     std::optional<ReportFeatures> calibrated;
     std::vector<FeatureComparison> features;  ///< pk1, pk2, pitch
+    std::optional<HeldoutJudgement> heldout;
     std::string verdict;
 };
 

@@ -7,6 +7,7 @@
 #include "reports/report_inputs.h"
 #include "reports/report_series.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,21 @@ std::vector<SimulatedSeries> listSimulations(const ReportContext& context);
 /// Lower and upper limits of the finite values of several series, padded by `pad` of the span.
 std::pair<double, double> findRange(const std::vector<const std::vector<double>*>& series, double pad = 0.05);
 
+/// One curve of a load panel: a channel of a loads.csv, drawn in kN (the CSV holds N).
+struct LoadCurve {
+    const TimeHistory* loads;
+    std::string channel;
+    std::string label;
+    plot::Pen pen;
+};
+/// The curves whose channel is present, on one axes over [begin, end] (the y range fits the
+/// samples in that span), labelled in a legend row above; a "not run" box naming what is
+/// missing when none is. The loads page and the calibration page share it, so every load
+/// history of the report is drawn alike. Returns the axes for further marks, if drawn.
+std::optional<plot::Axes> drawLoadPanel(plot::PdfDocument& doc, const plot::Box& box,
+                                        const std::vector<LoadCurve>& curves, const std::string& title,
+                                        const std::string& yLabel, double begin_s, double end_s);
+
 void drawTitlePage(plot::PdfDocument& doc, const ReportContext& context);
 void drawFlAzPage(plot::PdfDocument& doc, const ReportContext& context);
 void drawChannelsPage(plot::PdfDocument& doc, const ReportContext& context);
@@ -54,7 +70,11 @@ void drawSpectraPage(plot::PdfDocument& doc, const ReportContext& context);
 void drawModesPage(plot::PdfDocument& doc, const ReportContext& context);
 void drawLoadsPage(plot::PdfDocument& doc, const ReportContext& context);
 void drawDurabilityPage(plot::PdfDocument& doc, const ReportContext& context);
+/// Calibration, first page: the verdict on held-out data, the targets, the records before and
+/// after, the FL hub force before and after.
 void drawCalibrationPage(plot::PdfDocument& doc, const ReportContext& context);
+/// Calibration, second page: the parameters with their 95 % intervals, the objective history.
+void drawCalibrationParametersPage(plot::PdfDocument& doc, const ReportContext& context);
 void drawDiagnosisPage(plot::PdfDocument& doc, const ReportContext& context);
 
 }  // namespace forkbench::report

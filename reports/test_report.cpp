@@ -29,7 +29,8 @@ ReportResult writeTestReport(const std::string& runFolder, const std::string& pd
     const PageFunction pages[kReportPageCount] = {
         report::drawTitlePage,   report::drawFlAzPage,       report::drawChannelsPage,
         report::drawSpectraPage, report::drawModesPage,      report::drawLoadsPage,
-        report::drawDurabilityPage, report::drawCalibrationPage, report::drawDiagnosisPage};
+        report::drawDurabilityPage, report::drawCalibrationPage, report::drawCalibrationParametersPage,
+        report::drawDiagnosisPage};
     plot::PdfDocument document(pdfPath);
     for (const PageFunction page : pages) {
         document.beginPage();

@@ -10,13 +10,14 @@
 ///  5 band-passed hubs (mode phase) and the mode table
 ///  6 FL hub |F| with the static level and 4x line; chassis interface loads
 ///  7 rainflow histogram, range-mean matrix, DEL table
-///  8 calibration: parameters, targets, objective history
-///  9 diagnosis: symptoms, ranked candidates, cause, residual, extended parameters
+///  8 calibration: verdict on held-out data, targets, records before/after, FL hub force
+///  9 calibration: parameters with their 95 % intervals, objective history
+/// 10 diagnosis: symptoms, ranked candidates, cause, residual, extended parameters
 #include <string>
 
 namespace forkbench {
 
-constexpr int kReportPageCount = 9;
+constexpr int kReportPageCount = 10;
 
 struct ReportOptions {
     /// Who writes the report, printed in every footer: "forkbench <version> (<git revision>)".

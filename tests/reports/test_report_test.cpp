@@ -113,8 +113,8 @@ TEST_F(ReportFromRunFolder, HasItsPagesAndTheKeyNumbersOfTheSummary) {
     const ReportResult r = writeTestReport(run().string(), pdf.string());
     ASSERT_TRUE(fs::is_regular_file(pdf));
     EXPECT_FALSE(fs::exists(pdf.string() + ".tmp"));
-    EXPECT_EQ(r.pages, 9);
-    EXPECT_EQ(pdfPageCount(pdf), 9);
+    EXPECT_EQ(r.pages, 10);
+    EXPECT_EQ(pdfPageCount(pdf), 10);
 
     const nlohmann::json s = summary();
     const std::string text = pdfText(pdf);
@@ -134,11 +134,12 @@ TEST_F(ReportFromRunFolder, HasItsPagesAndTheKeyNumbersOfTheSummary) {
     // Each page in its place; the steps that did not run say so.
     const char* const titles[] = {"forkbench virtual test report", "FL_az: measured runs", "Every channel",
                                   "PSD with the modes", "band-passed hubs", "FL hub force", "Durability",
-                                  "Model updating", "Diagnosis"};
-    for (int page = 1; page <= 9; ++page)
+                                  "Model updating: verdict", "Model updating: parameters", "Diagnosis"};
+    for (int page = 1; page <= 10; ++page)
         EXPECT_TRUE(contains(pdfText(pdf, page), titles[page - 1])) << "page " << page << ": " << titles[page - 1];
     EXPECT_TRUE(contains(pdfText(pdf, 8), "Calibration: not run"));
-    EXPECT_TRUE(contains(pdfText(pdf, 9), "Diagnosis: not run"));
+    EXPECT_TRUE(contains(pdfText(pdf, 9), "Calibration: not run"));
+    EXPECT_TRUE(contains(pdfText(pdf, 10), "Diagnosis: not run"));
     EXPECT_TRUE(contains(pdfText(pdf, 1), "calibration and diagnosis not run"));
 
     // The CSV bundle beside the PDF.
@@ -187,18 +188,156 @@ TEST_F(ReportFromRunFolder, ShowsCalibrationAndDiagnosisFilesWhenTheyExist) {
                    {"extended", {{"heldout_residual_rms_mps2", 2.1}, {"targets", nlohmann::json::object()}}}});
 
     const fs::path pdf = full / "report.pdf";
-    EXPECT_EQ(writeTestReport(full.string(), pdf.string()).pages, 9);
-    const std::string calibration = pdfText(pdf, 8);
-    for (const char* part : {"cobyla", "NOT feasible", "front_ground_K", "rear_bushing_Ctz", "20.47", "-7.00", "fail",
-                             "pass", "objective per evaluation"})
+    EXPECT_EQ(writeTestReport(full.string(), pdf.string()).pages, 10);
+    // The published layout has no record section and no held-out check: the pages say so and
+    // still show what the file has.
+    const std::string calibration = pdfText(pdf, 8) + pdfText(pdf, 9);
+    for (const char* part : {"cobyla", "NOT feasible", "The study's problem", "no held-out check", "failed targets: pitch_hz",
+                             "no record section", "hub_FL_Fz before updating", "front_ground_K", "rear_bushing_Ctz",
+                             "not fixed", "20.47", "-7.00", "fail", "pass", "objective per evaluation"})
         EXPECT_TRUE(contains(calibration, part)) << part;
-    const std::string diagnosis = pdfText(pdf, 9);
+    const std::string diagnosis = pdfText(pdf, 10);
     for (const char* part : {"Named cause: battery_rattle", "burst after the front rebound", "rear_backlash", "+12.5",
                              "battery_gap_m", "2.100"})
         EXPECT_TRUE(contains(diagnosis, part)) << part;
     EXPECT_TRUE(contains(pdfText(pdf, 1), "Diagnosis names battery_rattle"));
     EXPECT_TRUE(contains(pdfText(pdf, 2), "after updating"));
     EXPECT_FALSE(contains(diagnosis, "Diagnosis: not run"));
+}
+
+/// A record-objective calibration.json as calibrate writes it (calibration/record_calibration.cpp
+/// and heldout_record.cpp), better on the fitted runs and worse on the held-out ones, with
+/// `parameterCount` parameters (the first without an interval).
+nlohmann::json recordCalibration(int parameterCount) {
+    nlohmann::json parameters = nlohmann::json::array();
+    for (int k = 0; k < parameterCount; ++k) {
+        const double initial = 1e5 * (k + 1), calibrated = 1.2e5 * (k + 1);
+        parameters.push_back({{"name", "param_" + std::to_string(k) + ".K"}, {"unit", "N/m"}, {"scale", "log"},
+                              {"initial", initial}, {"calibrated", calibrated}, {"lower", 0.1 * initial},
+                              {"upper", 10 * initial}, {"change_pct", 20.0},
+                              {"ci95", k == 0 ? nlohmann::json(nullptr) : nlohmann::json{0.9 * calibrated, 1.1 * calibrated}},
+                              {"standard_error_z", k == 0 ? nlohmann::json(nullptr) : nlohmann::json(0.05)},
+                              {"identifiable", k != 0}});
+    }
+    auto target = [](double measured, double initial, double calibrated, double tolerance) {
+        const double e = 100 * (calibrated - measured) / measured;
+        return nlohmann::json{{"measured", measured},        {"initial", initial},
+                              {"calibrated", calibrated},    {"initial_error_pct", 100 * (initial - measured) / measured},
+                              {"error_pct", e},              {"tolerance_pct", tolerance},
+                              {"pass", std::abs(e) <= tolerance}};
+    };
+    auto half = [](double measured, double before, double after, double rBefore, double rAfter) {
+        return nlohmann::json{{"measured_rms_mps2", measured}, {"rms_initial_mps2", before}, {"rms_calibrated_mps2", after},
+                              {"correlation_initial", rBefore}, {"correlation_calibrated", rAfter}};
+    };
+    auto features = [](double pk1, double pk2, double pitch, double bounce) {
+        return nlohmann::json{{"pk1_mps2", pk1},        {"pk2_mps2", pk2},           {"lines_found", true},
+                              {"pitch_hz", pitch},      {"bounce_hz", bounce},       {"pitch_above_bounce", pitch > bounce},
+                              {"lines_error", ""}};
+    };
+    auto comparison = [&](double relativeMs, const nlohmann::json& f, bool patternMatches) {
+        return nlohmann::json{{"relative_mean_square", relativeMs}, {"features", f},       {"pk1_error_pct", 4.1},
+                              {"pk2_error_pct", -12.5},            {"pitch_error_pct", 2.2}, {"bounce_error_pct", -3.3},
+                              {"pattern_matches", patternMatches}};
+    };
+    const std::string verdict = "WORSE on held-out data: relative RMS residual of the even runs' record 0.612 -> 0.655 "
+                                "(7.03 %)";
+    const nlohmann::json record = {
+        {"description", "the channels low-passed at 6 Hz; fit: the odd runs' average, heldout: the even runs'"},
+        {"window_s", {1.12, 2.95}},
+        {"fit_runs", 2},
+        {"heldout_runs", 1},
+        {"channels",
+         {{{"channel", "FL_az"}, {"fit", half(4.1, 3.2, 2.25, 0.61, 0.83)}, {"heldout", half(4.0, 3.1, 3.35, 0.6, 0.55)}},
+          {{"channel", "RL_az"}, {"fit", half(2.2, 1.9, 1.5, 0.42, 0.7)}, {"heldout", half(2.3, 1.8, 1.95, 0.44, 0.4)}},
+          {{"channel", "CH_az"}, {"fit", half(1.5, 1.1, 0.95, 0.5, 0.66)}, {"heldout", half(1.4, 1.0, 1.05, 0.5, 0.48)}}}},
+        {"measured", {{"fit", features(19.86, 8.1, 2.71, 2.12)}, {"heldout", features(20.3, 7.7, 2.69, 2.15)}}},
+        {"fit",
+         {{"initial", comparison(0.52, features(31.0, 7.0, 2.05, 2.4), false)},
+          {"calibrated", comparison(0.31, features(20.6, 6.9, 2.76, 2.05), true)}}},
+        {"heldout",
+         {{"initial", comparison(0.3745, features(31.0, 7.0, 2.05, 2.4), false)},
+          {"calibrated", comparison(0.429, features(20.6, 6.9, 2.76, 2.05), true)}}},
+        {"heldout_worse", true},
+        {"verdict", verdict}};
+    return {{"algorithm", "lm"},
+            {"objective", "record"},
+            {"evaluations", 57},
+            {"feasible", true},
+            {"converged", true},
+            {"targets_failed", {"pk2"}},
+            {"solver", {{"status", "CONVERGENCE"}, {"iterations", 4}}},
+            {"parameters", parameters},
+            {"targets",
+             {{"pk1", target(19.86, 31.0, 20.6, 10)},
+              {"pk2", target(8.1, 7.0, 6.9, 10)},
+              {"pitch_hz", target(2.71, 2.05, 2.76, 5)},
+              {"bounce_hz", target(2.12, 2.4, 2.05, 5)},
+              {"pattern",
+               {{"measured_pitch_above_bounce", true}, {"initial_matches", false}, {"calibrated_matches", true},
+                {"pass", true}}}}},
+            {"record", record},
+            {"heldout_worse", true},
+            {"verdict", verdict},
+            {"warnings", {"the calibrated model is " + verdict, "failed on target pk2: outside its tolerance after the fit",
+                          "the data do not fix 1 of " + std::to_string(parameterCount) + " parameters"}}};
+}
+
+TEST_F(ReportFromRunFolder, ARecordCalibrationWorseOnHeldOutDataSaysSoInRedWithEveryChannelAndParameter) {
+    const fs::path folder = root() / "run_record";
+    fs::remove_all(folder);
+    fs::copy(run(), folder, fs::copy_options::recursive);
+    fs::copy(folder / "simulate", folder / "simulate-calibrated", fs::copy_options::recursive);
+    // More parameters than the usual row height fits: the compact rows must still show them all.
+    const int parameterCount = 22;
+    writeJsonFile((folder / "calibrate" / "calibration.json").string(), recordCalibration(parameterCount));
+    writeFileAtomically((folder / "calibrate" / "history.csv").string(),
+                        "stream,step,status,objective,feasible,message\n0,0,ok,1204.6,1,\n0,1,ok,1179.6,1,\n0,2,ok,950.2,1,\n");
+
+    const fs::path pdf = folder / "report.pdf";
+    const ReportResult r = writeTestReport(folder.string(), pdf.string());
+    EXPECT_EQ(r.pages, 10);
+    EXPECT_TRUE(contains(r.verdict, "worse on held-out data")) << r.verdict;
+    EXPECT_TRUE(contains(pdfText(pdf, 1), "worse on held-out data"));
+
+    const std::string verdictPage = pdfText(pdf, 8);
+    for (const char* part :
+         {"The record objective", "odd", "held out", "objective record", "converged", "WORSE on held-out data",
+          "failed targets: pk2", "bounce [Hz], in phase", "pitch [Hz], antiphase", "line order", "pitch > bounce",
+          "pitch < bounce", "reversed", "FL_az", "RL_az", "CH_az", "fitted (odd runs)", "held out (even runs)",
+          "all, relative", "0.655", "3.350", "0.550", "hub_FL_Fz before updating", "hub_FL_Fz after updating"})
+        EXPECT_TRUE(contains(verdictPage, part)) << part;
+    // The verdict is the box, not a warning line repeated under it.
+    EXPECT_FALSE(contains(verdictPage, "warning: the calibrated model is")) << verdictPage;
+
+    const std::string parametersPage = pdfText(pdf, 9);
+    for (int k = 0; k < parameterCount; ++k)
+        EXPECT_TRUE(contains(parametersPage, "param_" + std::to_string(k) + ".K")) << k;
+    for (const char* part : {"95 % interval", "not fixed", "2.16e+05", "2.64e+05", "objective per evaluation"})
+        EXPECT_TRUE(contains(parametersPage, part)) << part;
+    EXPECT_FALSE(contains(parametersPage, "more in calibration.json"));
+}
+
+TEST_F(ReportFromRunFolder, ACalibrationBetterOnHeldOutDataSaysBetter) {
+    const fs::path folder = root() / "run_record_better";
+    fs::remove_all(folder);
+    fs::copy(run(), folder, fs::copy_options::recursive);
+    nlohmann::json cal = recordCalibration(3);
+    cal["heldout_worse"] = false;
+    cal["record"]["heldout_worse"] = false;
+    cal["verdict"] = cal["record"]["verdict"] = "better on held-out data: relative RMS residual of the even runs' record "
+                                                "0.612 -> 0.58 (-5.23 %)";
+    cal["warnings"] = nlohmann::json::array();
+    writeJsonFile((folder / "calibrate" / "calibration.json").string(), cal);
+
+    const fs::path pdf = folder / "report.pdf";
+    const ReportResult r = writeTestReport(folder.string(), pdf.string());
+    EXPECT_TRUE(contains(r.verdict, "better on held-out data")) << r.verdict;
+    EXPECT_FALSE(contains(r.verdict, "worse")) << r.verdict;
+    const std::string verdictPage = pdfText(pdf, 8);
+    EXPECT_TRUE(contains(verdictPage, "better on held-out data"));
+    // Without simulate-calibrated/loads.csv the hub panel shows the model before updating alone.
+    EXPECT_TRUE(contains(verdictPage, "before updating only"));
 }
 
 TEST_F(ReportFromRunFolder, AFolderWithoutRunJsonIsAnInputErrorAndWritesNoPdf) {
