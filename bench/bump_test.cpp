@@ -121,21 +121,13 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     result.equilibrium = rest;
     const InterfaceLoads loads(model);
     const std::vector<TyreContactSample> restContacts = model.contacts().calcContacts(rest);
-    double radiusSum = 0;
-    int drivenTyres = 0;
     for (const auto& st : model.stations()) {
         StationStatics st0{st.spec->name, loads.calcHubLoad(rest, st).force_G.norm(), 0.0};
-        for (int i : st.tyreIndices) {
-            st0.tyreLoad_N += restContacts[i].ground.normalForce_N;
-            if (st.spec->driven) {
-                radiusSum += model.contacts().tyres()[i].radius_m - restContacts[i].ground.penetration_m;
-                ++drivenTyres;
-            }
-        }
+        for (int i : st.tyreIndices) st0.tyreLoad_N += restContacts[i].ground.normalForce_N;
         result.statics.push_back(st0);
     }
-    if (drivenTyres == 0) throw InputError(spec.file + ": wheel_stations: no station is driven");
-    result.rollingRadius_m = radiusSum / drivenTyres;
+    result.rollingRadius_m = model.calcRollingRadius(rest);
+    if (result.rollingRadius_m == 0) throw InputError(spec.file + ": wheel_stations: no station is driven");
 
     // Run-up: from rest to the test speed, then hold it. The record starts at t0.
     const double V = test.speed_mps();

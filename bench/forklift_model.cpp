@@ -244,6 +244,20 @@ void ForkliftModel::setDriveTarget(State& state, double speed, double radius) co
     if (driveTorque_) driveTorque_->setTarget(state, speed, radius);
 }
 
+double ForkliftModel::calcRollingRadius(const State& state) const {
+    const std::vector<TyreContactSample> contacts = contacts_->calcContacts(state);
+    double radiusSum = 0;
+    int drivenTyres = 0;
+    for (const auto& st : stations_) {
+        if (!st.spec->driven) continue;
+        for (int i : st.tyreIndices) {
+            radiusSum += contacts_->tyres()[i].radius_m - contacts[i].ground.penetration_m;
+            ++drivenTyres;
+        }
+    }
+    return drivenTyres == 0 ? 0.0 : radiusSum / drivenTyres;
+}
+
 bool ForkliftModel::isPrescribed(MobilizedBodyIndex index) const {
     for (const auto& s : stations_)
         if (s.drive && s.wheel == index) return true;

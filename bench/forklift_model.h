@@ -72,6 +72,10 @@ public:
     void setDriveTarget(SimTK::State& state, double speed_mps, double rollingRadius_m) const;
     /// Whether a mobilizer's u is prescribed (the driven wheels' spin).
     bool isPrescribed(SimTK::MobilizedBodyIndex index) const;
+    /// Mean loaded radius of the driven tyres (unloaded radius less the ground
+    /// penetration) in `state`, realized to Velocity: the rolling radius the drive's spin
+    /// law uses. 0 when no tyre is driven.
+    double calcRollingRadius(const SimTK::State& state) const;
 
 private:
     VehicleSpec spec_;

@@ -105,6 +105,13 @@ EquilibriumResult calcStaticEquilibrium(const ForkliftModel& model, double toler
             << r[worst] << " on " << c.names[worst] << " (tolerance " << tolerance << ")";
         throw ComputationError(msg.str());
     }
+    // The state carries the drive of the truck at rest on its loaded tyres: target speed 0
+    // and the rolling radius, as the bump run sets them. Left at the default radius (1 m),
+    // the speed loop's damping 2 pi f_bw (m / n) r^2 in a linearisation about this state
+    // would be (1 / r)^2 times that of the run. The forces at rest do not depend on it.
+    model.system().realize(s, Stage::Velocity);
+    const double rollingRadius = model.calcRollingRadius(s);
+    if (rollingRadius > 0) model.setDriveTarget(s, 0.0, rollingRadius);
     model.system().realize(s, Stage::Acceleration);
     result.state = s;
     return result;
