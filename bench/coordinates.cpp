@@ -29,7 +29,7 @@ ElasticCoordinates findElasticCoordinates(const ForkliftModel& model, const Stat
             // Free mobilizer with Euler angles: q = [rx, ry, rz, x, y, z]. Leave out yaw
             // (rz) and the ground-plane position (x, y) of the root.
             if (isFreeRoot && (k == 2 || k == 3 || k == 4)) continue;
-            if (isWheel) continue;  // spin angle
+            if (isWheel && !model.holdsSpinAngle(i)) continue;  // spin angle
             c.q.push_back(q0 + k);
             c.uMatchingQ.push_back(u0 + k);
             c.names.push_back(name + ".q" + std::to_string(k));

@@ -4,7 +4,8 @@
 /// The truck's free directions (chassis x, y and yaw; wheel spin angles) have no restoring
 /// force: an equilibrium is neutral in them, and the forces do not depend on them. They are
 /// left out of the position unknowns, or the truck drifts sideways in a Newton solve and
-/// the linearisation carries spurious zero modes. Velocities are all kept except the
+/// the linearisation carries spurious zero modes. A driven wheel's spin angle is kept when
+/// the drive holds it (a torsional stiffness). Velocities are all kept except the
 /// prescribed ones (the driven wheels' spin).
 #include "bench/forklift_model.h"
 

@@ -17,6 +17,14 @@ double DriveLaw::accelerationAt(double t) const {
     return speed_mps * 6.0 * s * (1.0 - s) / ramp_s;
 }
 
+double DriveLaw::distanceAt(double t) const {
+    if (t <= 0) return 0.0;
+    // V T (s^3 - s^4 / 2) during the ramp: V T / 2 at its end, then V per second.
+    if (t >= ramp_s) return speed_mps * (ramp_s / 2 + (t - ramp_s));
+    const double s = t / ramp_s;
+    return speed_mps * ramp_s * s * s * s * (1.0 - s / 2);
+}
+
 DriveMotion::DriveMotion(const SimbodyMatterSubsystem& matter, double ramp_s)
     : subsystem_(matter.getMySubsystemIndex()), ramp_s_(ramp_s) {}
 

@@ -8,12 +8,13 @@
 
 namespace forkbench {
 
-/// v(t) and dv/dt of the cubic run-up law.
+/// v(t), dv/dt and the distance covered, the integral of v from 0, of the cubic run-up law.
 struct DriveLaw {
     double speed_mps = 0;
     double ramp_s = 1;
     double speedAt(double t) const;
     double accelerationAt(double t) const;
+    double distanceAt(double t) const;
 };
 
 class DriveMotion : public SimTK::Motion::Custom::Implementation {

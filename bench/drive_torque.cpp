@@ -6,10 +6,10 @@ using namespace SimTK;
 
 DriveTorque::DriveTorque(const SimbodyMatterSubsystem& matter, const GeneralForceSubsystem& forces,
                          std::vector<MobilizedBodyIndex> wheels, double vehicleMass_kg, double ramp_s,
-                         double bandwidth_hz)
+                         double bandwidth_hz, double torsionalStiffness_N_m_per_rad)
     : matter_(matter), subsystem_(forces.getMySubsystemIndex()), wheels_(std::move(wheels)),
       massPerWheel_kg_(vehicleMass_kg / std::max<std::size_t>(1, wheels_.size())), ramp_s_(ramp_s),
-      bandwidth_hz_(bandwidth_hz) {}
+      bandwidth_hz_(bandwidth_hz), torsionalStiffness_(torsionalStiffness_N_m_per_rad) {}
 
 void DriveTorque::realizeTopology(State& state) const {
     speedIndex_ = state.allocateDiscreteVariable(subsystem_, Stage::Instance, new Value<Real>(0.0));
@@ -27,8 +27,13 @@ double DriveTorque::calcTorque(const State& state, MobilizedBodyIndex wheel) con
     const double t = state.getTime();
     const double J = massPerWheel_kg_ * r * r;
     const double c = 2 * Pi * bandwidth_hz_ * J;
-    const double omega = matter_.getMobilizedBody(wheel).getOneU(state, MobilizerUIndex(0));
-    return J * law.accelerationAt(t) / r + c * (law.speedAt(t) / r - omega);
+    const MobilizedBody& body = matter_.getMobilizedBody(wheel);
+    const double omega = body.getOneU(state, MobilizerUIndex(0));
+    const double torque = J * law.accelerationAt(t) / r + c * (law.speedAt(t) / r - omega);
+    // Skipped, not multiplied by zero, so k = 0 gives the speed loop's torque bit for bit.
+    if (!holdsAngle()) return torque;
+    const double theta = body.getOneQ(state, MobilizerQIndex(0));
+    return torque - torsionalStiffness_ * (theta - law.distanceAt(t) / r);
 }
 
 void DriveTorque::calcForce(const State& state, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const {

@@ -162,6 +162,8 @@ const DriveTorque* addDrive(const VehicleSpec& spec, SimbodyMatterSubsystem& mat
     if (drivenWheels.empty()) return nullptr;
     switch (spec.drive.control) {
     case DriveControl::PrescribedSpin:
+        if (spec.drive.torsional_stiffness_N_m_per_rad > 0)
+            throw InputError(spec.file + ": drive.torsional_stiffness_N_m_per_rad: needs control \"speed_controller\"");
         for (auto& st : stations) {
             if (!st.spec->driven) continue;
             auto* drive = new DriveMotion(matter, spec.drive.ramp_s);
@@ -171,7 +173,7 @@ const DriveTorque* addDrive(const VehicleSpec& spec, SimbodyMatterSubsystem& mat
         return nullptr;
     case DriveControl::SpeedController: {
         auto* drive = new DriveTorque(matter, forces, drivenWheels, spec.totalMass_kg(), spec.drive.ramp_s,
-                                      spec.drive.speed_bandwidth_hz);
+                                      spec.drive.speed_bandwidth_hz, spec.drive.torsional_stiffness_N_m_per_rad);
         Force::Custom(forces, drive);
         return drive;
     }
@@ -256,6 +258,13 @@ double ForkliftModel::calcRollingRadius(const State& state) const {
         }
     }
     return drivenTyres == 0 ? 0.0 : radiusSum / drivenTyres;
+}
+
+bool ForkliftModel::holdsSpinAngle(MobilizedBodyIndex index) const {
+    if (!driveTorque_ || !driveTorque_->holdsAngle()) return false;
+    for (const auto& s : stations_)
+        if (s.spec->driven && s.wheel == index) return true;
+    return false;
 }
 
 bool ForkliftModel::isPrescribed(MobilizedBodyIndex index) const {

@@ -72,6 +72,9 @@ public:
     void setDriveTarget(SimTK::State& state, double speed_mps, double rollingRadius_m) const;
     /// Whether a mobilizer's u is prescribed (the driven wheels' spin).
     bool isPrescribed(SimTK::MobilizedBodyIndex index) const;
+    /// Whether a wheel's spin angle has a restoring force (a driven wheel of a speed
+    /// controller with a torsional stiffness), so the analyses must keep it.
+    bool holdsSpinAngle(SimTK::MobilizedBodyIndex index) const;
     /// Mean loaded radius of the driven tyres (unloaded radius less the ground
     /// penetration) in `state`, realized to Velocity: the rolling radius the drive's spin
     /// law uses. 0 when no tyre is driven.

@@ -139,6 +139,13 @@ VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path)
                                             {DriveControl::SpeedController, DriveControl::PrescribedSpin},
                                             DriveControl::SpeedController);
         spec.drive.speed_bandwidth_hz = drive->getNumber("speed_bandwidth_hz", 1.0, 0.01, 100.0);
+        // Up to 1e8 N m/rad: 6.7e8 N/m at the contact line of a 0.39 m wheel, far above any
+        // tyre's fore-aft stiffness. A prescribed spin has no angle error to act on.
+        spec.drive.torsional_stiffness_N_m_per_rad =
+            drive->getNumber("torsional_stiffness_N_m_per_rad", 0.0, 0.0, 1e8);
+        if (spec.drive.torsional_stiffness_N_m_per_rad > 0 && spec.drive.control != DriveControl::SpeedController)
+            throw InputError(drive->where("torsional_stiffness_N_m_per_rad") +
+                             ": needs control \"speed_controller\" (a prescribed spin has no angle to hold)");
         drive->rejectUnknownKeys();
     }
     spec.excitation =

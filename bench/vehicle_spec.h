@@ -186,6 +186,9 @@ struct DriveSpec {
     double settle_s = 0.5;
     DriveControl control = DriveControl::SpeedController;
     double speed_bandwidth_hz = 1.0;    ///< speed loop bandwidth of the speed controller
+    /// Wheel-angle hold of the speed controller between hub and wheel, per driven wheel
+    /// [N m/rad]; 0: none, the speed loop alone (drive_torque.h).
+    double torsional_stiffness_N_m_per_rad = 0.0;
 };
 
 struct SolverSpec {

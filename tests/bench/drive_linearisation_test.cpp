@@ -1,16 +1,21 @@
 // The drive in the linearised system, read back from the A matrix: the speed loop's
-// damping per driven wheel must be that of the bump run,
+// damping and the torsional stiffness per driven wheel must be those of the bump run,
 // computed here by hand from the vehicle file. Two models that differ only in the drive
 // term under test are linearised about the same equilibrium (the drive exerts no force
 // at rest), so M (A1 - A2) leaves the difference of that term alone: every other force
 // (contacts, friction, bushings) cancels, finite-difference error included.
+#include "bench/drive_motion.h"
 #include "bench/forklift_model.h"
 #include "bench/modal_analysis.h"
 #include "bench/static_equilibrium.h"
+#include "common/errors.h"
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
+#include <fstream>
 
 using namespace forkbench;
 
@@ -97,4 +102,53 @@ TEST(DriveLinearisation, SpeedLoopDampingUsesTheRollingRadius) {
     const double dc = 2 * M_PI * 1.0 * slow.totalMass_kg() / drivenWheels(slow) * r * r;
     const int velocities = a.size - a.positions;
     expectIsolatedEntries(forceDifference(a, b, a.positions), velocities, -dc, drivenWheels(slow), 5e-4);
+}
+
+TEST(DriveLinearisation, TorsionalStiffnessActsOnTheWheelAngle) {
+    VehicleSpec soft = readVehicleSpec(kVehicle);
+    soft.drive.torsional_stiffness_N_m_per_rad = 1e5;
+    VehicleSpec stiff = soft;
+    stiff.drive.torsional_stiffness_N_m_per_rad = 4e5;
+    const LinearisedModel a = lineariseAtRest(stiff), b = lineariseAtRest(soft);
+    ASSERT_EQ(a.positions, b.positions);
+    // The held wheel angles are position states now: one per driven wheel more than without.
+    EXPECT_EQ(a.positions, lineariseAtRest(readVehicleSpec(kVehicle)).positions + drivenWheels(soft));
+    // -dk on each driven wheel's spin row and angle column, nothing else: the torque is
+    // linear in the angle, so only the finite differences' rounding is left (1e-6).
+    expectIsolatedEntries(forceDifference(a, b, 0), a.size, -(4e5 - 1e5), drivenWheels(soft), 1e-6);
+}
+
+TEST(DriveLinearisation, TorsionalStiffnessDefaultsToNoneAndNeedsTheSpeedController) {
+    EXPECT_EQ(readVehicleSpec(kVehicle).drive.torsional_stiffness_N_m_per_rad, 0.0);
+    nlohmann::json v = nlohmann::json::parse(std::ifstream(kVehicle));
+    v["drive"]["torsional_stiffness_N_m_per_rad"] = 2e6;
+    EXPECT_EQ(readVehicleSpecText(v.dump(), kVehicle).drive.torsional_stiffness_N_m_per_rad, 2e6);
+    auto messageOf = [&](const nlohmann::json& edited) {
+        try {
+            readVehicleSpecText(edited.dump(), kVehicle);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    v["drive"]["torsional_stiffness_N_m_per_rad"] = -1.0;
+    EXPECT_NE(messageOf(v).find("vehicle.json: drive.torsional_stiffness_N_m_per_rad"), std::string::npos)
+        << messageOf(v);
+    v["drive"]["torsional_stiffness_N_m_per_rad"] = 2e6;
+    v["drive"]["control"] = "prescribed_spin";
+    const std::string m = messageOf(v);
+    EXPECT_NE(m.find("vehicle.json: drive.torsional_stiffness_N_m_per_rad"), std::string::npos) << m;
+    EXPECT_NE(m.find("speed_controller"), std::string::npos) << m;
+}
+
+TEST(DriveLinearisation, ReferenceAngleIsTheIntegralOfTheRunUpSpeed) {
+    const DriveLaw law{3.0, 2.0};
+    // Simpson's rule on the cubic speed law is exact on the ramp (a cubic) and after it.
+    auto simpson = [&](double a, double b) {
+        return (b - a) / 6 * (law.speedAt(a) + 4 * law.speedAt((a + b) / 2) + law.speedAt(b));
+    };
+    EXPECT_DOUBLE_EQ(law.distanceAt(0.0), 0.0);
+    EXPECT_NEAR(law.distanceAt(0.7), simpson(0.0, 0.7), 1e-12);
+    EXPECT_NEAR(law.distanceAt(2.0), 3.0, 1e-12);  // V T / 2
+    EXPECT_NEAR(law.distanceAt(3.5), 3.0 + 3.0 * 1.5, 1e-12);
 }
