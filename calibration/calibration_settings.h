@@ -90,16 +90,17 @@ struct CalibrationSettings {
     /// The record residuals every 5 ms (200 Hz): 16 samples per period at 12 Hz, so the
     /// filtered shape is resolved; finer adds only correlated samples.
     double recordResidualStep_s = 0.005;
-    /// The project's targets for the features (tighter than the study's 10 / 10 / 5 %): a
-    /// feature at its tolerance weighs as much as one channel's record wholly wrong.
+    /// The project's targets for the features (tighter than the study's 10 / 10 / 5 %).
     double recordPk1Tolerance_pct = 3.0;
     double recordPk2Tolerance_pct = 3.0;
     double recordPitchTolerance_pct = 1.0;
     double recordBounceTolerance_pct = 3.0;
     /// The record block weighs 1 (its sum of squares is the mean over the channels of the
-    /// squared relative RMS error); the feature block weighs 1 per feature at tolerance.
+    /// squared relative RMS error); the feature weight 0 means 1 / sqrt(N), N the independent
+    /// samples of the low-passed record (record_objective.h): a feature weighs as much as one
+    /// of them.
     double recordWeight = 1.0;
-    double featureWeight = 1.0;
+    double featureWeight = 0.0;
     /// A body line the simulated record does not show counts as ten tolerances off.
     double lineFailureResidual = 10.0;
     /// Levenberg-Marquardt (Ceres): iterations at most, and the stops on convergence: a

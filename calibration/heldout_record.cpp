@@ -42,10 +42,18 @@ HeldoutRecordCheck checkHeldoutRecord(const RecordTargets& t, const RecordObject
     c.heldoutCalibrated = compareRecord(t, spec, calibrated, fc, true);
     const double before = std::sqrt(c.heldoutInitial.relativeMeanSquare);
     const double after = std::sqrt(c.heldoutCalibrated.relativeMeanSquare);
-    c.worse = after > before;
+    std::string worseChannels;
+    for (std::size_t k = 0; k < t.channels.size(); ++k)
+        if (c.heldoutCalibrated.rms_mps2[k] > c.heldoutInitial.rms_mps2[k])
+            worseChannels += std::string(worseChannels.empty() ? "" : ", ") + t.channels[k] + " " +
+                             formatSignificant(c.heldoutInitial.rms_mps2[k], 3) + " -> " +
+                             formatSignificant(c.heldoutCalibrated.rms_mps2[k], 3) + " m/s^2";
+    // Worse overall, or worse on any channel: a durability engineer reads every channel.
+    c.worse = after > before || !worseChannels.empty();
     c.verdict = std::string(c.worse ? "WORSE on held-out data" : "better on held-out data") +
                 ": relative RMS residual of the even runs' record " + formatSignificant(before, 3) + " -> " +
-                formatSignificant(after, 3) + " (" + formatSignificant(100.0 * (after / before - 1.0), 3) + " %)";
+                formatSignificant(after, 3) + " (" + formatSignificant(100.0 * (after / before - 1.0), 3) + " %)" +
+                (worseChannels.empty() ? "" : "; worse on " + worseChannels);
     return c;
 }
 

@@ -58,14 +58,18 @@ public:
         if (!value.ok || value.residuals.size() != m) return false;  // Ceres rejects the step
         std::copy(value.residuals.begin(), value.residuals.end(), residuals);
         if (jacobians && jacobians[0]) {
-            int failed = 0;
-            const std::vector<double> jac =
-                finiteDifferenceJacobian(problem_, z, value.residuals, settings_.finiteDifferenceStep, &failed);
+            // Ceres asks for the Jacobian at an accepted point more than once: the finite
+            // differences are simulations, so each point's are formed once.
+            std::vector<double> jac = jacobianAt(z);
+            if (jac.empty()) {
+                int failed = 0;
+                jac = finiteDifferenceJacobian(problem_, z, value.residuals, settings_.finiteDifferenceStep, &failed);
+                std::lock_guard<std::mutex> lock(mutex_);
+                jacobians_[z] = jac;
+                ++jacobianCount_;
+                failedColumns_ += failed;
+            }
             std::copy(jac.begin(), jac.end(), jacobians[0]);
-            std::lock_guard<std::mutex> lock(mutex_);
-            jacobians_[z] = jac;
-            ++jacobianCount_;
-            failedColumns_ += failed;
         }
         return true;
     }

@@ -135,6 +135,12 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
         throw InputError(test.folder + ": the odd runs' average shows no two body lines for the record objective: " +
                          t.fitFeatures.linesError);
 
+    // A feature is one number out of the record: by default it weighs as much as one
+    // independent sample of the low-passed record (2 f_c per second and channel).
+    const double windowLength_s = t.window_end_s - t.window_begin_s;
+    t.independentSamples = 2.0 * spec.lowpass_hz * windowLength_s * static_cast<double>(t.channels.size());
+    t.featureWeight = spec.featureWeight > 0 ? spec.featureWeight : 1.0 / std::sqrt(t.independentSamples);
+
     // Noise of each residual from the odd runs' scatter.
     const double n = static_cast<double>(split.odd.size());
     const double C = static_cast<double>(t.channels.size());
@@ -165,7 +171,7 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
         t.notes.push_back(std::to_string(missing) + " of the odd runs show no two body lines on their own; the "
                           "lines' scatter comes from the others");
     const RecordFeatures& m = t.fitFeatures;
-    const double wf = spec.featureWeight;
+    const double wf = t.featureWeight;
     t.noise.push_back(meanAndStdDev(pk1).second / std::sqrt(n) * wf / (m.pk1_mps2 * spec.pk1Tolerance_pct / 100));
     t.noise.push_back(meanAndStdDev(pk2).second / std::sqrt(n) * wf / (m.pk2_mps2 * spec.pk2Tolerance_pct / 100));
     const double nLines = std::max(1.0, n - missing);
@@ -175,6 +181,8 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
                       (m.bounce_hz * spec.bounceTolerance_pct / 100));
     return t;
 }
+
+double robustFeatureResidual(double e) { return std::copysign(std::sqrt(std::log1p(e * e)), e); }
 
 std::size_t recordResidualCount(const RecordTargets& t) { return t.channels.size() * t.samples.size() + 4; }
 
@@ -190,15 +198,15 @@ std::vector<double> recordResiduals(const RecordTargets& t, const RecordObjectiv
         for (std::size_t k = 0; k < t.samples.size(); ++k) r.push_back((s[c][k] - t.fit[c][k]) * scale);
     }
     const RecordFeatures& m = t.fitFeatures;
-    const double wf = spec.featureWeight;
-    r.push_back(wf * relativeError_pct(f.pk1_mps2, m.pk1_mps2) / spec.pk1Tolerance_pct);
-    r.push_back(wf * relativeError_pct(f.pk2_mps2, m.pk2_mps2) / spec.pk2Tolerance_pct);
+    const double wf = t.featureWeight;
+    r.push_back(wf * robustFeatureResidual(relativeError_pct(f.pk1_mps2, m.pk1_mps2) / spec.pk1Tolerance_pct));
+    r.push_back(wf * robustFeatureResidual(relativeError_pct(f.pk2_mps2, m.pk2_mps2) / spec.pk2Tolerance_pct));
     if (f.linesFound) {
-        r.push_back(wf * relativeError_pct(f.pitch_hz, m.pitch_hz) / spec.pitchTolerance_pct);
-        r.push_back(wf * relativeError_pct(f.bounce_hz, m.bounce_hz) / spec.bounceTolerance_pct);
+        r.push_back(wf * robustFeatureResidual(relativeError_pct(f.pitch_hz, m.pitch_hz) / spec.pitchTolerance_pct));
+        r.push_back(wf * robustFeatureResidual(relativeError_pct(f.bounce_hz, m.bounce_hz) / spec.bounceTolerance_pct));
     } else {
-        r.push_back(wf * kCalibrationSettings.lineFailureResidual);
-        r.push_back(wf * kCalibrationSettings.lineFailureResidual);
+        r.push_back(wf * robustFeatureResidual(kCalibrationSettings.lineFailureResidual));
+        r.push_back(wf * robustFeatureResidual(kCalibrationSettings.lineFailureResidual));
     }
     for (double x : r)
         if (!std::isfinite(x)) throw ComputationError("record objective: a residual is not finite");

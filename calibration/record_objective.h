@@ -9,11 +9,19 @@
 ///   record:   w_r (s_ck - m_ck) / (rms_c sqrt(K_c C))    for the C channels, K_c samples each:
 ///             its sum of squares is w_r^2 times the mean over the channels of the squared
 ///             relative RMS error (1: a record wholly wrong);
-///   features: w_f (y_s - y_m) / (y_m tol_y)    for pk1, pk2 (the contract's peaks of the
-///             unfiltered FL_az) and the pitch and bounce lines (the band-pass mode-phase
-///             identification of measurement/pitch_identification.h, run on the simulated hubs
-///             exactly as on the measured ones): a feature at its tolerance weighs w_f^2, as
-///             much as a channel's record wholly wrong.
+///   features: w_f rho(e), e = (y_s - y_m) / (y_m tol_y), for pk1, pk2 (the contract's peaks
+///             of the unfiltered FL_az) and the pitch and bounce lines (the band-pass
+///             mode-phase identification of measurement/pitch_identification.h, run on the
+///             simulated hubs exactly as on the measured ones), with the Cauchy loss
+///             rho(e) = sign(e) sqrt(ln(1 + e^2)): quadratic within the tolerance (a feature at
+///             its tolerance weighs w_f^2 ln 2), logarithmic far outside it. The weight w_f is
+///             by default 1 / sqrt(N), N = 2 f_c T C the independent samples of the low-passed
+///             record (T the window, C the channels): a feature is one number out of the
+///             record, so it weighs as much as one independent sample of it, and four features
+///             can neither outweigh the record they summarise nor vanish in it. A feature the
+///             model cannot reach (a line pattern its structure does not have) must not buy
+///             itself at the price of the whole record, which is what the loads follow: it is
+///             reported failed instead.
 /// A line the simulated record does not show counts lineFailureResidual tolerances off. The
 /// lines are compared by their mode shape (pitch: front and rear in antiphase, bounce: in
 /// phase), so a model whose antiphase line lies below its in-phase one while the truck's lies
@@ -62,6 +70,8 @@ struct RecordTargets {
     std::vector<double> fitRms, heldoutRms;      ///< per channel RMS of the above [m/s^2]
     RecordFeatures fitFeatures, heldoutFeatures;
     std::vector<double> noise;                   ///< per residual, in residual units
+    double independentSamples = 0;               ///< N = 2 f_c T C
+    double featureWeight = 0;                    ///< w_f: the spec's, or 1 / sqrt(N) when it gives 0
     int fitRuns = 0, heldoutRuns = 0;
     std::vector<std::string> notes;              ///< e.g. odd runs whose lines were not found
 };
@@ -70,6 +80,9 @@ struct RecordTargets {
 /// than two runs, or a record whose body lines cannot be identified on the fit half.
 RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& split, double wheelbase_m,
                                 const RecordObjectiveSpec& spec);
+
+/// The feature block's loss: sign(e) sqrt(ln(1 + e^2)) of an error e in tolerances.
+double robustFeatureResidual(double errorInTolerances);
 
 /// The number of residuals: the samples of every channel and the four features.
 std::size_t recordResidualCount(const RecordTargets& targets);

@@ -56,6 +56,9 @@ TEST_F(RecordObjective, WindowAndSamplingFollowTheSpec) {
     EXPECT_EQ(recordResidualCount(t), 3 * t.samples.size() + 4);
     EXPECT_EQ(t.noise.size(), recordResidualCount(t));
     EXPECT_EQ(t.fitRuns, 8);
+    // The default feature weight: one independent sample of the record, 2 x 12 Hz x T x 3 channels.
+    const double T = (tr + 0.8) - 0.70;
+    EXPECT_NEAR(t.featureWeight, 1.0 / std::sqrt(2.0 * 12.0 * T * 3.0), 1e-12);
     EXPECT_EQ(t.heldoutRuns, 7);
     (void)spec;
 }
@@ -78,17 +81,24 @@ TEST_F(RecordObjective, ARecordTenPerCentTooLargeCostsTheSquaredRelativeError) {
     EXPECT_NEAR(sumSquares(r, 0, record), 0.01, 1e-9);
 }
 
-TEST_F(RecordObjective, AFeatureAtItsToleranceWeighsOne) {
+TEST_F(RecordObjective, AFeatureAtItsToleranceWeighsLnTwoAndFarOutsideOnlyLogarithmically) {
     const RecordObjectiveSpec spec;
     RecordFeatures f = targets->fitFeatures;
     f.pk1_mps2 *= 1.03;     // +3 %: its tolerance
     f.pitch_hz *= 0.995;    // -0.5 %: half its 1 % tolerance
     const std::vector<double> r = recordResiduals(*targets, spec, split->fitAverage, f);
     const std::size_t record = 3 * targets->samples.size();
-    EXPECT_NEAR(r[record + 0], 1.0, 1e-9);
+    // The Cauchy loss: (r / w_f)^2 = ln(1 + e^2) for e tolerances off.
+    const double w = targets->featureWeight;
+    EXPECT_NEAR(r[record + 0] * r[record + 0], w * w * std::log(2.0), 1e-12);
     EXPECT_NEAR(r[record + 1], 0.0, 1e-12);
-    EXPECT_NEAR(r[record + 2], -0.5, 1e-9);
+    EXPECT_NEAR(r[record + 2], -w * std::sqrt(std::log(1.25)), 1e-12);
     EXPECT_NEAR(r[record + 3], 0.0, 1e-12);
+    // Thirty tolerances off costs ln(901) = 6.8, not 900.
+    f = targets->fitFeatures;
+    f.pitch_hz *= 1.30;
+    const std::vector<double> far = recordResiduals(*targets, spec, split->fitAverage, f);
+    EXPECT_NEAR(far[record + 2] * far[record + 2], w * w * std::log(901.0), 1e-9);
 }
 
 TEST_F(RecordObjective, TheMeasuredLinesHaveThePitchAboveTheBounce) {
