@@ -48,9 +48,11 @@ struct Determinism : testing::Test {
         writeJsonFile(test + "/test.json", t);
         return test;
     }
-    void run(const std::vector<std::string>& args, const std::string& name) {
+    /// Runs the command; returns its exit code (0, or `allowed` too).
+    int run(const std::vector<std::string>& args, const std::string& name, int allowed = 0) {
         const Result r = runForkbench(args, dir + "/" + name);
-        ASSERT_EQ(r.code, 0) << name << ": " << r.err;
+        EXPECT_TRUE(r.code == 0 || r.code == allowed) << name << ": exit " << r.code << ": " << r.err;
+        return r.code;
     }
 };
 
@@ -77,9 +79,14 @@ TEST_F(Determinism, ShortCalibrateTwiceGivesByteIdenticalFiles) {
     writeFileAtomically(dir + "/spec.json", R"({"parameters": [
         {"name": "contact.front.ground.K", "lower_factor": 0.25, "upper_factor": 4},
         {"name": "contact.front.obstacle.Cmax", "lower_factor": 0.25, "upper_factor": 4}]})");
+    // Three evaluations need not reach the published acceptance (exit 1, calibration.infeasible.json):
+    // what is pinned here is that both runs write the same files with the same exit code.
+    std::vector<int> codes;
     for (const std::string run : {"a", "b"})
-        this->run({"calibrate", "--vehicle", synthetic::kBundledVehicle, "--test", data, "--spec", dir + "/spec.json",
-                   "--out", dir + "/" + run, "--max-evals", "3", "--objective", "published"},
-                  "calibrate_" + run);
+        codes.push_back(this->run({"calibrate", "--vehicle", synthetic::kBundledVehicle, "--test", data, "--spec",
+                                   dir + "/spec.json", "--out", dir + "/" + run, "--max-evals", "3", "--objective",
+                                   "published"},
+                                  "calibrate_" + run, 1));
+    EXPECT_EQ(codes[0], codes[1]);
     expectIdenticalResults(dir + "/a", dir + "/b");
 }
