@@ -61,7 +61,10 @@ TEST(CalibrateResume, KilledRunResumesWithoutRepeatingAnEvaluationAndMatchesAnUn
     synthetic::writeModelDataset(dir + "/data", truth, 2.6);
     auto args = [&](const std::string& out, const std::string& jobs) {
         return std::vector<std::string>{"calibrate", "--vehicle", synthetic::kBundledVehicle, "--test", dir + "/data",
-                                        "--spec", dir + "/spec.json", "--out", dir + "/" + out, "--jobs", jobs};
+                                        "--spec", dir + "/spec.json", "--out", dir + "/" + out, "--jobs", jobs,
+                                        // The published objective: history.csv answers its points on
+                                        // resume (the record objective's residuals are simulated again).
+                                        "--objective", "published"};
     };
 
     // Kill the first run once three evaluations are in history.csv.
