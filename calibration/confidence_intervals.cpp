@@ -10,6 +10,13 @@
 
 namespace forkbench {
 
+double calcMisfitRatio(const std::vector<double>& residuals, const std::vector<double>& sigma) {
+    double rr = 0, ss = 0;
+    for (std::size_t i = 0; i < residuals.size() && i < sigma.size(); ++i)
+        if (sigma[i] > 0) rr += residuals[i] * residuals[i], ss += sigma[i] * sigma[i];
+    return ss > 0 ? rr / ss : 0.0;
+}
+
 std::vector<ParameterInterval> calcConfidenceIntervals(const std::vector<double>& jacobian, std::size_t m,
                                                        const std::vector<double>& sigma, const std::vector<double>& z,
                                                        const std::vector<double>& lowerZ,

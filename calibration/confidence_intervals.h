@@ -28,6 +28,11 @@ struct ConfidenceSettings {
     double identifiedFraction = 0.5;
 };
 
+/// The misfit ratio sum r_i^2 / sum sigma_i^2 of the residuals at the solution against their
+/// noise (the Birge ratio): about 1 when the scatter explains the residual, above 1 by the
+/// model error. Residuals with sigma 0 are left out; 0 when none remains.
+double calcMisfitRatio(const std::vector<double>& residuals, const std::vector<double>& sigma);
+
 /// @param jacobian  row-major m x n
 /// @param sigma  m noise standard deviations (residual units)
 /// @param z, lowerZ, upperZ  the solution and the bounds (n each)

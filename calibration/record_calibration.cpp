@@ -143,8 +143,13 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
     cs.quantile = kCalibrationSettings.confidenceQuantile;
     cs.relativeSingularValue = spec.identifiability.relativeSingularValue;
     cs.identifiedFraction = kCalibrationSettings.identifiedIntervalFraction;
+    // The residual left at the solution beyond what the runs' scatter explains is model error,
+    // and it is correlated over its own length: the intervals must cover it too.
+    const ResidualValue atBest = lsq.evaluate({solved.best}).at(0);
+    const double misfitRatio = calcMisfitRatio(atBest.residuals, targets->noise);
+    const std::vector<double> sigma = recordUncertainty(*targets, atBest.residuals);
     const std::vector<ParameterInterval> intervals =
-        calcConfidenceIntervals(jacobian, lsq.residualCount, targets->noise, solved.best, lsq.lower, lsq.upper, cs);
+        calcConfidenceIntervals(jacobian, lsq.residualCount, sigma, solved.best, lsq.lower, lsq.upper, cs);
 
     say("the initial and the calibrated model on the whole record, against both halves");
     const PointSimulation calibratedSim = simulatePoint(problem, chosen, true);
@@ -221,10 +226,13 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
         {"heldout_worse", check.worse},
         {"verdict", check.verdict},
         {"identifiability",
-         {{"method", "sandwich covariance (J^T J)^+ J^T diag(sigma^2) J (J^T J)^+ at the solution; sigma from the "
-                     "odd runs' scatter (record samples inflated for their correlation); 95 % intervals; identified "
-                     "when the interval spans less than half the bound range"},
-          {"fit_runs", targets->fitRuns}}},
+         {{"method", "sandwich covariance (J^T J)^+ J^T diag(sigma^2) J (J^T J)^+ at the solution; per record "
+                     "sample sigma is the larger of the odd runs' scatter (inflated for the low-pass's correlation) "
+                     "and the channel's RMS misfit at the solution inflated by the misfit's own correlation length, "
+                     "per feature the larger of its scatter and its misfit; 95 % intervals; identified when the "
+                     "interval spans less than half the bound range"},
+          {"fit_runs", targets->fitRuns},
+          {"misfit_ratio", misfitRatio}}},
         {"warnings", warnings}};
 
     writeCalibratedVehicle(o.vehicleFile, map, chosen,

@@ -213,6 +213,38 @@ std::vector<double> recordResiduals(const RecordTargets& t, const RecordObjectiv
     return r;
 }
 
+namespace {
+/// 1 + 2 sum_k rho(k) up to the first zero crossing of the autocorrelation rho of x.
+double integralCorrelationLength(const double* x, std::size_t n) {
+    double c0 = 0;
+    for (std::size_t i = 0; i < n; ++i) c0 += x[i] * x[i];
+    if (!(c0 > 0)) return 1.0;
+    double length = 1.0;
+    for (std::size_t lag = 1; lag < n; ++lag) {
+        double c = 0;
+        for (std::size_t i = 0; i + lag < n; ++i) c += x[i] * x[i + lag];
+        if (c <= 0) break;
+        length += 2.0 * c / c0;
+    }
+    return length;
+}
+}  // namespace
+
+std::vector<double> recordUncertainty(const RecordTargets& t, const std::vector<double>& r) {
+    std::vector<double> sigma = t.noise;
+    if (r.size() != sigma.size()) throw ComputationError("record uncertainty: residual count mismatch");
+    const std::size_t K = t.samples.size();
+    for (std::size_t c = 0; c < t.channels.size(); ++c) {
+        const double* block = r.data() + c * K;
+        double ss = 0;
+        for (std::size_t k = 0; k < K; ++k) ss += block[k] * block[k];
+        const double misfit = std::sqrt(ss / static_cast<double>(K)) * std::sqrt(integralCorrelationLength(block, K));
+        for (std::size_t k = 0; k < K; ++k) sigma[c * K + k] = std::max(sigma[c * K + k], misfit);
+    }
+    for (std::size_t i = t.channels.size() * K; i < r.size(); ++i) sigma[i] = std::max(sigma[i], std::fabs(r[i]));
+    return sigma;
+}
+
 RecordComparison compareRecord(const RecordTargets& t, const RecordObjectiveSpec& spec, const TimeHistory& simulated,
                                const RecordFeatures& f, bool heldout) {
     const std::vector<std::vector<double>> s = conditionRecord(t, spec, simulated);

@@ -92,6 +92,14 @@ std::size_t recordResidualCount(const RecordTargets& targets);
 std::vector<double> recordResiduals(const RecordTargets& targets, const RecordObjectiveSpec& spec,
                                     const TimeHistory& simulated, const RecordFeatures& features);
 
+/// The uncertainty of each residual for the confidence intervals, given the residuals at the
+/// solution: per record sample the larger of its noise (the runs' scatter) and the channel's
+/// RMS misfit times sqrt(L), L the misfit's integral correlation length in samples
+/// (1 + 2 sum of its autocorrelation up to the first zero crossing): a misfit that the scatter
+/// does not explain is model error, correlated over L samples, so it counts once per L
+/// samples; per feature the larger of its noise and its own misfit.
+std::vector<double> recordUncertainty(const RecordTargets& targets, const std::vector<double>& residuals);
+
 /// How a model's record compares with one half of the runs (the report's and
 /// calibration.json's before/after).
 struct RecordComparison {

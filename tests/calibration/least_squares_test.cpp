@@ -111,3 +111,9 @@ TEST(ConfidenceIntervals, SandwichWithUnequalNoiseMatchesTheHandFormula) {
     const std::vector<ParameterInterval> ci = calcConfidenceIntervals({1, 1}, 2, {0.1, 0.3}, {0.0}, {-5}, {5});
     EXPECT_NEAR(ci[0].standardError_z, std::sqrt(0.025), 1e-12);
 }
+
+TEST(ConfidenceIntervals, MisfitRatioComparesTheResidualWithTheNoise) {
+    // Residuals twice their noise: ratio 4; a residual without noise is left out.
+    EXPECT_NEAR(calcMisfitRatio({0.2, -0.4, 5.0}, {0.1, 0.2, 0.0}), 4.0, 1e-12);
+    EXPECT_EQ(calcMisfitRatio({1.0}, {0.0}), 0.0);
+}

@@ -124,3 +124,19 @@ TEST_F(RecordObjective, ARecordShorterThanTheWindowIsAComputationError) {
     for (Channel& c : shorter.channels) c.values.resize(100);
     EXPECT_THROW(recordResiduals(*targets, RecordObjectiveSpec{}, shorter, targets->fitFeatures), ComputationError);
 }
+
+TEST_F(RecordObjective, AConstantMisfitCountsOncePerChannelInTheUncertainty) {
+    // A channel's residual constant at c is correlated over the whole block (L = K by hand:
+    // 1 + 2 sum_{lag=1}^{K-1} (K - lag) / K = K), so its uncertainty is |c| sqrt(K), far above
+    // the scatter; a feature's is the larger of its scatter and its misfit.
+    const std::size_t K = targets->samples.size();
+    std::vector<double> r(recordResidualCount(*targets), 0.0);
+    for (std::size_t k = 0; k < K; ++k) r[k] = 0.01;
+    r[3 * K + 1] = 2.0;  // pk2 misfit
+    const std::vector<double> sigma = recordUncertainty(*targets, r);
+    EXPECT_NEAR(sigma[0], 0.01 * std::sqrt(static_cast<double>(K)), 1e-9);
+    EXPECT_NEAR(sigma[K - 1], 0.01 * std::sqrt(static_cast<double>(K)), 1e-9);
+    EXPECT_EQ(sigma[K], targets->noise[K]);  // RL_az: no misfit, its scatter
+    EXPECT_EQ(sigma[3 * K + 1], 2.0);
+    EXPECT_EQ(sigma[3 * K], targets->noise[3 * K]);
+}
