@@ -42,15 +42,18 @@ void addCalibrateCommand(CLI::App& root, CommandAction& action) {
     const CalibrationSettings& k = kCalibrationSettings;
     CLI::App* cmd = root.add_subcommand(
         "calibrate",
-        "Model updating as in the study (eq. 3-4): minimise |pk1_measured - pk1_simulated| subject to the pitch "
-        "frequency within " + formatNumber(k.pitchTolerance_pct) + " % and pk2 within " +
-            formatNumber(k.pk2Tolerance_pct) +
-            " %, over the contact and hub bushing terms of the calibration spec (log-scaled, bounded). The measured "
-            "pitch frequency is the damped-sine fit of the band-passed hub signals (resolves well below 0.01 Hz); "
-            "the simulated one is the linearised mode labelled pitch. Writes calibration.json, history.csv (one row "
-            "per finished evaluation), vehicle.calibrated.json, timing.json and resume.json; an infeasible result "
-            "writes calibration.infeasible.json and exits 1. The published problem has 3 targets for 20 unknowns: "
-            "calibration.json says which parameters the data can fix.");
+        "Model updating. Default objective record: least squares (Levenberg-Marquardt, Ceres Solver, parallel "
+        "finite-difference Jacobian) of the FL_az, RL_az and CH_az records low-passed at " +
+            formatNumber(k.recordLowpass_hz) + " Hz and of pk1, pk2 and both body lines (band-pass mode phases, "
+            "the damped-sine fit of the hub signals, on measured and simulated records alike), fitted on the odd "
+            "runs and judged on the even runs, over the contact and hub terms of the spec and the vehicle file's "
+            "own mass unknowns; 95 % intervals say which parameters the data fix. Objective published: the "
+            "study's problem (eq. 3-4), minimise |pk1_measured - pk1_simulated| subject to the pitch frequency "
+            "within " + formatNumber(k.pitchTolerance_pct) + " % and pk2 within " + formatNumber(k.pk2Tolerance_pct) +
+            " % (the simulated pitch is the linearised mode; an infeasible result writes calibration.infeasible.json "
+            "and exits 1). Every objective reports the held-out record before and after and says when the "
+            "calibration made it worse. Writes calibration.json, history.csv (one row per finished evaluation), "
+            "vehicle.calibrated.json, timing.json and resume.json.");
     addVehicleOption(*cmd, args->vehicleFile);
     addTestOption(*cmd, args->testFolder);
     addOutFolderOption(*cmd, args->outFolder);
