@@ -5,6 +5,8 @@
 //   the frame 0.1 m higher, front ground stiffness x1.4); every parameter the calibration
 //   says the data fix lies within the interval it reports, and the held-out record is not
 //   worse.
+//   The same on the 3-wheel mevea-2t, whose tyres follow TMeasy (front ground stiffness a1
+//   x1.4 through the law-following alias, pitch inertia x0.85, the counterweight 0.08 m higher).
 //   Prediction: the calibrated vehicle, unchanged, at 8 and 14 km/h against data made by
 //   the truth at those speeds: peaks within 5 % of the truth's and the held-out record
 //   closer than the uncalibrated model's.
@@ -102,24 +104,72 @@ std::string RecordCalibration::dir, RecordCalibration::dataset11;
 VehicleSpec RecordCalibration::nominal, RecordCalibration::truth;
 nlohmann::json RecordCalibration::result;
 
-}  // namespace
-
-TEST_F(RecordCalibration, RecoversMassPropertiesAndContactTermsWithinItsIntervals) {
+/// Every parameter the data fix lies within its interval; at least two are fixed; the
+/// held-out record is not worse.
+void expectRecovered(const nlohmann::json& result, const std::map<std::string, double>& factor,
+                     const std::map<std::string, double>& offset) {
     ASSERT_EQ(result["objective"], "record");
     EXPECT_TRUE(result["converged"].get<bool>()) << result["solver"];
+    int identified = 0;
     for (const auto& p : result["parameters"]) {
         const std::string name = p["name"];
         const double initial = p["initial"], calibrated = p["calibrated"];
-        const double expected = kTruthFactor.count(name) ? initial * kTruthFactor.at(name) : initial + kTruthOffset.at(name);
+        const double expected = factor.count(name) ? initial * factor.at(name) : initial + offset.at(name);
         if (!p["identifiable"].get<bool>()) continue;  // an unfixed parameter's interval is its bounds
+        ++identified;
         const double lo = p["ci95"][0], hi = p["ci95"][1];
         EXPECT_LE(lo, expected) << name << " calibrated " << calibrated << " truth " << expected;
         EXPECT_GE(hi, expected) << name << " calibrated " << calibrated << " truth " << expected;
     }
-    int identified = 0;
-    for (const auto& p : result["parameters"]) identified += p["identifiable"].get<bool>();
     EXPECT_GE(identified, 2) << result["parameters"];
     EXPECT_FALSE(result["heldout_worse"].get<bool>()) << result["verdict"];
+}
+
+}  // namespace
+
+TEST_F(RecordCalibration, RecoversMassPropertiesAndContactTermsWithinItsIntervals) {
+    expectRecovered(result, kTruthFactor, kTruthOffset);
+}
+
+TEST(MeveaRecordCalibration, RecoversMassPropertiesAndContactTermsWithinItsIntervals) {
+    const std::string dir = testing_scratch::scratchDir("record_calibration_mevea");
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string vehicle = kData + "/vehicles/mevea-2t/vehicle.json";
+    writeFileAtomically(dir + "/spec.json", R"({
+      "parameters": [
+        {"name": "contact.front.ground.stiffness", "lower_factor": 0.25, "upper_factor": 4},
+        {"name": "contact.rear.ground.stiffness", "lower_factor": 0.25, "upper_factor": 4},
+        {"name": "mass.chassis.Iyy_scale", "lower_factor": 0.5, "upper_factor": 1.5},
+        {"name": "mass.chassis.counterweight.z", "lower_offset": -0.15, "upper_offset": 0.15}
+      ]})");
+    const std::map<std::string, double> factor{
+        {"contact.front.ground.stiffness", 1.4}, {"contact.rear.ground.stiffness", 1.0}, {"mass.chassis.Iyy_scale", 0.85}};
+    const std::map<std::string, double> offset{{"mass.chassis.counterweight.z", 0.08}};
+    const VehicleSpec nominal = readVehicleSpec(vehicle);
+    const ParameterMap map(readCalibrationSpec(dir + "/spec.json"), nominal);
+    std::vector<double> x = map.initialPhysical();
+    for (std::size_t j = 0; j < map.size(); ++j) {
+        const std::string& name = map.parameters()[j].name;
+        if (factor.count(name)) x[j] *= factor.at(name);
+        if (offset.count(name)) x[j] += offset.at(name);
+    }
+    SyntheticDatasetOptions o;
+    o.seed = 21;
+    o.runs = 8;
+    o.massPropertyScatter = 0.0;
+    const std::string data =
+        makeSyntheticDataset(map.apply(nominal, x), readTestDefinition(kData + "/tests/mevea-2t-bump"), dir + "/data", o)
+            .folder;
+    CalibrationRunOptions run;
+    run.vehicleFile = vehicle;
+    run.testFolder = data;
+    run.outFolder = dir + "/calibrate";
+    run.specFile = dir + "/spec.json";
+    run.jobs = 2;
+    runCalibration(run);
+    expectRecovered(readJsonFile(run.outFolder + "/calibration.json"), factor, offset);
+    if (!testing::Test::HasFailure()) std::filesystem::remove_all(dir);
 }
 
 TEST_F(RecordCalibration, TheCalibratedModelPredictsOtherSpeeds) {
