@@ -8,8 +8,6 @@
 
 namespace forkbench {
 
-namespace {
-
 double errorPct(double value, double measured) { return 100.0 * (value - measured) / measured; }
 
 nlohmann::json targetJson(double measured, double initial, double calibrated, double tolerance_pct) {
@@ -22,6 +20,19 @@ nlohmann::json targetJson(double measured, double initial, double calibrated, do
             {"tolerance_pct", tolerance_pct},
             {"pass", std::fabs(e) <= tolerance_pct}};
 }
+
+nlohmann::json parameterJson(const BoundParameter& p, double calibrated) {
+    return {{"name", p.name},
+            {"unit", p.unit},
+            {"scale", p.scale == ParameterScale::Log ? "log" : "linear"},
+            {"initial", p.initial},
+            {"calibrated", calibrated},
+            {"lower", p.lower},
+            {"upper", p.upper},
+            {"change_pct", errorPct(calibrated, p.initial)}};
+}
+
+namespace {
 
 nlohmann::json identifiabilityJson(const IdentifiabilityReport& r,
                                    const std::vector<std::vector<double>>* jacobian = nullptr) {
@@ -44,16 +55,9 @@ nlohmann::json identifiabilityJson(const IdentifiabilityReport& r,
 nlohmann::json parametersJson(const CalibrationResult& r, const ParameterMap& map) {
     nlohmann::json parameters = nlohmann::json::array();
     for (std::size_t j = 0; j < map.size(); ++j) {
-        const BoundParameter& p = map.parameters()[j];
-        parameters.push_back({{"name", p.name},
-                              {"unit", p.unit},
-                              {"scale", p.scale == ParameterScale::Log ? "log" : "linear"},
-                              {"initial", p.initial},
-                              {"calibrated", r.chosen.physical[j]},
-                              {"lower", p.lower},
-                              {"upper", p.upper},
-                              {"change_pct", errorPct(r.chosen.physical[j], p.initial)},
-                              {"identifiable", static_cast<bool>(r.identifiabilityUsed->identifiable[j])}});
+        nlohmann::json row = parameterJson(map.parameters()[j], r.chosen.physical[j]);
+        row["identifiable"] = static_cast<bool>(r.identifiabilityUsed->identifiable[j]);
+        parameters.push_back(std::move(row));
     }
     return parameters;
 }

@@ -27,6 +27,18 @@ struct CalibrationAcceptance {
 CalibrationAcceptance judgeAcceptance(const TargetValues& calibrated, const MeasuredTargets& measured,
                                       const TargetTolerances& tolerances);
 
+/// 100 (value - measured) / measured, signed.
+double errorPct(double value, double measured);
+
+/// One target of calibration.json: measured, initial, calibrated, initial_error_pct,
+/// error_pct, tolerance_pct, pass (|error_pct| <= tolerance_pct; a NaN value fails and is
+/// written as null).
+nlohmann::json targetJson(double measured, double initial, double calibrated, double tolerance_pct);
+
+/// One parameter's row of calibration.json: name, unit, scale, initial, calibrated, bounds,
+/// change_pct; each objective adds what its identifiability says.
+nlohmann::json parameterJson(const BoundParameter& parameter, double calibrated);
+
 /// What calibration.json reports, gathered by runCalibration.
 struct CalibrationResult {
     std::string algorithm;

@@ -176,7 +176,6 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& options) {
     // Never better on paper and worse in fact: the held-out record before and after, with the
     // record objective's conditioning, whenever the dataset has runs to hold out.
     std::optional<HeldoutRecordCheck> heldout;
-    std::string noHeldout;
     try {
         const RunSplit split = splitRunsOddEven(dataset, measured.windows, "the held-out check");
         const RecordTargets targets = makeRecordTargets(dataset, split, vehicle.wheelbase_m(), spec.record);

@@ -122,18 +122,22 @@ TargetValues CalibrationProblem::targetsOf(const SimulationOutcome& o) const {
     v.pk1_mps2 = o.pk1.value_mps2;
     v.pk2_mps2 = o.pk2.value_mps2;
     v.pitch_hz = o.pitchModal_hz;
-    if (kind_ == ObjectiveKind::Record && record_) {
-        const RecordFeatures f = recordFeaturesOf(o);
-        v.pitch_hz = f.linesFound ? f.pitch_hz : std::nan("");
-        v.bounce_hz = f.linesFound ? f.bounce_hz : std::nan("");
-        double sum = 0;
-        for (double x : recordResiduals(*record_, spec_.record, o.run.channels, f)) sum += x * x;
-        v.signalResidual = sum;
-        return v;
-    }
+    if (kind_ == ObjectiveKind::Record && record_)
+        return recordTargetValues(o, recordResiduals(*record_, spec_.record, o.run.channels, recordFeaturesOf(o)));
     double sum = 0;
     for (double x : signalResiduals(o.run.channels)) sum += x * x;
     v.signalResidual = sum;
+    return v;
+}
+
+TargetValues CalibrationProblem::recordTargetValues(const SimulationOutcome& o, const std::vector<double>& residuals) const {
+    TargetValues v;
+    v.pk1_mps2 = o.pk1.value_mps2;
+    v.pk2_mps2 = o.pk2.value_mps2;
+    const RecordFeatures f = recordFeaturesOf(o);
+    v.pitch_hz = f.linesFound ? f.pitch_hz : std::nan("");
+    v.bounce_hz = f.linesFound ? f.bounce_hz : std::nan("");
+    for (double x : residuals) v.signalResidual += x * x;
     return v;
 }
 
@@ -167,8 +171,10 @@ Evaluation CalibrationProblem::evaluate(const std::vector<double>& physical) con
         if (kind_ == ObjectiveKind::Record) {
             if (!record_) throw ComputationError("record objective: no targets set");
             e.residuals = recordResiduals(*record_, spec_.record, o.run.channels, recordFeaturesOf(o));
+            e.values = recordTargetValues(o, e.residuals);  // the residuals once per evaluation
+        } else {
+            e.values = targetsOf(o);
         }
-        e.values = targetsOf(o);
         e.objective = objectiveOf(e.values);
         e.constraints = constraintsOf(e.values);
         e.steps = o.run.steps;

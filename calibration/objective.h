@@ -110,6 +110,9 @@ public:
     ObjectiveKind kind() const { return kind_; }
 
 private:
+    /// The record objective's target values of a simulation whose residuals are known.
+    TargetValues recordTargetValues(const SimulationOutcome& o, const std::vector<double>& residuals) const;
+
     VehicleSpec base_;
     TestDefinition test_, shortTest_;
     MeasuredTargets measured_;

@@ -28,8 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double errorPct(double value, double measured) { return 100.0 * (value - measured) / measured; }
-
 nlohmann::json finiteOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 /// One target on the fit half: measured, initial, calibrated, errors, tolerance, pass.
@@ -37,7 +35,7 @@ struct TargetRow {
     const char* name;
     double measured, initial, calibrated, tolerance_pct;
     double error_pct() const { return errorPct(calibrated, measured); }
-    bool pass() const { return std::isfinite(error_pct()) && std::fabs(error_pct()) <= tolerance_pct; }
+    bool pass() const { return std::fabs(error_pct()) <= tolerance_pct; }  // as targetJson's: NaN fails
 };
 
 std::vector<TargetRow> targetRows(const RecordTargets& t, const RecordObjectiveSpec& spec, const RecordFeatures& ini,
@@ -57,21 +55,14 @@ nlohmann::json parametersJson(const ParameterMap& map, const std::vector<double>
     nlohmann::json out = nlohmann::json::array();
     const std::vector<ParameterCoordinate> c = map.coordinates(map.initialPhysical(), LinearScaling::RelativeToOrigin, 1.0);
     for (std::size_t j = 0; j < map.size(); ++j) {
-        const BoundParameter& p = map.parameters()[j];
         const ParameterInterval& ci = intervals[j];
-        out.push_back({{"name", p.name},
-                       {"unit", p.unit},
-                       {"scale", p.scale == ParameterScale::Log ? "log" : "linear"},
-                       {"initial", p.initial},
-                       {"calibrated", chosen[j]},
-                       {"lower", p.lower},
-                       {"upper", p.upper},
-                       {"change_pct", errorPct(chosen[j], p.initial)},
-                       {"ci95", std::isfinite(ci.standardError_z)
-                                    ? nlohmann::json{c[j].toPhysical(ci.lower_z), c[j].toPhysical(ci.upper_z)}
-                                    : nlohmann::json(nullptr)},
-                       {"standard_error_z", finiteOrNull(ci.standardError_z)},
-                       {"identifiable", ci.identified}});
+        nlohmann::json row = parameterJson(map.parameters()[j], chosen[j]);
+        row["ci95"] = std::isfinite(ci.standardError_z)
+                          ? nlohmann::json{c[j].toPhysical(ci.lower_z), c[j].toPhysical(ci.upper_z)}
+                          : nlohmann::json(nullptr);
+        row["standard_error_z"] = finiteOrNull(ci.standardError_z);
+        row["identifiable"] = ci.identified;
+        out.push_back(std::move(row));
     }
     return out;
 }
@@ -132,12 +123,12 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
     const std::vector<double> chosen = map.toPhysical(solved.best);
 
     // The Jacobian at the solution for the intervals, if the solver did not form it there.
+    const ResidualValue atBest = lsq.evaluate({solved.best}).at(0);  // answered from the evaluator's points
     std::vector<double> jacobian = solved.jacobianAtBest;
     int failedColumns = 0;
     if (jacobian.empty()) {
         say("finite differences at the solution for the confidence intervals");
-        const ResidualValue base = lsq.evaluate({solved.best}).at(0);
-        jacobian = finiteDifferenceJacobian(lsq, solved.best, base.residuals, st.finiteDifferenceStep, &failedColumns);
+        jacobian = finiteDifferenceJacobian(lsq, solved.best, atBest.residuals, st.finiteDifferenceStep, &failedColumns);
     }
     ConfidenceSettings cs;
     cs.quantile = kCalibrationSettings.confidenceQuantile;
@@ -145,7 +136,6 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
     cs.identifiedFraction = kCalibrationSettings.identifiedIntervalFraction;
     // The residual left at the solution beyond what the runs' scatter explains is model error,
     // and it is correlated over its own length: the intervals must cover it too.
-    const ResidualValue atBest = lsq.evaluate({solved.best}).at(0);
     const double misfitRatio = calcMisfitRatio(atBest.residuals, targets->noise);
     const std::vector<double> sigma = recordUncertainty(*targets, atBest.residuals);
     const std::vector<ParameterInterval> intervals =
@@ -163,13 +153,7 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
     nlohmann::json targetsJson = nlohmann::json::object();
     std::vector<std::string> failedTargets, warnings = targets->notes;
     for (const TargetRow& r : rows) {
-        targetsJson[r.name] = {{"measured", r.measured},
-                               {"initial", finiteOrNull(r.initial)},
-                               {"calibrated", finiteOrNull(r.calibrated)},
-                               {"initial_error_pct", finiteOrNull(errorPct(r.initial, r.measured))},
-                               {"error_pct", finiteOrNull(r.error_pct())},
-                               {"tolerance_pct", r.tolerance_pct},
-                               {"pass", r.pass()}};
+        targetsJson[r.name] = targetJson(r.measured, r.initial, r.calibrated, r.tolerance_pct);
         if (!r.pass()) failedTargets.push_back(r.name);
     }
     const bool patternOk = check.fitCalibrated.patternMatches;

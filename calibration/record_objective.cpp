@@ -114,10 +114,10 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
         throw InputError(msg.str());
     }
     const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(spec.residualStep_s / step)));
-    for (std::size_t k = 0; k < avg.sampleCount(); ++k)
-        if (avg.time_s[k] >= t.window_begin_s - 1e-6 * step && avg.time_s[k] <= t.window_end_s + 1e-6 * step &&
-            (t.samples.empty() || k - t.samples.front() >= stride * t.samples.size()))
-            t.samples.push_back(k);
+    std::size_t first = 0;
+    while (first < avg.sampleCount() && avg.time_s[first] < t.window_begin_s - 1e-6 * step) ++first;
+    for (std::size_t k = first; k < avg.sampleCount() && avg.time_s[k] <= t.window_end_s + 1e-6 * step; k += stride)
+        t.samples.push_back(k);
 
     t.fit = conditionRecord(t, spec, split.fitAverage);
     t.heldout = conditionRecord(t, spec, split.heldoutAverage);
