@@ -49,6 +49,20 @@ const std::map<std::string, double> kTruthFactor{
     {"contact.front.ground.K", 1.4}, {"contact.rear.ground.K", 1.0}, {"mass.chassis.Iyy_scale", 0.75}};
 const std::map<std::string, double> kTruthOffset{{"mass.chassis.frame.z", 0.10}};
 
+/// The truth: `nominal` with the spec's parameters moved by factors (log terms) and offsets
+/// (positions).
+VehicleSpec applyTruth(const std::string& specFile, const VehicleSpec& nominal, const std::map<std::string, double>& factor,
+                       const std::map<std::string, double>& offset) {
+    const ParameterMap map(readCalibrationSpec(specFile), nominal);
+    std::vector<double> x = map.initialPhysical();
+    for (std::size_t j = 0; j < map.size(); ++j) {
+        const std::string& name = map.parameters()[j].name;
+        if (factor.count(name)) x[j] *= factor.at(name);
+        if (offset.count(name)) x[j] += offset.at(name);
+    }
+    return map.apply(nominal, x);
+}
+
 /// The bundled test at another speed, the front impact kept at the same record time.
 TestDefinition atSpeed(const TestDefinition& t, double speed_kmh) {
     TestDefinition s = t;
@@ -78,14 +92,7 @@ struct RecordCalibration : testing::Test {
         std::filesystem::create_directories(dir);
         writeFileAtomically(dir + "/spec.json", kSpec);
         nominal = readVehicleSpec(kVehicle);
-        const ParameterMap map(readCalibrationSpec(dir + "/spec.json"), nominal);
-        std::vector<double> x = map.initialPhysical();
-        for (std::size_t j = 0; j < map.size(); ++j) {
-            const std::string& name = map.parameters()[j].name;
-            if (kTruthFactor.count(name)) x[j] *= kTruthFactor.at(name);
-            if (kTruthOffset.count(name)) x[j] += kTruthOffset.at(name);
-        }
-        truth = map.apply(nominal, x);
+        truth = applyTruth(dir + "/spec.json", nominal, kTruthFactor, kTruthOffset);
         const TestDefinition bump = readTestDefinition(kData + "/tests/traigo80-bump-11kmh");
         dataset11 = makeSyntheticDataset(truth, bump, dir + "/data11", options(11)).folder;
 
@@ -146,20 +153,13 @@ TEST(MeveaRecordCalibration, RecoversMassPropertiesAndContactTermsWithinItsInter
     const std::map<std::string, double> factor{
         {"contact.front.ground.stiffness", 1.4}, {"contact.rear.ground.stiffness", 1.0}, {"mass.chassis.Iyy_scale", 0.85}};
     const std::map<std::string, double> offset{{"mass.chassis.counterweight.z", 0.08}};
-    const VehicleSpec nominal = readVehicleSpec(vehicle);
-    const ParameterMap map(readCalibrationSpec(dir + "/spec.json"), nominal);
-    std::vector<double> x = map.initialPhysical();
-    for (std::size_t j = 0; j < map.size(); ++j) {
-        const std::string& name = map.parameters()[j].name;
-        if (factor.count(name)) x[j] *= factor.at(name);
-        if (offset.count(name)) x[j] += offset.at(name);
-    }
+    const VehicleSpec truth = applyTruth(dir + "/spec.json", readVehicleSpec(vehicle), factor, offset);
     SyntheticDatasetOptions o;
     o.seed = 21;
     o.runs = 8;
     o.massPropertyScatter = 0.0;
     const std::string data =
-        makeSyntheticDataset(map.apply(nominal, x), readTestDefinition(kData + "/tests/mevea-2t-bump"), dir + "/data", o)
+        makeSyntheticDataset(truth, readTestDefinition(kData + "/tests/mevea-2t-bump"), dir + "/data", o)
             .folder;
     CalibrationRunOptions run;
     run.vehicleFile = vehicle;
