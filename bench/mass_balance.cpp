@@ -5,6 +5,7 @@
 #include "bench/vehicle_spec_readers.h"
 #include "common/errors.h"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -132,8 +133,11 @@ double inertiaScaleLimit(const MassProperties& assembled, int axis) {
     return S[2][2] / assembled.inertia_kgm2[axis][axis];
 }
 
-MassProperties scaleCentralInertia(const MassProperties& assembled, double Ixx_scale, double Iyy_scale) {
-    if (Ixx_scale == 1.0 && Iyy_scale == 1.0) return assembled;  // bit for bit the parts' sum
+namespace {
+
+/// The stretch factors (x, y, 1) that scale a body's central Iyy and Ixx by the given
+/// factors while keeping Izz's share S_zz. @throws InputError below a scale's limit.
+std::array<double, 3> inertiaStretch(const MassProperties& assembled, double Ixx_scale, double Iyy_scale) {
     const Mat3d& I = assembled.inertia_kgm2;
     const Mat3d S = secondMoments(I);
     const double scales[2] = {Ixx_scale, Iyy_scale};
@@ -148,18 +152,59 @@ MassProperties scaleCentralInertia(const MassProperties& assembled, double Ixx_s
             throw InputError(msg.str());
         }
     }
+    const double Sxx = Iyy_scale * I[1][1] - S[2][2];  // stretch along x sets Iyy
+    const double Syy = Ixx_scale * I[0][0] - S[2][2];  // stretch along y sets Ixx
+    return {S[0][0] > 0 ? std::sqrt(Sxx / S[0][0]) : 1.0, S[1][1] > 0 ? std::sqrt(Syy / S[1][1]) : 1.0, 1.0};
+}
+
+/// Second moments stretched by k: S_ij scales by k_i k_j.
+Mat3d stretchedSecondMoments(const Mat3d& S, const std::array<double, 3>& k) {
     Mat3d Sn = S;
-    Sn[0][0] = Iyy_scale * I[1][1] - S[2][2];  // stretch along x sets Iyy
-    Sn[1][1] = Ixx_scale * I[0][0] - S[2][2];  // stretch along y sets Ixx
-    // Coordinates stretched by k: S_ij scales by k_i k_j (k = 1 for z).
-    const double k[3] = {S[0][0] > 0 ? std::sqrt(Sn[0][0] / S[0][0]) : 1.0,
-                         S[1][1] > 0 ? std::sqrt(Sn[1][1] / S[1][1]) : 1.0, 1.0};
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            if (i != j) Sn[i][j] = k[i] * k[j] * S[i][j];
+        for (int j = 0; j < 3; ++j) Sn[i][j] = k[i] * k[j] * S[i][j];
+    return Sn;
+}
+
+}  // namespace
+
+MassProperties scaleCentralInertia(const MassProperties& assembled, double Ixx_scale, double Iyy_scale) {
+    if (Ixx_scale == 1.0 && Iyy_scale == 1.0) return assembled;  // bit for bit the parts' sum
+    const std::array<double, 3> k = inertiaStretch(assembled, Ixx_scale, Iyy_scale);
+    Mat3d Sn = stretchedSecondMoments(secondMoments(assembled.inertia_kgm2), k);
+    // The diagonal exactly as the scales ask (the stretch's square root and square aside).
+    const Mat3d& I = assembled.inertia_kgm2;
+    const Mat3d S = secondMoments(I);
+    Sn[0][0] = Iyy_scale * I[1][1] - S[2][2];
+    Sn[1][1] = Ixx_scale * I[0][0] - S[2][2];
     MassProperties out = assembled;
     out.inertia_kgm2 = inertiaOf(Sn);
     return out;
+}
+
+void stretchPartsToScales(BodySpec& body, const std::string& where) {
+    if ((body.Ixx_scale == 1.0 && body.Iyy_scale == 1.0) || body.parts.empty()) return;
+    std::vector<MassProperties> pieces;
+    for (const auto& p : body.parts) pieces.push_back(calcSolidMassProperties(p));
+    const MassProperties whole = combineMassProperties(pieces);
+    std::array<double, 3> k{};
+    try {
+        k = inertiaStretch(whole, body.Ixx_scale, body.Iyy_scale);
+    } catch (const InputError& e) {
+        throw InputError(where + ": " + e.what());
+    }
+    for (std::size_t n = 0; n < body.parts.size(); ++n) {
+        SolidPart& part = body.parts[n];
+        const MassProperties own = pieces[n];
+        for (int i = 0; i < 3; ++i) part.center_m[i] = whole.com_m[i] + k[i] * (own.com_m[i] - whole.com_m[i]);
+        if (part.shape == PartShape::Box) {
+            for (int i = 0; i < 3; ++i) part.size_m[i] *= k[i];
+        } else if (part.shape != PartShape::Point) {
+            part.shape = PartShape::Mesh;  // its stretched inertia about its COM, no longer a named solid
+            part.mesh_inertia_kgm2 = inertiaOf(stretchedSecondMoments(secondMoments(own.inertia_kgm2), k));
+        }
+    }
+    body.Ixx_scale = body.Iyy_scale = 1.0;
+    assembleBodyMass(body, where);
 }
 
 void assembleBodyMass(BodySpec& body, const std::string& where) {

@@ -42,6 +42,15 @@ MassProperties scaleCentralInertia(const MassProperties& assembled, double Ixx_s
 /// @throws InputError prefixed by `where` for a scale below its limit or an unphysical result.
 void assembleBodyMass(BodySpec& body, const std::string& where);
 
+/// Realises a body's inertia scales in its parts: every part's offset from the body's COM
+/// and its own second moments stretched by the factors scaleCentralInertia applies to the
+/// whole (boxes keep their shape, stretched; other solids become "mesh" parts carrying
+/// their stretched inertia), the scales reset to 1 and the mass reassembled. The body's
+/// mass, COM and inertia stay what they were, so the parts can then be split between
+/// bodies (chassis_flex). No-op for unscaled bodies. @throws InputError as
+/// scaleCentralInertia, quoting `where`.
+void stretchPartsToScales(BodySpec& body, const std::string& where);
+
 /// The COM x the balance holds [m], vehicle frame.
 double heldComX_m(const VehicleSpec& spec);
 

@@ -104,6 +104,9 @@ VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path)
     // The vehicle's own calibration unknowns (what is estimated, not weighed, with bounds
     // from its layout): read by the calibration spec (calibration_spec.h), not the model.
     root.allow("calibration_unknowns");
+    // What the calibration that wrote this file fitted and fixed (calibration_result.h):
+    // read by the diagnosis (diagnosis_base_parameters.h), not the model.
+    root.allow("calibration");
     spec.gravity_mps2 = root.getNumber("gravity_mps2", 9.81, 0.0, 100.0);
     spec.bodies = readArraySection<BodySpec>(root, "bodies", path, readBody);
     if (const auto balance = root.findObject("mass_balance")) spec.mass_balance = readMassBalance(*balance);

@@ -148,10 +148,25 @@ nlohmann::json calibrationJson(const CalibrationResult& r, const ParameterMap& m
 
 void writeCalibratedVehicle(const std::string& vehicleFile, const ParameterMap& map,
                             const std::vector<double>& physical, const std::string& descriptionSuffix,
-                            const std::string& path) {
+                            const CalibrationProvenance& provenance, const std::string& path) {
     nlohmann::json calibrated = readVehicleJsonInlined(vehicleFile);
     map.applyToJson(calibrated, physical);
     calibrated["description"] = calibrated.value("description", std::string()) + descriptionSuffix;
+    nlohmann::json parameters = nlohmann::json::array();
+    for (std::size_t i = 0; i < map.size(); ++i) {
+        const BoundParameter& b = map.parameters()[i];
+        parameters.push_back({{"name", b.name},
+                              {"value", physical.at(i)},
+                              {"lower", b.lower},
+                              {"upper", b.upper},
+                              {"scale", b.scale == ParameterScale::Log ? "log" : "linear"},
+                              {"identified", i < provenance.identified.size() && provenance.identified[i]}});
+    }
+    calibrated["calibration"] = {{"by", "forkbench calibrate"},
+                                 {"objective", provenance.objective},
+                                 {"algorithm", provenance.algorithm},
+                                 {"test", provenance.test},
+                                 {"parameters", parameters}};
     writeJsonFile(path, calibrated);
     readVehicleSpec(path);  // the written file must read back
 }

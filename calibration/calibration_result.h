@@ -66,10 +66,20 @@ std::vector<std::string> calibrationWarnings(const CalibrationResult& result, co
 nlohmann::json calibrationJson(const CalibrationResult& result, const ParameterMap& map,
                                const CalibrationSpec& spec, const MeasuredTargets& measured);
 
-/// Writes the vehicle file, standalone, with the calibrated values and `descriptionSuffix`
-/// appended to its description, to `path`; checks that it reads back.
+/// What a calibrated vehicle file records of the calibration that made it (its
+/// "calibration" section, docs/data-format.md): the command, objective, algorithm and test,
+/// and per parameter its value, bounds, scale and whether the data fixed it. The diagnosis
+/// refits only the identified ones (diagnosis_base_parameters.h).
+struct CalibrationProvenance {
+    std::string objective, algorithm, test;
+    std::vector<bool> identified;  ///< per map parameter
+};
+
+/// Writes the vehicle file, standalone, with the calibrated values, `descriptionSuffix`
+/// appended to its description and the "calibration" section, to `path`; checks that it
+/// reads back.
 void writeCalibratedVehicle(const std::string& vehicleFile, const ParameterMap& map,
                             const std::vector<double>& physical, const std::string& descriptionSuffix,
-                            const std::string& path);
+                            const CalibrationProvenance& provenance, const std::string& path);
 
 }  // namespace forkbench

@@ -209,10 +209,12 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& options) {
             << " %); details in " << (out / "calibration.infeasible.json").string();
         throw ComputationError(msg.str());
     }
+    const CalibrationProvenance provenance{objectiveName(kind), o.algorithm, dataset.test.name,
+                                          result.identifiabilityUsed->identifiable};
     writeCalibratedVehicle(o.vehicleFile, map, chosen.physical,
                            " Calibrated by forkbench calibrate (" + o.algorithm + ", " + objectiveName(kind) +
                                " objective) on " + dataset.test.name + ".",
-                           (out / "vehicle.calibrated.json").string());
+                           provenance, (out / "vehicle.calibrated.json").string());
     writeJsonFile((out / "calibration.json").string(), resultJson);
     return summary;
 }

@@ -219,9 +219,11 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
           {"misfit_ratio", misfitRatio}}},
         {"warnings", warnings}};
 
+    CalibrationProvenance provenance{"record", "lm", dataset.test.name, {}};
+    for (const auto& ci : intervals) provenance.identified.push_back(ci.identified);
     writeCalibratedVehicle(o.vehicleFile, map, chosen,
                            " Calibrated by forkbench calibrate (lm, record objective) on " + dataset.test.name + ".",
-                           (out / "vehicle.calibrated.json").string());
+                           provenance, (out / "vehicle.calibrated.json").string());
     writeJsonFile((out / "calibration.json").string(), result);
 
     CalibrationRunSummary s;

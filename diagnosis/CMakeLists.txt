@@ -18,6 +18,9 @@ add_library(forkbench_diagnosis
   heldout_comparison.cpp
   diagnosis_base_parameters.cpp
   diagnosis_verdict.cpp
+  diagnosis_signature.cpp
+  diagnosis_physics_checks.cpp
+  diagnosis_control.cpp
   diagnosis_assessment.cpp
   diagnosis_evidence.cpp
   diagnosis_result.cpp

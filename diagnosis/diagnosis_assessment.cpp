@@ -9,9 +9,11 @@ void assess(Assessment& a, const DiagnosisData& d) {
     options.maxModeFrequency_hz = kDiagnosisSettings.maxModeFrequency_hz;
     a.outcome = simulateBumpTest(a.model->vehicle(a.fit.physical), d.test, options);
     const TimeHistory& s = a.outcome.run.channels;
-    const BandSplit bands = modelBands(d, s);
+    a.bands = modelBands(d, s);
+    const BandSplit& bands = a.bands;
     a.heldoutMs = bandResidualMeanSquare(d, bands, d.heldoutBands);
     a.heldoutChannelRms = bandResidualChannelRms(d, bands, d.heldoutBands);
+    a.runMs.clear();
     for (const BandSplit& r : d.heldoutRunBands) a.runMs.push_back(bandResidualMeanSquare(d, bands, r));
     a.symptoms = analyseResiduals(d, s, a.outcome.modes);
     a.k = static_cast<int>(a.model->parameters().size());

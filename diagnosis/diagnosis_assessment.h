@@ -4,21 +4,27 @@
 /// its symptoms, and the verdict's numbers against the base model.
 #include "diagnosis/diagnosis_candidate.h"
 #include "diagnosis/diagnosis_data.h"
+#include "diagnosis/diagnosis_physics_checks.h"
+#include "diagnosis/diagnosis_signature.h"
 #include "diagnosis/diagnosis_symptoms.h"
 #include "diagnosis/heldout_comparison.h"
 #include "measurement/simulation.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace forkbench {
 
 struct Assessment {
-    std::string id;  ///< "" for the base model
+    std::string id;  ///< "" for the base model, "control_<k>" for a control
     std::unique_ptr<CandidateModel> model;
     CandidateFit fit;
     SimulationOutcome outcome;     ///< the best point on the whole record, modes included
+    BandSplit bands;               ///< of outcome's record (the held-out comparisons)
+    std::optional<ResolvedSignature> signature;  ///< a candidate's, resolved on the dataset
+    PhysicsChecks checks;          ///< a candidate's signature, absorbing and control checks
     double heldoutMs = 0;          ///< on the even runs' average
     std::vector<double> runMs;     ///< per held-out run
     std::vector<double> heldoutChannelRms;

@@ -21,10 +21,14 @@ constexpr double kFailureObjective = 1e6;
 }  // namespace
 
 CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& baseMap, std::vector<double> warmStart,
-                               std::string extension)
+                               std::string extension, std::size_t addedFromMap, bool warmBase)
     : base_(base), baseMap_(baseMap), extension_(std::move(extension)) {
+    const bool warm = warmBase || !extension_.empty() || addedFromMap > 0;
     coordinates_ =
-        baseMap.coordinates(warmStart, LinearScaling::QuarterRange, extension_.empty() ? 1.0 : kDiagnosisSettings.warmBaseUnit);
+        baseMap.coordinates(warmStart, LinearScaling::QuarterRange, warm ? kDiagnosisSettings.warmBaseUnit : 1.0);
+    const std::size_t firstAdded = baseMap.size() - std::min(addedFromMap, baseMap.size());
+    const std::vector<ParameterCoordinate> addedCoordinates =
+        baseMap.coordinates(warmStart, LinearScaling::QuarterRange, 1.0);
     for (std::size_t i = 0; i < baseMap.size(); ++i) {
         const BoundParameter& b = baseMap.parameters()[i];
         DiagnosisParameter p;
@@ -33,6 +37,11 @@ CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& base
         p.lower = b.lower;
         p.upper = b.upper;
         p.logScale = b.scale == ParameterScale::Log;
+        if (i >= firstAdded) {
+            p.extension = true;  // added: counted, screened, unit 1
+            p.catalogueDefault = p.initial;
+            coordinates_[i] = addedCoordinates[i];
+        }
         parameters_.push_back(p);
     }
     if (!extension_.empty()) {
@@ -55,6 +64,12 @@ CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& base
         }
     }
     vehicle(initialPhysical());  // throws InputError if the extension does not apply
+}
+
+std::string CandidateModel::label() const {
+    if (!extension_.empty()) return extension_;
+    const int added = addedParameterCount();
+    return added ? "control_" + std::to_string(added) : "base";
 }
 
 std::vector<std::string> CandidateModel::names() const {
@@ -118,6 +133,7 @@ std::vector<std::vector<double>> screeningDesign(const CandidateModel& model) {
 ExtensionSetting CandidateModel::setting(const std::vector<double>& physical) const {
     ExtensionSetting s;
     s.id = extension_;
+    if (extension_.empty()) return s;  // the base model or a control
     for (std::size_t i = 0; i < parameters_.size(); ++i)
         if (parameters_[i].extension) s.values[parameters_[i].key] = physical[i];
     return s;
@@ -168,7 +184,7 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
     bool haveBest = false;
     HistoryRow best;
     long step = 0;
-    const std::string label = model.extension().empty() ? "base" : model.extension();
+    const std::string label = model.label();
 
     std::function<PointValue(const std::vector<double>&)> evaluateOne = [&](const std::vector<double>& z) {
         const std::vector<double> x = model.toPhysical(z);

@@ -34,12 +34,19 @@ public:
     /// @param base       the vehicle (its own extensions, if any, stay on)
     /// @param baseMap    the base parameters the diagnosis fits (initial values: warm start)
     /// @param warmStart  physical values of baseMap's parameters to start from
-    /// @param extension  the extension id, empty for the base model
+    /// @param extension  the extension id, empty for the base model and a control
+    /// @param addedFromMap  a control (diagnosis_control.h): the last this many of baseMap's
+    ///   parameters count as added, start at `warmStart` with the optimiser unit of an
+    ///   extension's parameters, and are screened like them around it
+    /// @param warmBase   the base model of a calibrated vehicle: its parameters start at
+    ///   calibrated values and take a warm start's unit (DiagnosisSettings::warmBaseUnit)
     /// @throws InputError if the extension does not apply to the vehicle.
     CandidateModel(const VehicleSpec& base, const ParameterMap& baseMap, std::vector<double> warmStart,
-                   std::string extension);
+                   std::string extension, std::size_t addedFromMap = 0, bool warmBase = false);
 
     const std::string& extension() const { return extension_; }
+    /// "base", the extension's id, or "control_<k>" (progress lines).
+    std::string label() const;
     const std::vector<DiagnosisParameter>& parameters() const { return parameters_; }
     std::vector<std::string> names() const;
     int addedParameterCount() const;

@@ -77,13 +77,24 @@ std::vector<std::string> evidenceLines(const DiagnosisData& data, const Assessme
                       numberText(tCritical));
         out.push_back("BIC " + criterionText(v.criterion) + " vs base " + criterionText(base.criterion) + " with " +
                       std::to_string(v.model->addedParameterCount()) + " added parameter(s), N = " + numberText(nEff));
+        if (v.signature)
+            out.push_back("in its signature (" + v.signature->bandText + " on " + std::to_string(v.signature->channels.size()) +
+                          " channels, " + numberText(v.signature->windowSeconds) + " s): held-out " +
+                          numberText(v.checks.signature.baseRms) + " -> " + numberText(v.checks.signature.candidateRms) +
+                          " m/s^2, gain " + numberText(v.checks.signature.gain_pct) + " %");
+        if (v.checks.control.available)
+            out.push_back("beats its control " + v.checks.control.id + " (as many free base terms): held-out " +
+                          numberText(v.checks.control.controlHeldoutRms) + " vs " + numberText(std::sqrt(v.heldoutMs)) +
+                          " m/s^2");
         channelLines(out, data, base, v);
         explainedLines(out, base, v);
     } else if (best) {
-        out.push_back("no candidate earns its parameters on the held-out even runs: the best, " + best->id + ", gains " +
+        out.push_back("no candidate earns its parameters and shows its own physics on the held-out even runs: the "
+                      "lowest BIC, " + best->id + ", gains " +
                       numberText(best->gain_pct) + " % (per run " + numberText(best->runs.gain_pct.mean) + " +- " +
                       numberText(best->runs.gain_pct.standardError) + " %, t = " + numberText(best->runs.t) +
                       "), BIC " + criterionText(best->criterion) + " vs base " + criterionText(base.criterion));
+        for (const std::string& why : best->checks.reasons()) out.push_back(best->id + ": " + why);
     } else {
         out.push_back("no candidate extension could be evaluated");
     }

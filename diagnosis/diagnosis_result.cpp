@@ -95,8 +95,9 @@ nlohmann::json calibrationJson(const DiagnosisResult& r, const Assessment& a) {
 /// The vehicle file with the model's base values and its extension, if any.
 nlohmann::json modelVehicle(const DiagnosisResult& r, const Assessment& a) {
     nlohmann::json v = r.vehicleJson;
-    const auto baseEnd = a.fit.physical.begin() + static_cast<long>(r.baseMap.size());
-    r.baseMap.applyToJson(v, std::vector<double>(a.fit.physical.begin(), baseEnd));
+    const ParameterMap& map = a.model->baseMap();  // a control's holds its pool terms too
+    const auto baseEnd = a.fit.physical.begin() + static_cast<long>(map.size());
+    map.applyToJson(v, std::vector<double>(a.fit.physical.begin(), baseEnd));
     if (!a.id.empty()) {
         nlohmann::json e = {{"id", a.id}};
         for (const auto& [key, value] : a.model->setting(a.fit.physical).values) e[key] = value;
@@ -106,8 +107,46 @@ nlohmann::json modelVehicle(const DiagnosisResult& r, const Assessment& a) {
     return v;
 }
 
+nlohmann::json signatureJson(const Assessment& a) {
+    if (!a.signature) return nullptr;
+    const ResolvedSignature& s = *a.signature;
+    nlohmann::json spans = nlohmann::json::array();
+    return {{"channels", s.channels},
+            {"band_hz", {s.declared.low_hz, s.declared.high_hz}},
+            {"compared_band", s.bandText},
+            {"window_s", s.windowSeconds},
+            {"effect_parameters", s.declared.effectParameters},
+            {"why", s.declared.why},
+            {"heldout_base_rms_mps2", a.checks.signature.baseRms},
+            {"heldout_rms_mps2", a.checks.signature.candidateRms},
+            {"heldout_gain_pct", a.checks.signature.gain_pct},
+            {"fell", a.checks.signature.fell()}};
+}
+
+nlohmann::json absorbingJson(const Assessment& a) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const AbsorbingFinding& f : a.checks.absorbing)
+        out.push_back({{"parameter", f.parameter},
+                       {"value", f.value},
+                       {"neutral", f.neutral},
+                       {"bound", f.bound},
+                       {"distance_fraction", f.distanceFraction}});
+    return out;
+}
+
+nlohmann::json controlCheckJson(const Assessment& a) {
+    const ControlCheck& c = a.checks.control;
+    if (!c.available) return nullptr;
+    return {{"id", c.id}, {"heldout_residual_rms_mps2", c.controlHeldoutRms}, {"beaten", c.beaten}};
+}
+
 nlohmann::json candidateJson(const Assessment& a) {
     return {{"id", a.id},
+            {"signature", signatureJson(a)},
+            {"absorbing", absorbingJson(a)},
+            {"control", controlCheckJson(a)},
+            {"physical", a.checks.pass()},
+            {"rejected_because", a.checks.reasons()},
             {"heldout_residual_gain_pct", a.gain_pct},
             {"criterion_name", "BIC"},
             {"criterion", a.criterion},
@@ -140,9 +179,13 @@ nlohmann::json heldoutJson(const DiagnosisResult& r) {
                              " ms smoothing, noise floor of [" + numberText(split.quietBegin_s) + ", " +
                              numberText(split.quietEnd_s) + "] s removed); a single run or model as one run"},
             {"criterion", "BIC = N ln(mean square held-out residual) + k ln(N)"},
-            {"verdict_rule", "lowest BIC below the base model's, held-out gain >= minimum_gain_pct, and the mean over the "
-                             "held-out runs of the reduction of each run's mean square residual > t_critical standard "
-                             "errors (paired, one-sided Student t at false_alarm / candidates, Bonferroni)"},
+            {"verdict_rule", "lowest BIC below the base model's among the candidates with held-out gain >= "
+                             "minimum_gain_pct, the mean over the held-out runs of the reduction of each run's mean "
+                             "square residual > t_critical standard errors (paired, one-sided Student t at false_alarm / "
+                             "candidates, Bonferroni), a held-out residual inside the candidate's signature below the "
+                             "base model's, no effect parameter within absorbing_fraction of its range of the bound "
+                             "opposite its neutral value, and a held-out residual below its control's"},
+            {"absorbing_fraction", kAbsorbingFraction},
             {"minimum_gain_pct", kDiagnosisSettings.minimumGain_pct},
             {"false_alarm", kDiagnosisSettings.falseAlarm},
             {"t_critical", r.tCritical},
@@ -181,12 +224,55 @@ DiagnosisTotals writeDiagnosisResults(const std::string& outFolder, const Diagno
         steps += a.fit.steps;
         timingModels[a.id] = a.wall_s;
     }
+    nlohmann::json controls = nlohmann::json::array();
+    for (const Assessment& a : r.controls) {
+        const fs::path folder = out / "controls" / a.id;
+        writeJsonFile((folder / "calibration.json").string(), calibrationJson(r, a));
+        nlohmann::json terms = nlohmann::json::array();
+        for (const DiagnosisParameter& p : a.model->parameters())
+            if (p.extension) terms.push_back(p.name);
+        controls.push_back({{"id", a.id},
+                            {"free_terms", terms},
+                            {"added_parameters", a.model->addedParameterCount()},
+                            {"parameters", parametersJson(a)},
+                            {"heldout_residual_rms_mps2", std::sqrt(a.heldoutMs)},
+                            {"heldout_residual_gain_pct", a.gain_pct},
+                            {"criterion", a.criterion},
+                            {"evaluations", a.fit.evaluations}});
+        evaluations += a.fit.evaluations;
+        simulated += a.fit.simulated;
+        reused += a.fit.reused;
+        steps += a.fit.steps;
+        timingModels[a.id] = a.wall_s;
+    }
+    nlohmann::json ranking = nlohmann::json::array();
+    for (const PoolSensitivity& p : r.poolRanking)
+        ranking.push_back({{"name", p.name},
+                           {"probe_step", p.step},
+                           {"heldout_ms_change_mps2_sq", p.heldoutMsChange},
+                           {"ok", p.ok},
+                           {"failure", p.failure}});
     const Assessment& chosen = r.verdict ? *r.verdict : base;
     const std::string cause = r.verdict ? r.verdict->id : std::string("none");
     nlohmann::json diagnosis = {
-        {"verdict", {{"cause", cause}, {"evidence", r.evidence}}},
+        {"verdict",
+         {{"cause", cause},
+          {"evidence", r.evidence},
+          {"heldout_gain_pct", r.verdict ? r.verdict->gain_pct : 0.0},
+          {"signature_gain_pct", r.verdict ? nlohmann::json(r.verdict->checks.signature.gain_pct) : nlohmann::json(nullptr)},
+          {"signature_gain_target_pct", kSignatureGainTarget_pct},
+          {"signature_gain_target_met",
+           r.verdict ? nlohmann::json(r.verdict->checks.signature.gain_pct >= kSignatureGainTarget_pct)
+                     : nlohmann::json(nullptr)}}},
         {"symptoms", symptomsJson(r.symptoms)},
+        {"base_vehicle", r.baseVehicle},
         {"candidates", candidates},
+        {"controls",
+         {{"rule", "per number k of added parameters among the candidates, the base model with the k pool terms "
+                   "whose quarter-unit probe from the base fit changes the held-out mean square residual most, "
+                   "fitted and held out like a candidate"},
+          {"pool_ranking", ranking},
+          {"models", controls}}},
         {"baseline",
          {{"heldout_residual_rms_mps2", std::sqrt(base.heldoutMs)},
           {"fit_residual_rms_mps2", std::sqrt(base.fit.fitMeanSquare)},

@@ -3,6 +3,7 @@
 /// timing.json, and per model (baseline/, candidates/<id>/) calibration.json and
 /// vehicle.calibrated.json. history.csv is written by the fit itself.
 #include "diagnosis/diagnosis_assessment.h"
+#include "diagnosis/diagnosis_control.h"
 #include "calibration/parameter_map.h"
 #include "measurement/features.h"
 #include "common/stopwatch.h"
@@ -29,6 +30,9 @@ struct DiagnosisResult {
     double nEff, tCritical;
     long stepBudget;
     bool fast;
+    const std::vector<Assessment>& controls;
+    const std::vector<PoolSensitivity>& poolRanking;
+    nlohmann::json baseVehicle;           ///< diagnosis.json "base_vehicle"
 };
 
 struct DiagnosisTotals {

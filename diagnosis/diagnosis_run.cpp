@@ -1,6 +1,7 @@
 #include "diagnosis/diagnosis_run.h"
 #include "diagnosis/diagnosis_assessment.h"
 #include "diagnosis/diagnosis_base_parameters.h"
+#include "diagnosis/diagnosis_control.h"
 #include "diagnosis/diagnosis_evidence.h"
 #include "diagnosis/diagnosis_result.h"
 #include "diagnosis/diagnosis_settings.h"
@@ -17,7 +18,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <exception>
+#include <map>
+#include <set>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -39,6 +43,7 @@ struct DiagnosisInputs {
     nlohmann::json vehicleJson;  ///< keeps the file's accuracy
     DiagnosisData data;
     std::optional<SignalFeatures> measured;
+    std::optional<VehicleCalibrationRecord> calibration;  ///< the file's "calibration" section
 };
 
 DiagnosisInputs readInputs(const DiagnosisRunOptions& o, const Say& say) {
@@ -63,13 +68,15 @@ DiagnosisInputs readInputs(const DiagnosisRunOptions& o, const Say& say) {
     } catch (const ComputationError& e) {
         say(std::string("measured pitch not identified (") + e.what() + "): pitch left out of the targets");
     }
-    return {std::move(vehicle), std::move(vehicleJson), std::move(data), std::move(measured)};
+    std::optional<VehicleCalibrationRecord> calibration = readVehicleCalibrationRecord(vehicleJson, o.vehicleFile);
+    return {std::move(vehicle), std::move(vehicleJson), std::move(data), std::move(measured), std::move(calibration)};
 }
 
 /// Every extension of the catalogue that applies to the vehicle and the test and that the
 /// vehicle does not have already, as a model warm-started at `warm`, in catalogue order.
-std::vector<Assessment> selectCandidates(const VehicleSpec& vehicle, const TestDefinition& test,
+std::vector<Assessment> selectCandidates(const VehicleSpec& vehicle, const DiagnosisData& data,
                                          const ParameterMap& map, const std::vector<double>& warm, const Say& say) {
+    const TestDefinition& test = data.test;
     std::vector<Assessment> candidates;
     for (const auto& ext : extensionCatalogue()) {
         const std::string id = ext->id();
@@ -87,6 +94,7 @@ std::vector<Assessment> selectCandidates(const VehicleSpec& vehicle, const TestD
         a.id = id;
         try {
             a.model = std::make_unique<CandidateModel>(vehicle, map, warm, id);
+            a.signature = resolveSignature(id, ext->signature(vehicle, test), data);
         } catch (const InputError& e) {
             say("candidate " + id + " skipped: " + e.what());
             continue;
@@ -130,39 +138,138 @@ std::vector<Assessment> fitCandidates(std::vector<Assessment> candidates, const 
     return done;
 }
 
-/// The criterion, gain and per-run test of each candidate against the base model, and the
-/// verdict (null: none) and the candidate with the lowest criterion.
+/// Which vehicle file the diagnosis started from, whether a calibration made it, and what it
+/// refits (diagnosis.json "base_vehicle").
+nlohmann::json baseVehicleJson(const DiagnosisRunOptions& o, const DiagnosisInputs& in, const ParameterMap& map) {
+    nlohmann::json j = {{"file", o.vehicleFile},
+                        {"from_calibration", in.calibration.has_value()},
+                        {"refitted", map.names()}};
+    if (in.calibration) {
+        std::vector<std::string> fixed;
+        for (const ParameterSpec& p : in.calibration->notIdentified.parameters) fixed.push_back(p.name);
+        j["calibration"] = {{"objective", in.calibration->objective},
+                            {"algorithm", in.calibration->algorithm},
+                            {"test", in.calibration->test},
+                            {"not_identified", fixed}};
+        j["note"] = "the base model refits the parameters its calibration identified, from their calibrated values; "
+                    "the rest stay at the calibration's values and form the control's pool";
+    } else {
+        j["note"] = "not a calibrated file: the base model fits data/diagnosis/base-parameters*.json from the file's "
+                    "values";
+    }
+    return j;
+}
+
+/// The signature, absorbing and control checks of each candidate (diagnosis_physics_checks.h).
+void checkPhysics(const Assessment& base, std::vector<Assessment>& done, const std::vector<Assessment>& controls,
+                  const DiagnosisData& data) {
+    for (Assessment& a : done) {
+        PhysicsChecks& c = a.checks;
+        if (a.signature) {
+            c.signature.evaluated = true;
+            c.signature.baseRms = signatureResidualRms(data, *a.signature, base.bands, data.heldoutBands);
+            c.signature.candidateRms = signatureResidualRms(data, *a.signature, a.bands, data.heldoutBands);
+            c.signature.gain_pct = c.signature.baseRms > 0
+                                       ? 100.0 * (c.signature.baseRms - c.signature.candidateRms) / c.signature.baseRms
+                                       : 0.0;
+            c.absorbing = findAbsorbing(*a.model, a.fit.physical, a.signature->declared.effectParameters);
+        }
+        const int k = a.model->addedParameterCount();
+        for (const Assessment& control : controls)
+            if (control.model->addedParameterCount() == k) {
+                c.control.available = true;
+                c.control.id = control.id;
+                c.control.controlHeldoutRms = std::sqrt(control.heldoutMs);
+                c.control.beaten = a.heldoutMs < control.heldoutMs;
+            }
+    }
+}
+
+/// The criterion, gain and per-run test of each candidate (and control) against the base
+/// model, and the verdict (null: none) and the candidate with the lowest criterion.
 struct Judgement {
     double tCritical = 0;
     const Assessment* verdict = nullptr;
     const Assessment* best = nullptr;
 };
 
-Judgement judge(const Assessment& base, std::vector<Assessment>& done, std::size_t heldoutRuns, double nEff,
-                const Say& say) {
+void scoreAgainstBase(const Assessment& base, Assessment& a, double nEff) {
+    a.criterion = heldoutCriterion(a.heldoutMs, a.k, nEff);
+    a.gain_pct = heldoutGain_pct(std::sqrt(base.heldoutMs), a.heldoutMs);
+    a.runs = compareHeldoutRuns(base.runMs, a.runMs);
+}
+
+Judgement judge(const Assessment& base, std::vector<Assessment>& done, std::vector<Assessment>& controls,
+                const DiagnosisData& data, double nEff, const Say& say) {
     Judgement j;
-    j.tCritical = perRunTCritical(heldoutRuns, done.size(), kS.falseAlarm);
-    const double baseRms = std::sqrt(base.heldoutMs);
+    j.tCritical = perRunTCritical(data.heldoutRuns.size(), done.size(), kS.falseAlarm);
+    for (Assessment& c : controls) scoreAgainstBase(base, c, nEff);
+    checkPhysics(base, done, controls, data);
     std::vector<VerdictNumbers> numbers;
     for (Assessment& a : done) {
-        a.criterion = heldoutCriterion(a.heldoutMs, a.k, nEff);
-        a.gain_pct = heldoutGain_pct(baseRms, a.heldoutMs);
-        a.runs = compareHeldoutRuns(base.runMs, a.runMs);
-        numbers.push_back({a.criterion, a.gain_pct, a.runs.t});
+        scoreAgainstBase(base, a, nEff);
+        numbers.push_back({a.criterion, a.gain_pct, a.runs.t, a.checks.pass()});
     }
     const Verdict v = chooseVerdict(base.criterion, numbers, {kS.minimumGain_pct, j.tCritical});
+    for (const Assessment& c : controls)
+        say(c.id + " (" + std::to_string(c.model->addedParameterCount()) + " free base terms): held-out gain " +
+            numberText(c.gain_pct) + " %, BIC " + criterionText(c.criterion));
     for (std::size_t i = 0; i < done.size(); ++i) {
         Assessment& a = done[i];
         a.significant = v.significant[i];
-        say("candidate " + a.id + ": held-out gain " + numberText(a.gain_pct) + " %, per-run " +
-            numberText(a.runs.gain_pct.mean) + " +- " + numberText(a.runs.gain_pct.standardError) +
-            " % (mean square " + numberText(a.runs.reduction.mean) + " +- " +
-            numberText(a.runs.reduction.standardError) + " lower, t = " + numberText(a.runs.t) + "), BIC " +
-            criterionText(a.criterion) + " (base " + criterionText(base.criterion) + ")");
+        std::string checks;
+        for (const std::string& r : a.checks.reasons()) checks += "; " + r;
+        say("candidate " + a.id + ": held-out gain " + numberText(a.gain_pct) + " %, in its signature " +
+            numberText(a.checks.signature.gain_pct) + " %, per-run " + numberText(a.runs.gain_pct.mean) + " +- " +
+            numberText(a.runs.gain_pct.standardError) + " % (t = " + numberText(a.runs.t) + "), BIC " +
+            criterionText(a.criterion) + " (base " + criterionText(base.criterion) + ")" + checks);
     }
     if (v.cause) j.verdict = &done[*v.cause];
     if (v.best) j.best = &done[*v.best];
     return j;
+}
+
+/// The controls: for every number of added parameters among the candidates, the base model
+/// with that many pool terms free (diagnosis_control.h), fitted like a candidate.
+struct Controls {
+    CalibrationSpec pool;
+    std::vector<PoolSensitivity> ranked;
+    std::deque<ParameterMap> maps;  ///< the models hold references to them
+    std::vector<Assessment> models;
+};
+
+Controls buildControls(const DiagnosisInputs& in, const CalibrationSpec& spec, const ParameterMap& map,
+                       const Assessment& base, const std::vector<Assessment>& done, long stepBudget,
+                       const DiagnosisRunOptions& o, const Say& say) {
+    Controls c;
+    c.pool = controlPool(spec, map, in.calibration, o.vehicleFile, base.model->vehicle(base.fit.physical));
+    std::set<int> ks;
+    for (const Assessment& a : done)
+        if (a.model->addedParameterCount() > 0) ks.insert(a.model->addedParameterCount());
+    if (c.pool.parameters.empty() || ks.empty()) {
+        say("control: no pool of free base terms" + std::string(c.pool.parameters.empty() ? "" : " needed"));
+        return c;
+    }
+    const std::vector<double> warm(base.fit.physical.begin(), base.fit.physical.begin() + static_cast<long>(map.size()));
+    const double baseMs = evaluateCandidate(*base.model, in.data, base.fit.physical, stepBudget).values.signalResidual;
+    say("control: probing " + std::to_string(c.pool.parameters.size()) + " free base terms for the held-out residual");
+    c.ranked = rankPool(in.vehicle, spec, warm, c.pool, in.data, baseMs, stepBudget, o.jobs);
+    for (int k : ks) {
+        const CalibrationSpec cs = controlSpec(spec, c.pool, c.ranked, k);
+        const std::size_t added = cs.parameters.size() - spec.parameters.size();
+        if (added == 0) continue;
+        c.maps.emplace_back(cs, in.vehicle);
+        const ParameterMap& m = c.maps.back();
+        std::vector<double> start = warm;
+        const std::vector<double> initial = m.initialPhysical();
+        start.insert(start.end(), initial.end() - static_cast<long>(added), initial.end());
+        Assessment a;
+        a.model = std::make_unique<CandidateModel>(in.vehicle, m, start, "", added);
+        a.id = a.model->label();
+        if (std::any_of(c.models.begin(), c.models.end(), [&](const Assessment& x) { return x.id == a.id; })) continue;
+        c.models.push_back(std::move(a));
+    }
+    return c;
 }
 
 }  // namespace
@@ -175,7 +282,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
     checkRunLimits(o.jobs, o.maxEvaluations);
     const DiagnosisInputs in = readInputs(o, say);
     const DiagnosisData& data = in.data;
-    const CalibrationSpec spec = diagnosisBaseParameters(o.fast);
+    // A calibrated vehicle: refit what its calibration found identifiable, from its values.
+    const CalibrationSpec spec = in.calibration ? in.calibration->identified : diagnosisBaseParameters(o.fast);
     const ParameterMap map(spec, in.vehicle);
     const int maxEvals = o.maxEvaluations ? *o.maxEvaluations : (o.fast ? kS.fastEvaluations : kS.fullEvaluations);
 
@@ -194,11 +302,13 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
     };
 
     // 1. The base model.
-    say("calibrating the base model (" + std::to_string(map.size()) + " parameters, fit on the " +
-        std::to_string(data.fitRunCount) + " odd runs, " + std::to_string(data.heldoutRuns.size()) +
+    say("calibrating the base model (" + std::to_string(map.size()) + " parameters" +
+        (in.calibration ? ", those its calibration (" + in.calibration->objective + ") identified, from its values"
+                        : std::string()) +
+        ", fit on the " + std::to_string(data.fitRunCount) + " odd runs, " + std::to_string(data.heldoutRuns.size()) +
         " even runs held out)");
     Assessment base;
-    base.model = std::make_unique<CandidateModel>(in.vehicle, map, map.initialPhysical(), "");
+    base.model = std::make_unique<CandidateModel>(in.vehicle, map, map.initialPhysical(), "", 0, in.calibration.has_value());
     {
         const Stopwatch baseClock;
         CandidateFitOptions f = fitOptions(out / "baseline");
@@ -216,13 +326,19 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
 
     // 2. The candidates, fitted in parallel.
     std::vector<Assessment> done = fitCandidates(
-        selectCandidates(in.vehicle, data.test, map, warm, say), data,
+        selectCandidates(in.vehicle, data, map, warm, say), data,
         [&](const std::string& id) { return fitOptions(out / "candidates" / id); }, stepBudget, o.jobs, say);
 
-    // 3. Held-out gain, criterion, significance, verdict.
-    const Judgement j = judge(base, done, data.heldoutRuns.size(), nEff, say);
+    // 3. The controls: as many free base terms as each candidate adds, fitted alike.
+    Controls controls = buildControls(in, spec, map, base, done, stepBudget, o, say);
+    controls.models = fitCandidates(
+        std::move(controls.models), data,
+        [&](const std::string& id) { return fitOptions(out / "controls" / id); }, stepBudget, o.jobs, say);
 
-    // 4. Evidence and files.
+    // 4. Held-out gain, criterion, significance, signature, absorbing, control, verdict.
+    const Judgement j = judge(base, done, controls.models, data, nEff, say);
+
+    // 5. Evidence and files.
     const SignalFeatures* measured = in.measured ? &*in.measured : nullptr;
     const DiagnosisResult result{data,
                                  measured,
@@ -237,7 +353,10 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
                                  nEff,
                                  j.tCritical,
                                  stepBudget,
-                                 o.fast};
+                                 o.fast,
+                                 controls.models,
+                                 controls.ranked,
+                                 baseVehicleJson(o, in, map)};
     const DiagnosisTotals totals = writeDiagnosisResults(o.outFolder, result, clock);
 
     const Assessment& chosen = j.verdict ? *j.verdict : base;

@@ -29,7 +29,7 @@ Verdict chooseVerdict(double baseCriterion, const std::vector<VerdictNumbers>& c
     for (const VerdictNumbers& c : candidates) v.significant.push_back(isSignificant(c, rule));
     for (std::size_t i = 0; i < candidates.size(); ++i) {
         const double criterion = candidates[i].criterion;
-        if (criterion < baseCriterion && v.significant[i] && (!v.cause || criterion < candidates[*v.cause].criterion))
+        if (criterion < baseCriterion && v.significant[i] && candidates[i].physical && (!v.cause || criterion < candidates[*v.cause].criterion))
             v.cause = i;
         if (!v.best || criterion < candidates[*v.best].criterion) v.best = i;
     }

@@ -8,8 +8,10 @@
 ///              (heldout_comparison.h) at falseAlarm / (candidates), Bonferroni
 ///
 /// The verdict is the candidate with the lowest criterion among those below the base
-/// model's whose gain is at least the minimum and whose t exceeds t_critical; the first in
-/// catalogue order on a tie. Otherwise none.
+/// model's whose gain is at least the minimum, whose t exceeds t_critical, and that shows
+/// its own physics (`physical`: its signature's held-out residual falls, no parameter that
+/// carries its effect sits at the bound opposite its neutral value, it beats its control:
+/// diagnosis_judgement.h); the first in catalogue order on a tie. Otherwise none.
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -32,6 +34,7 @@ struct VerdictNumbers {
     double criterion = 0;  ///< BIC
     double gain_pct = 0;   ///< held-out gain
     double t = 0;          ///< the per-run test's t
+    bool physical = true;  ///< signature, absorbing and control checks all pass
 };
 
 struct VerdictRule {

@@ -25,6 +25,15 @@ public:
         // solve: the stop must be compressed 0.3 mm from a start where it has no stiffness.)
         return {{"support_stiffness_N_per_m", 1e9}, {"support_damping_N_s_per_m", 1e6}, {"strap_preload_N", 1e5}};
     }
+    ExtensionSignature signature(const VehicleSpec& base, const TestDefinition&) const override {
+        // The carriage with its forks bounces on the mast over the front axle: the front
+        // hubs carry the mast, the chassis the rest.
+        const ExtensionParameter k = parameters()[0];
+        std::vector<std::string> channels = hubChannels("F", true, true);
+        channels.push_back("CH_az");
+        return knockSignature(channels, k.lower, k.upper, assemblyMass_kg(base, "carriage"),
+                              {"support_stiffness_N_per_m", "strap_preload_N"}, "the carriage and forks on the mast stop");
+    }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         JointSpec& mount = jointOf(spec, "carriage", id());
         const double k = v.at("support_stiffness_N_per_m"), c = v.at("support_damping_N_s_per_m");

@@ -20,4 +20,19 @@ JointSpec& jointOf(VehicleSpec& spec, const std::string& body, const std::string
 /// joint's location; the joint's load channels move to the bushing.
 BushingSpec& freeJointWithBushing(VehicleSpec& spec, JointSpec& joint, const BushingLawSpec& law);
 
+/// The mass of `body` and of every body hanging on it through joints and bushings (its
+/// subtree away from the chassis), kg.
+double assemblyMass_kg(const VehicleSpec& spec, const std::string& body);
+
+/// The hub vertical and fore-aft channels of one axle ("F" or "R") or both ("").
+std::vector<std::string> hubChannels(const std::string& axle, bool vertical, bool foreAft);
+
+/// A window at each impact, closing `ringing_s` after that axle's measured flight.
+std::vector<SignatureWindow> bothImpacts(double before_s, double ringing_s);
+
+/// A knock's signature (kKnockBandFloor_hz, model_extension.h): the band from the contact's
+/// stiffness bounds on `mass_kg`, the windows at both impacts, `what` naming the contact.
+ExtensionSignature knockSignature(std::vector<std::string> channels, double kLower, double kUpper, double mass_kg,
+                                  std::vector<std::string> effectParameters, const std::string& what);
+
 }  // namespace forkbench::extensions

@@ -4,7 +4,11 @@
 // behind the high-frequency vibration it could not reproduce after the first impact).
 #include "bench/extensions/catalogue.h"
 
+#include "bench/mass_balance.h"
 #include "common/errors.h"
+#include "common/number_format.h"
+
+#include <cmath>
 
 namespace forkbench::extensions {
 namespace {
@@ -35,6 +39,34 @@ MassProperties massOf(const std::vector<SolidPart>& parts) {
     return combineMassProperties(pieces);
 }
 
+/// The chassis cut at mid-wheelbase: its parts (inertia scales realised in them first)
+/// on either side of the cut.
+struct ChassisHalves {
+    double cut_m = 0;
+    std::vector<SolidPart> front, rear;
+};
+
+ChassisHalves splitChassis(const VehicleSpec& spec, const std::string& id) {
+    BodySpec chassis = spec.body("chassis");
+    if (chassis.parts.empty())
+        throw InputError(spec.file + ": extension " + id + " needs the chassis given as parts to split its mass");
+    // A scaled inertia (a calibration's unknown) is a stretch of the mass distribution:
+    // realised in the parts, it splits between the halves like the parts themselves.
+    stretchPartsToScales(chassis, spec.file + ": extension " + id + ": chassis");
+    ChassisHalves h;
+    h.cut_m = -spec.wheelbase_m() / 2;  // mid-wheelbase, vehicle frame
+    for (const auto& p : chassis.parts) splitBox(p, h.cut_m, h.front, h.rear);
+    if (h.front.empty() || h.rear.empty())
+        throw InputError(spec.file + ": extension " + id + ": the chassis parts do not span mid-wheelbase");
+    return h;
+}
+
+/// A half's pitch inertia about the hinge at (cut, z).
+double pitchInertiaAbout(const MassProperties& m, double x, double z) {
+    const double dx = m.com_m[0] - x, dz = m.com_m[2] - z;
+    return m.inertia_kgm2[1][1] + m.mass_kg * (dx * dx + dz * dz);
+}
+
 class ChassisFlex : public ModelExtension {
 public:
     std::string id() const override { return "chassis_flex"; }
@@ -50,19 +82,39 @@ public:
         // between two chassis halves rings near 160 Hz, inside it.
         return {{"bending_stiffness_N_m_per_rad", 1e10}, {"bending_damping_N_m_s_per_rad", 1e7}};
     }
+    ExtensionSignature signature(const VehicleSpec& base, const TestDefinition& test) const override {
+        // The lumped bending mode: the two halves rock about the hinge against each other,
+        // f = sqrt(k / J) / 2 pi with J = J_f J_r / (J_f + J_r), their pitch inertias about
+        // it (what hangs on them left out: it raises J, so the band's lower edge is an upper
+        // bound of the softest mode). The bending line shows on the chassis and across the
+        // rear axle, and rings through the record after the first impact.
+        const ChassisHalves h = splitChassis(base, id());
+        const MassProperties f = massOf(h.front), r = massOf(h.rear);
+        const double z = r.com_m[2];
+        const double Jf = pitchInertiaAbout(f, h.cut_m, z), Jr = pitchInertiaAbout(r, h.cut_m, z);
+        const double J = Jf * Jr / (Jf + Jr);
+        const ExtensionParameter k = parameters()[0];
+        ExtensionSignature s;
+        s.channels = {"CH_az", "RL_az", "RR_az"};
+        s.windows = {{SignatureAnchor::FrontImpact, 0.02, 0.0, true}};
+        s.low_hz = contactFrequency_hz(k.lower, J);
+        s.high_hz = std::min(contactFrequency_hz(k.upper, J), test.lowpass_hz > 0 ? test.lowpass_hz : INFINITY);
+        s.effectParameters = {"bending_stiffness_N_m_per_rad"};
+        s.why = "the chassis halves (" + formatSignificant(Jf, 3) + " and " + formatSignificant(Jr, 3) +
+                " kg m^2 in pitch about the mid-wheelbase hinge, reduced " + formatSignificant(J, 3) +
+                " kg m^2) on a bending stiffness of " + formatSignificant(k.lower, 2) + " to " +
+                formatSignificant(k.upper, 2) + " N m/rad: a bending line at " + formatSignificant(s.low_hz, 3) +
+                " to " + formatSignificant(contactFrequency_hz(k.upper, J), 3) +
+                " Hz on the chassis and the rear hubs, from the first impact to the window's end";
+        return s;
+    }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
+        const ChassisHalves halves = splitChassis(spec, id());
+        const double cut = halves.cut_m;
+        const std::vector<SolidPart>& front = halves.front;
+        const std::vector<SolidPart>& rear = halves.rear;
         BodySpec& chassis = spec.updBody("chassis");
-        if (chassis.parts.empty())
-            throw InputError(spec.file + ": extension " + id() + " needs the chassis given as parts to split its mass");
-        // A scaled inertia is a property of the whole body: the two halves cannot share it.
-        if (chassis.Ixx_scale != 1.0 || chassis.Iyy_scale != 1.0)
-            throw InputError(spec.file + ": extension " + id() +
-                             " cannot split a chassis whose inertia is scaled (Ixx_scale, Iyy_scale must be 1)");
-        const double cut = -spec.wheelbase_m() / 2;  // mid-wheelbase, vehicle frame
-        std::vector<SolidPart> front, rear;
-        for (const auto& p : chassis.parts) splitBox(p, cut, front, rear);
-        if (front.empty() || rear.empty())
-            throw InputError(spec.file + ": extension " + id() + ": the chassis parts do not span mid-wheelbase");
+        chassis.Ixx_scale = chassis.Iyy_scale = 1.0;  // realised in the parts
         chassis.parts = front;
         chassis.mass = massOf(front);
         BodySpec rearBody;

@@ -3,6 +3,10 @@
 #include "bench/extensions/catalogue.h"
 #include "common/errors.h"
 
+#include "common/number_format.h"
+
+#include <cmath>
+#include <set>
 #include <sstream>
 
 namespace forkbench {
@@ -21,6 +25,10 @@ const std::vector<std::unique_ptr<ModelExtension>>& extensionCatalogue() {
         return c;
     }();
     return catalogue;
+}
+
+double contactFrequency_hz(double stiffness_N_per_m, double mass_kg) {
+    return std::sqrt(stiffness_N_per_m / mass_kg) / (2 * M_PI);
 }
 
 const ModelExtension& findExtension(const std::string& id) {
@@ -112,3 +120,60 @@ BushingSpec& freeJointWithBushing(VehicleSpec& spec, JointSpec& joint, const Bus
 
 }  // namespace extensions
 }  // namespace forkbench
+
+namespace forkbench::extensions {
+
+double assemblyMass_kg(const VehicleSpec& spec, const std::string& body) {
+    std::set<std::string> members = {body};
+    for (bool grew = true; grew;) {
+        grew = false;
+        auto take = [&](const std::string& parent, const std::string& child) {
+            if (members.count(parent) && !members.count(child) && child != "chassis") grew = members.insert(child).second;
+        };
+        for (const auto& j : spec.joints) take(j.parent, j.child);
+        for (const auto& b : spec.bushings) take(b.parent, b.child);
+    }
+    double m = 0;
+    for (const auto& b : spec.bodies)
+        if (members.count(b.name)) m += b.mass.mass_kg;
+    return m;
+}
+
+std::vector<std::string> hubChannels(const std::string& axle, bool vertical, bool foreAft) {
+    std::vector<std::string> out;
+    for (const char* hub : {"FL", "FR", "RL", "RR"}) {
+        if (!axle.empty() && hub[0] != axle[0]) continue;
+        if (vertical) out.push_back(std::string(hub) + "_az");
+        if (foreAft) out.push_back(std::string(hub) + "_ax");
+    }
+    return out;
+}
+
+std::vector<SignatureWindow> bothImpacts(double before_s, double ringing_s) {
+    return {{SignatureAnchor::FrontImpact, before_s, ringing_s, false},
+            {SignatureAnchor::RearImpact, before_s, ringing_s, false}};
+}
+
+ExtensionSignature knockSignature(std::vector<std::string> channels, double kLower, double kUpper, double mass_kg,
+                                  std::vector<std::string> effectParameters, const std::string& what) {
+    ExtensionSignature s;
+    s.channels = std::move(channels);
+    // 20 ms before each impact (the runs' alignment and the zero-phase filters' pre-ring),
+    // 150 ms after the landing (a knock's ringing before the high band falls back to the
+    // run-up's level, DiagnosisSettings::burstSpan_s).
+    s.windows = bothImpacts(0.02, 0.15);
+    const double fLower = contactFrequency_hz(kLower, mass_kg), fUpper = contactFrequency_hz(kUpper, mass_kg);
+    s.low_hz = std::max(kKnockBandFloor_hz, fLower);
+    s.high_hz = 3 * fUpper;
+    s.effectParameters = std::move(effectParameters);
+    s.why = what + ": " + formatSignificant(mass_kg, 3) + " kg on a contact of " + formatSignificant(kLower, 2) +
+            " to " + formatSignificant(kUpper, 2) + " N/m rings at " + formatSignificant(fLower, 3) + " to " +
+            formatSignificant(fUpper, 3) + " Hz; its pulses spread up to 3 f_c = " + formatSignificant(s.high_hz, 3) +
+            " Hz, and above the body modes (" + formatSignificant(kKnockBandFloor_hz, 2) +
+            " Hz) only a knock puts energy there: the band " + formatSignificant(s.low_hz, 3) + " Hz to " +
+            formatSignificant(s.high_hz, 3) + " Hz (the rig's low-pass closing it), at each impact from its lift-off " +
+            "to 150 ms after its landing";
+    return s;
+}
+
+}  // namespace forkbench::extensions

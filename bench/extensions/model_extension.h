@@ -23,6 +23,48 @@ struct ExtensionParameter {
     std::string description;
 };
 
+/// Where a window of a signature starts: the front or the rear axle's impact on the obstacle.
+enum class SignatureAnchor { FrontImpact, RearImpact };
+
+/// A time window of a signature, relative to the test's impacts and to the measured
+/// free-fall plateaus: it opens `before_s` before the anchor's impact and closes `ringing_s`
+/// after the last measured free-fall plateau of that axle's hubs that begins before the
+/// other axle's impact (or the compared window's end): the axle lifts off, flies and lands,
+/// which unloads and reloads every joint on the way; without a plateau it closes
+/// `ringing_s` after the impact. `untilEnd`: it stays open to the compared window's end (a
+/// mode that rings through the record).
+struct SignatureWindow {
+    SignatureAnchor anchor = SignatureAnchor::FrontImpact;
+    double before_s = 0.02;
+    double ringing_s = 0.15;
+    bool untilEnd = false;
+    /// > 0: it closes this long after the impact instead, flight or not (an effect of the
+    /// impact itself).
+    double length_s = 0;
+};
+
+/// Where an extension's effect lives in the record, declared before any fit from its own
+/// physics at its bounds and never from fitted values (diagnosis_signature.h compares it).
+struct ExtensionSignature {
+    std::vector<std::string> channels;      ///< the channels nearest the joint or mode
+    std::vector<SignatureWindow> windows;   ///< their union
+    double low_hz = 0;                      ///< the band, [low_hz, high_hz]
+    double high_hz = 0;                     ///< 0: up to the rig's low-pass
+    /// The parameters that carry the effect: one fitted at the bound opposite its neutral
+    /// value (a play at its widest, a stiffness at its soft end) marks the candidate as
+    /// absorbing a base-model error rather than showing its effect.
+    std::vector<std::string> effectParameters;
+    std::string why;                        ///< the derivation, in words and numbers
+};
+
+/// A knock's band: a contact of stiffness k between masses of reduced mass m rings at
+/// f_c = sqrt(k / m) / 2 pi and its half-sine pulse of length 1 / (2 f_c) spreads its
+/// energy up to the main lobe's first zero, 3 f_c; it is told from the body's own motion
+/// only above the body modes (kKnockBandFloor_hz). So the band is [max(floor, f_c(k_lower)),
+/// 3 f_c(k_upper)], the rig's low-pass closing it.
+inline constexpr double kKnockBandFloor_hz = 40.0;
+double contactFrequency_hz(double stiffness_N_per_m, double mass_kg);
+
 class ModelExtension {
 public:
     virtual ~ModelExtension() = default;
@@ -46,6 +88,9 @@ public:
         return std::nullopt;
     }
     bool appliesTo(const VehicleSpec& base, const TestDefinition& test) const { return !whyNotApplicable(base, test); }
+    /// Where its effect lives on `base` (masses and layout from the vehicle, frequencies
+    /// from the parameter bounds).
+    virtual ExtensionSignature signature(const VehicleSpec& base, const TestDefinition& test) const = 0;
 };
 
 /// Every extension, in a fixed order.

@@ -19,6 +19,15 @@ public:
     std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
         return {{"gap_m", 0.0}, {"stiffness_N_per_m", 1e10}};  // no play, a rigid pin
     }
+    ExtensionSignature signature(const VehicleSpec& base, const TestDefinition&) const override {
+        // The swing axle with its knuckles, hubs and wheels knocks in the pivot: the rear
+        // hubs are the sensors on it, the chassis the one across the pin.
+        const ExtensionParameter k = parameters()[1];
+        std::vector<std::string> channels = hubChannels("R", true, true);
+        channels.push_back("CH_az");
+        return knockSignature(channels, k.lower, k.upper, assemblyMass_kg(base, "rear_axle"), {"gap_m", "stiffness_N_per_m"},
+                              "the rear axle assembly in its pivot");
+    }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         JointSpec& pivot = jointOf(spec, "rear_axle", id());
         const double k = v.at("stiffness_N_per_m"), c = v.at("damping_N_s_per_m"), gap = v.at("gap_m");

@@ -3,6 +3,10 @@
 // K is rescaled so each contact carries its static load at the same deflection, so the
 // extension changes the curve's shape (progressivity), not the truck's ride height.
 #include "bench/extensions/catalogue.h"
+#include "common/number_format.h"
+
+#include <algorithm>
+#include <cmath>
 
 #include <cmath>
 
@@ -23,6 +27,20 @@ public:
         for (const auto& [axle, laws] : base.contacts)
             if (laws.ground.normal_law == NormalLaw::Impact) return {{"exponent", laws.ground.exponent}};
         return {};
+    }
+    ExtensionSignature signature(const VehicleSpec&, const TestDefinition&) const override {
+        // The load-deflection curve sets the impact pulses' heights and how long an axle
+        // flies: the hubs' vertical channels at each impact until just after its landing,
+        // below the knocks' band (the tyre's own hop modes lie under it).
+        ExtensionSignature s;
+        s.channels = hubChannels("", true, false);
+        s.windows = bothImpacts(0.02, 0.05);
+        s.low_hz = 0;
+        s.high_hz = kKnockBandFloor_hz;
+        s.effectParameters = {"exponent"};
+        s.why = "the tyre's load-deflection curve: pulse heights and flight times on the hubs' vertical channels, "
+                "each impact to 50 ms after its landing, below " + formatSignificant(kKnockBandFloor_hz, 2) + " Hz";
+        return s;
     }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         const double m = v.at("exponent");

@@ -2,6 +2,10 @@
 // profile on the tyres as a displacement cannot lose contact; moving the excitation into
 // unilateral contacts under the tyres lets the wheels lift off and fly ballistically.
 #include "bench/extensions/catalogue.h"
+#include "common/number_format.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace forkbench::extensions {
 namespace {
@@ -15,6 +19,18 @@ public:
     std::vector<ExtensionParameter> parameters() const override { return {}; }
     void apply(VehicleSpec& spec, const std::map<std::string, double>&) const override { spec.excitation = Excitation::Contact; }
     /// Only a base model with imposed excitation lacks lift-off.
+    ExtensionSignature signature(const VehicleSpec&, const TestDefinition&) const override {
+        // A tyre that can leave the road lets the axle fly: the hubs' vertical channels from
+        // each impact until just after the landing, below the knocks' band.
+        ExtensionSignature s;
+        s.channels = hubChannels("", true, false);
+        s.windows = bothImpacts(0.02, 0.05);
+        s.low_hz = 0;
+        s.high_hz = kKnockBandFloor_hz;
+        s.why = "the axles' flight: the hubs' vertical channels, each impact to 50 ms after its landing, below " +
+                formatSignificant(kKnockBandFloor_hz, 2) + " Hz";
+        return s;
+    }
     std::optional<std::string> whyNotApplicable(const VehicleSpec& base, const TestDefinition&) const override {
         if (base.excitation == Excitation::Imposed) return std::nullopt;
         return "the base model's excitation is " + toString(base.excitation) + " (lift-off is possible already)";

@@ -2,6 +2,7 @@
 // command-line syntax is checked.
 #include "bench/extensions/model_extension.h"
 #include "bench/forklift_model.h"
+#include "bench/mass_balance.h"
 #include "bench/road_profile.h"
 #include "bench/static_equilibrium.h"
 #include "common/errors.h"
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 using namespace forkbench;
 
@@ -137,4 +139,82 @@ TEST(Extensions, TyreLiftoffRestoresContactExcitation) {
     spec.excitation = Excitation::Imposed;
     applyExtensions(spec, {parseExtensionSetting("tyre_liftoff")}, "test");
     EXPECT_EQ(spec.excitation, Excitation::Contact);
+}
+
+namespace {
+/// Pitch inertia of bodies about their common COM, from their own mass properties
+/// (parallel-axis theorem): the check does not reuse the code it checks.
+struct PitchSum {
+    double mass = 0, comX = 0, comZ = 0, Iyy = 0;
+};
+PitchSum pitchOf(const std::vector<const BodySpec*>& bodies) {
+    PitchSum s;
+    for (const BodySpec* b : bodies) {
+        s.mass += b->mass.mass_kg;
+        s.comX += b->mass.mass_kg * b->mass.com_m[0];
+        s.comZ += b->mass.mass_kg * b->mass.com_m[2];
+    }
+    s.comX /= s.mass;
+    s.comZ /= s.mass;
+    for (const BodySpec* b : bodies) {
+        const double dx = b->mass.com_m[0] - s.comX, dz = b->mass.com_m[2] - s.comZ;
+        s.Iyy += b->mass.inertia_kgm2[1][1] + b->mass.mass_kg * (dx * dx + dz * dz);
+    }
+    return s;
+}
+}  // namespace
+
+TEST(Extensions, ChassisFlexSplitsAScaledInertiaAndKeepsTheWholeBody) {
+    // A calibration that scaled the chassis's pitch inertia (mass.chassis.Iyy_scale) must
+    // not lose chassis_flex: the two halves together keep the scaled body's mass, COM and
+    // pitch inertia.
+    VehicleSpec scaled = readVehicleSpec(kVehicle);
+    BodySpec& chassis = scaled.updBody("chassis");
+    const double unscaledIyy = chassis.mass.inertia_kgm2[1][1];
+    chassis.Iyy_scale = 0.85;
+    chassis.Ixx_scale = 1.1;
+    assembleBodyMass(chassis, "test");
+    ASSERT_NEAR(chassis.mass.inertia_kgm2[1][1], 0.85 * unscaledIyy, 1e-9 * unscaledIyy);
+    const PitchSum whole = pitchOf({&scaled.body("chassis")});
+    VehicleSpec flex = scaled;
+    applyExtensions(flex, {parseExtensionSetting("chassis_flex")}, "test");
+    const PitchSum halves = pitchOf({&flex.body("chassis"), &flex.body("chassis_rear")});
+    EXPECT_NEAR(halves.mass, whole.mass, 1e-9 * whole.mass);
+    EXPECT_NEAR(halves.comX, whole.comX, 1e-9);
+    EXPECT_NEAR(halves.comZ, whole.comZ, 1e-9);
+    EXPECT_NEAR(halves.Iyy, whole.Iyy, 1e-9 * whole.Iyy);
+    EXPECT_NEAR(halves.Iyy, 0.85 * unscaledIyy, 1e-9 * unscaledIyy);
+}
+
+TEST(Extensions, EverySignatureIsDeclaredFromPhysics) {
+    const VehicleSpec base = readVehicleSpec(kVehicle);
+    TestDefinition test;
+    test.speed_kmh = 11;
+    test.lowpass_hz = 400;
+    test.obstacle.top_width_m = 0.2;
+    test.obstacle.ramp_width_m = 0.05;
+    for (const auto& e : extensionCatalogue()) {
+        const ExtensionSignature s = e->signature(base, test);
+        EXPECT_FALSE(s.channels.empty()) << e->id();
+        EXPECT_FALSE(s.windows.empty()) << e->id();
+        EXPECT_FALSE(s.why.empty()) << e->id();
+        EXPECT_GE(s.low_hz, 0.0) << e->id();
+        if (s.high_hz > 0) EXPECT_GT(s.high_hz, s.low_hz) << e->id();
+        std::set<std::string> keys;
+        for (const auto& p : e->parameters()) keys.insert(p.name);
+        for (const auto& p : s.effectParameters) EXPECT_TRUE(keys.count(p)) << e->id() << ": " << p;
+    }
+}
+
+TEST(Extensions, KnockBandFollowsTheContactsBounds) {
+    // The rear axle assembly (axle, two hubs, two wheels) on the play's contact: f_c =
+    // sqrt(k / m) / 2 pi at the stiffness bounds, band [max(40 Hz, f_c(k_lower)), 3 f_c(k_upper)].
+    const VehicleSpec base = readVehicleSpec(kVehicle);
+    double m = 0;
+    for (const char* b : {"rear_axle", "hub_RL", "hub_RR", "wheel_RL", "wheel_RR"}) m += base.body(b).mass.mass_kg;
+    const ExtensionSignature s = findExtension("rear_backlash").signature(base, TestDefinition{});
+    const double kLower = 1e6, kUpper = 1e10, pi = std::acos(-1.0);
+    EXPECT_NEAR(s.low_hz, std::max(40.0, std::sqrt(kLower / m) / (2 * pi)), 1e-9);
+    EXPECT_NEAR(s.high_hz, 3 * std::sqrt(kUpper / m) / (2 * pi), 1e-9 * s.high_hz);
+    EXPECT_EQ(s.windows.size(), 2u);
 }

@@ -89,3 +89,14 @@ TEST(Verdict, CriticalTOfTheBonferroniTest) {
     EXPECT_NEAR(perRunTCritical(5, 0, 0.05), 2.131847, 1e-5);  // no candidates: as one
     EXPECT_TRUE(std::isinf(perRunTCritical(1, 3, 0.05)));
 }
+
+TEST(Verdict, ACandidateThatDoesNotShowItsPhysicsIsNeverNamed) {
+    // The lowest criterion, significant, but absorbing or beaten by its control (physical
+    // false): the next one that passes every check is named, and none if there is none.
+    const Verdict v = chooseVerdict(100.0, {{80.0, 20.0, 6.0, false}, {90.0, 8.0, 4.0, true}}, kRule);
+    ASSERT_TRUE(v.cause);
+    EXPECT_EQ(*v.cause, 1u);
+    ASSERT_TRUE(v.best);
+    EXPECT_EQ(*v.best, 0u);
+    EXPECT_FALSE(chooseVerdict(100.0, {{80.0, 20.0, 6.0, false}}, kRule).cause);
+}

@@ -9,6 +9,9 @@ forkbench_add_test_executable(diagnosis_tests
     ${CMAKE_CURRENT_LIST_DIR}/heldout_comparison_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_base_parameters_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_verdict_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/diagnosis_physics_checks_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/diagnosis_signature_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/diagnosis_calibration_record_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_symptoms_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/extension_applicability_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/synthetic_dataset_test.cpp
