@@ -193,10 +193,34 @@ nlohmann::json heldoutJson(const DiagnosisResult& r) {
             {"fast", r.fast}};
 }
 
+/// signature.csv: the level inside the shown candidate's signature band over the compared
+/// window, and whether each sample lies in its windows; the plot's description for
+/// diagnosis.json (null without a candidate).
+nlohmann::json writeSignatureSeries(const fs::path& out, const DiagnosisResult& r) {
+    if (!r.shown || !r.shown->signature) return nullptr;
+    const ResolvedSignature& sig = *r.shown->signature;
+    const DiagnosisData& d = r.data;
+    TimeHistory h;
+    h.time_s.assign(d.average.time_s.begin() + static_cast<long>(d.begin), d.average.time_s.begin() + static_cast<long>(d.end));
+    h.add("measured_heldout", "m/s^2").values = signatureLevel(d, sig, d.heldoutBands);
+    h.add("base", "m/s^2").values = signatureLevel(d, sig, r.base.bands);
+    h.add("extended", "m/s^2").values = signatureLevel(d, sig, r.shown->bands);
+    Channel& inside = h.add("in_signature", "");
+    inside.values.assign(h.time_s.size(), 0.0);
+    for (const auto& [a, b] : sig.spans)
+        for (std::size_t k = a; k < b; ++k) inside.values[k - d.begin] = 1.0;
+    writeTimeHistoryCsv((out / "signature.csv").string(), h);
+    return {{"file", "signature.csv"},
+            {"model", r.shown->id},
+            {"named", r.shown == r.verdict},
+            {"band", sig.bandText},
+            {"channels", sig.channels}};
+}
+
 }  // namespace
 
 void removeDiagnosisResults(const std::string& outFolder) {
-    for (const char* stale : {"diagnosis.json", "vehicle.extended.json", "timing.json"}) {
+    for (const char* stale : {"diagnosis.json", "vehicle.extended.json", "timing.json", "signature.csv"}) {
         std::error_code ec;
         fs::remove(fs::path(outFolder) / stale, ec);
     }
@@ -266,6 +290,7 @@ DiagnosisTotals writeDiagnosisResults(const std::string& outFolder, const Diagno
                      : nlohmann::json(nullptr)}}},
         {"symptoms", symptomsJson(r.symptoms)},
         {"base_vehicle", r.baseVehicle},
+        {"signature_plot", writeSignatureSeries(out, r)},
         {"candidates", candidates},
         {"controls",
          {{"rule", "per number k of added parameters among the candidates, the base model with the k pool terms "

@@ -1,7 +1,9 @@
 #pragma once
 /// The result files of a diagnosis (docs/data-format.md): diagnosis.json, vehicle.extended.json,
 /// timing.json, and per model (baseline/, candidates/<id>/) calibration.json and
-/// vehicle.calibrated.json. history.csv is written by the fit itself.
+/// vehicle.calibrated.json, controls/<id>/calibration.json, and signature.csv (the level
+/// inside the shown candidate's signature band of the measured held-out average, the base
+/// and the extended record). history.csv is written by the fit itself.
 #include "diagnosis/diagnosis_assessment.h"
 #include "diagnosis/diagnosis_control.h"
 #include "calibration/parameter_map.h"
@@ -33,6 +35,7 @@ struct DiagnosisResult {
     const std::vector<Assessment>& controls;
     const std::vector<PoolSensitivity>& poolRanking;
     nlohmann::json baseVehicle;           ///< diagnosis.json "base_vehicle"
+    const Assessment* shown;              ///< the verdict, else the lowest criterion (signature.csv)
 };
 
 struct DiagnosisTotals {

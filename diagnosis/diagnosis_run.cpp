@@ -356,7 +356,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
                                  o.fast,
                                  controls.models,
                                  controls.ranked,
-                                 baseVehicleJson(o, in, map)};
+                                 baseVehicleJson(o, in, map),
+                                 j.verdict ? j.verdict : j.best};
     const DiagnosisTotals totals = writeDiagnosisResults(o.outFolder, result, clock);
 
     const Assessment& chosen = j.verdict ? *j.verdict : base;

@@ -29,6 +29,16 @@ std::optional<double> flightEnd(const DiagnosisData& data, char axle, double fro
 
 std::string hzText(double f) { return numberText(f); }
 
+/// x band-passed to the signature's part below the split (zero-phase, the split's order).
+std::vector<double> bandPassLow(std::vector<double> x, const ResolvedSignature& s, double fs, int order) {
+    if (s.lowPass_hz > 0) x = lowpassZeroPhase(x, fs, s.lowPass_hz, order);
+    if (s.highPass_hz > 0) {
+        const std::vector<double> below = lowpassZeroPhase(x, fs, s.highPass_hz, order);
+        for (std::size_t k = 0; k < x.size(); ++k) x[k] -= below[k];
+    }
+    return x;
+}
+
 }  // namespace
 
 ResolvedSignature resolveSignature(const std::string& id, const ExtensionSignature& declared, const DiagnosisData& data) {
@@ -107,11 +117,7 @@ double signatureResidualRms(const DiagnosisData& data, const ResolvedSignature& 
             const std::size_t n = std::min(ls.size(), lm.size());
             low.resize(n);
             for (std::size_t k = 0; k < n; ++k) low[k] = ls[k] - lm[k];
-            if (s.lowPass_hz > 0) low = lowpassZeroPhase(low, fs, s.lowPass_hz, order);
-            if (s.highPass_hz > 0) {
-                const std::vector<double> below = lowpassZeroPhase(low, fs, s.highPass_hz, order);
-                for (std::size_t k = 0; k < n; ++k) low[k] -= below[k];
-            }
+            low = bandPassLow(std::move(low), s, fs, order);
         }
         std::vector<std::pair<const std::vector<double>*, const std::vector<double>*>> bands;
         for (std::size_t band : s.envelopes)
@@ -131,6 +137,25 @@ double signatureResidualRms(const DiagnosisData& data, const ResolvedSignature& 
     }
     if (count == 0) throw ComputationError("signature residual: no sample in its window");
     return std::sqrt(sum / static_cast<double>(count));
+}
+
+std::vector<double> signatureLevel(const DiagnosisData& data, const ResolvedSignature& s, const BandSplit& bands) {
+    const double fs = 1.0 / data.average.sampleStep();
+    std::vector<double> sum(data.end - data.begin, 0.0);
+    for (const std::string& name : s.channels) {
+        std::vector<double> low;
+        if (s.low) low = bandPassLow(bands.low.get(name).values, s, fs, data.split.order);
+        for (std::size_t k = data.begin; k < data.end; ++k) {
+            double e2 = s.low ? low.at(k) * low.at(k) : 0.0;
+            for (std::size_t band : s.envelopes) {
+                const double e = bands.envelopes[band].get(name).values.at(k);
+                e2 += e * e;
+            }
+            sum[k - data.begin] += e2;
+        }
+    }
+    for (double& v : sum) v = std::sqrt(v / static_cast<double>(s.channels.size()));
+    return sum;
 }
 
 }  // namespace forkbench

@@ -41,4 +41,10 @@ ResolvedSignature resolveSignature(const std::string& id, const ExtensionSignatu
 double signatureResidualRms(const DiagnosisData& data, const ResolvedSignature& signature, const BandSplit& model,
                             const BandSplit& measured);
 
+/// The level of one record inside the signature's band, sample by sample over the compared
+/// window [data.begin, data.end): sqrt of the mean over the signature's channels of the
+/// band-passed low band squared plus the squared envelopes of its high bands, m/s^2 (what
+/// the report plots for the measured, the base and the extended record).
+std::vector<double> signatureLevel(const DiagnosisData& data, const ResolvedSignature& signature, const BandSplit& bands);
+
 }  // namespace forkbench

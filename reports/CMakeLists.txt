@@ -18,6 +18,7 @@ add_library(forkbench_reports
   page_calibration.cpp
   page_calibration_parameters.cpp
   page_diagnosis.cpp
+  page_diagnosis_checks.cpp
   test_report.cpp
   run_job.cpp
 )

@@ -152,6 +152,7 @@ ReportInputs readReportInputs(const std::string& runFolder) {
     in.calibrationHistory = readOptionalCsv(root / "calibrate" / "history.csv");
     if (!in.calibration) in.calibrationAbsence = stepAbsence(in.manifest, "calibrate", "calibrate/calibration.json");
     in.diagnosis = readOptionalJson(root / "diagnose" / "diagnosis.json");
+    in.diagnosisSignature = readOptionalCsv(root / "diagnose" / "signature.csv");
     if (!in.diagnosis) in.diagnosisAbsence = stepAbsence(in.manifest, "diagnose", "diagnose/diagnosis.json");
     return in;
 }

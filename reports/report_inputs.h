@@ -57,6 +57,7 @@ struct ReportInputs {
     std::optional<nlohmann::json> calibration;
     std::optional<CsvTable> calibrationHistory;
     std::optional<nlohmann::json> diagnosis;
+    std::optional<CsvTable> diagnosisSignature;  ///< diagnose/signature.csv
     /// Per optional step, why its page is empty (e.g. "not available in this build").
     std::string calibrationAbsence, diagnosisAbsence, loadsAbsence, calibratedAbsence;
 };

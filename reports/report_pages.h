@@ -76,5 +76,7 @@ void drawCalibrationPage(plot::PdfDocument& doc, const ReportContext& context);
 /// Calibration, second page: the parameters with their 95 % intervals, the objective history.
 void drawCalibrationParametersPage(plot::PdfDocument& doc, const ReportContext& context);
 void drawDiagnosisPage(plot::PdfDocument& doc, const ReportContext& context);
+/// Diagnosis, second page: the signature before and after, the checks, the controls.
+void drawDiagnosisChecksPage(plot::PdfDocument& doc, const ReportContext& context);
 
 }  // namespace forkbench::report

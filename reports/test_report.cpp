@@ -30,7 +30,7 @@ ReportResult writeTestReport(const std::string& runFolder, const std::string& pd
         report::drawTitlePage,   report::drawFlAzPage,       report::drawChannelsPage,
         report::drawSpectraPage, report::drawModesPage,      report::drawLoadsPage,
         report::drawDurabilityPage, report::drawCalibrationPage, report::drawCalibrationParametersPage,
-        report::drawDiagnosisPage};
+        report::drawDiagnosisPage, report::drawDiagnosisChecksPage};
     plot::PdfDocument document(pdfPath);
     for (const PageFunction page : pages) {
         document.beginPage();

@@ -13,11 +13,12 @@
 ///  8 calibration: verdict on held-out data, targets, records before/after, FL hub force
 ///  9 calibration: parameters with their 95 % intervals, objective history
 /// 10 diagnosis: symptoms, ranked candidates, cause, residual, extended parameters
+/// 11 diagnosis checks: the signature before and after, absorbing, the controls
 #include <string>
 
 namespace forkbench {
 
-constexpr int kReportPageCount = 10;
+constexpr int kReportPageCount = 11;
 
 struct ReportOptions {
     /// Who writes the report, printed in every footer: "forkbench <version> (<git revision>)".

@@ -113,8 +113,8 @@ TEST_F(ReportFromRunFolder, HasItsPagesAndTheKeyNumbersOfTheSummary) {
     const ReportResult r = writeTestReport(run().string(), pdf.string());
     ASSERT_TRUE(fs::is_regular_file(pdf));
     EXPECT_FALSE(fs::exists(pdf.string() + ".tmp"));
-    EXPECT_EQ(r.pages, 10);
-    EXPECT_EQ(pdfPageCount(pdf), 10);
+    EXPECT_EQ(r.pages, 11);
+    EXPECT_EQ(pdfPageCount(pdf), 11);
 
     const nlohmann::json s = summary();
     const std::string text = pdfText(pdf);
@@ -134,12 +134,14 @@ TEST_F(ReportFromRunFolder, HasItsPagesAndTheKeyNumbersOfTheSummary) {
     // Each page in its place; the steps that did not run say so.
     const char* const titles[] = {"forkbench virtual test report", "FL_az: measured runs", "Every channel",
                                   "PSD with the modes", "band-passed hubs", "FL hub force", "Durability",
-                                  "Model updating: verdict", "Model updating: parameters", "Diagnosis"};
-    for (int page = 1; page <= 10; ++page)
+                                  "Model updating: verdict", "Model updating: parameters", "Diagnosis",
+                                  "own physics"};
+    for (int page = 1; page <= 11; ++page)
         EXPECT_TRUE(contains(pdfText(pdf, page), titles[page - 1])) << "page " << page << ": " << titles[page - 1];
     EXPECT_TRUE(contains(pdfText(pdf, 8), "Calibration: not run"));
     EXPECT_TRUE(contains(pdfText(pdf, 9), "Calibration: not run"));
     EXPECT_TRUE(contains(pdfText(pdf, 10), "Diagnosis: not run"));
+    EXPECT_TRUE(contains(pdfText(pdf, 11), "Diagnosis: not run"));
     EXPECT_TRUE(contains(pdfText(pdf, 1), "calibration and diagnosis not run"));
 
     // The CSV bundle beside the PDF.
@@ -180,7 +182,10 @@ TEST_F(ReportFromRunFolder, ShowsCalibrationAndDiagnosisFilesWhenTheyExist) {
                    {"symptoms", {{{"name", "burst after the front rebound"}, {"channel", "CH_az"}, {"value", 0.8},
                                   {"unit", "m/s^2"}}}},
                    {"candidates", {{{"id", "rear_backlash"}, {"heldout_residual_gain_pct", 2.5}, {"criterion_name", "aic"},
-                                    {"criterion", 10.0}, {"parameters", {{"gap_m", 0.002}}}},
+                                    {"criterion", 10.0}, {"parameters", {{"gap_m", 0.002}}},
+                                    {"absorbing", {{{"parameter", "rear_backlash.gap_m"}}}},
+                                    {"physical", false},
+                                    {"rejected_because", {"absorbing: rear_backlash.gap_m at its widest"}}},
                                    {{"id", "battery_rattle"}, {"heldout_residual_gain_pct", 12.5},
                                     {"criterion_name", "aic"}, {"criterion", -4.0},
                                     {"parameters", {{"battery_gap_m", 0.003}}}}}},
@@ -188,7 +193,7 @@ TEST_F(ReportFromRunFolder, ShowsCalibrationAndDiagnosisFilesWhenTheyExist) {
                    {"extended", {{"heldout_residual_rms_mps2", 2.1}, {"targets", nlohmann::json::object()}}}});
 
     const fs::path pdf = full / "report.pdf";
-    EXPECT_EQ(writeTestReport(full.string(), pdf.string()).pages, 10);
+    EXPECT_EQ(writeTestReport(full.string(), pdf.string()).pages, 11);
     // The published layout has no record section and no held-out check: the pages say so and
     // still show what the file has.
     const std::string calibration = pdfText(pdf, 8) + pdfText(pdf, 9);
@@ -203,6 +208,11 @@ TEST_F(ReportFromRunFolder, ShowsCalibrationAndDiagnosisFilesWhenTheyExist) {
     EXPECT_TRUE(contains(pdfText(pdf, 1), "Diagnosis names battery_rattle"));
     EXPECT_TRUE(contains(pdfText(pdf, 2), "after updating"));
     EXPECT_FALSE(contains(diagnosis, "Diagnosis: not run"));
+    // The checks page: no signature.csv here, the candidates' checks and reasons all the same.
+    const std::string checks = pdfText(pdf, 11);
+    for (const char* part : {"own physics", "signature.csv is absent", "absorbing: rear_backlash.gap_m at its widest",
+                             "no pool of free base terms"})
+        EXPECT_TRUE(contains(checks, part)) << part;
 }
 
 /// A record-objective calibration.json as calibrate writes it (calibration/record_calibration.cpp
@@ -296,7 +306,7 @@ TEST_F(ReportFromRunFolder, ARecordCalibrationWorseOnHeldOutDataSaysSoInRedWithE
 
     const fs::path pdf = folder / "report.pdf";
     const ReportResult r = writeTestReport(folder.string(), pdf.string());
-    EXPECT_EQ(r.pages, 10);
+    EXPECT_EQ(r.pages, 11);
     EXPECT_TRUE(contains(r.verdict, "worse on held-out data")) << r.verdict;
     EXPECT_TRUE(contains(pdfText(pdf, 1), "worse on held-out data"));
 
