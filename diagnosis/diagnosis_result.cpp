@@ -237,16 +237,19 @@ DiagnosisTotals writeDiagnosisResults(const std::string& outFolder, const Diagno
     int simulated = base.fit.simulated, reused = base.fit.reused;
     long steps = base.fit.steps;
     nlohmann::json timingModels = {{"base", base.wall_s}};
-    for (const Assessment& a : r.candidates) {
-        const fs::path folder = out / "candidates" / a.id;
-        writeJsonFile((folder / "calibration.json").string(), calibrationJson(r, a));
-        writeJsonFile((folder / "vehicle.calibrated.json").string(), modelVehicle(r, a));
-        candidates.push_back(candidateJson(a));
+    auto count = [&](const Assessment& a) {
         evaluations += a.fit.evaluations;
         simulated += a.fit.simulated;
         reused += a.fit.reused;
         steps += a.fit.steps;
         timingModels[a.id] = a.wall_s;
+    };
+    for (const Assessment& a : r.candidates) {
+        const fs::path folder = out / "candidates" / a.id;
+        writeJsonFile((folder / "calibration.json").string(), calibrationJson(r, a));
+        writeJsonFile((folder / "vehicle.calibrated.json").string(), modelVehicle(r, a));
+        candidates.push_back(candidateJson(a));
+        count(a);
     }
     nlohmann::json controls = nlohmann::json::array();
     for (const Assessment& a : r.controls) {
@@ -263,11 +266,7 @@ DiagnosisTotals writeDiagnosisResults(const std::string& outFolder, const Diagno
                             {"heldout_residual_gain_pct", a.gain_pct},
                             {"criterion", a.criterion},
                             {"evaluations", a.fit.evaluations}});
-        evaluations += a.fit.evaluations;
-        simulated += a.fit.simulated;
-        reused += a.fit.reused;
-        steps += a.fit.steps;
-        timingModels[a.id] = a.wall_s;
+        count(a);
     }
     nlohmann::json ranking = nlohmann::json::array();
     for (const PoolSensitivity& p : r.poolRanking)

@@ -30,6 +30,11 @@ std::vector<std::string> hubChannels(const std::string& axle, bool vertical, boo
 /// A window at each impact, closing `ringing_s` after that axle's measured flight.
 std::vector<SignatureWindow> bothImpacts(double before_s, double ringing_s);
 
+/// The signature of an effect on the axles' flight (the tyre's load-deflection curve, its
+/// lift-off): the hubs' vertical channels from each impact to 50 ms after that axle's
+/// landing, below kKnockBandFloor_hz (the tyre hop modes lie under it).
+ExtensionSignature flightSignature(std::vector<std::string> effectParameters, const std::string& what);
+
 /// A knock's signature (kKnockBandFloor_hz, model_extension.h): the band from the contact's
 /// stiffness bounds on `mass_kg`, the windows at both impacts, `what` naming the contact.
 ExtensionSignature knockSignature(std::vector<std::string> channels, double kLower, double kUpper, double mass_kg,

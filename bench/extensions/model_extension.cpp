@@ -154,6 +154,18 @@ std::vector<SignatureWindow> bothImpacts(double before_s, double ringing_s) {
             {SignatureAnchor::RearImpact, before_s, ringing_s, false}};
 }
 
+ExtensionSignature flightSignature(std::vector<std::string> effectParameters, const std::string& what) {
+    ExtensionSignature s;
+    s.channels = hubChannels("", true, false);
+    s.windows = bothImpacts(0.02, 0.05);
+    s.low_hz = 0;
+    s.high_hz = kKnockBandFloor_hz;
+    s.effectParameters = std::move(effectParameters);
+    s.why = what + ": the hubs' vertical channels, each impact to 50 ms after its landing, below " +
+            formatSignificant(kKnockBandFloor_hz, 2) + " Hz";
+    return s;
+}
+
 ExtensionSignature knockSignature(std::vector<std::string> channels, double kLower, double kUpper, double mass_kg,
                                   std::vector<std::string> effectParameters, const std::string& what) {
     ExtensionSignature s;

@@ -29,18 +29,8 @@ public:
         return {};
     }
     ExtensionSignature signature(const VehicleSpec&, const TestDefinition&) const override {
-        // The load-deflection curve sets the impact pulses' heights and how long an axle
-        // flies: the hubs' vertical channels at each impact until just after its landing,
-        // below the knocks' band (the tyre's own hop modes lie under it).
-        ExtensionSignature s;
-        s.channels = hubChannels("", true, false);
-        s.windows = bothImpacts(0.02, 0.05);
-        s.low_hz = 0;
-        s.high_hz = kKnockBandFloor_hz;
-        s.effectParameters = {"exponent"};
-        s.why = "the tyre's load-deflection curve: pulse heights and flight times on the hubs' vertical channels, "
-                "each impact to 50 ms after its landing, below " + formatSignificant(kKnockBandFloor_hz, 2) + " Hz";
-        return s;
+        // The load-deflection curve sets the impact pulses' heights and how long an axle flies.
+        return flightSignature({"exponent"}, "the tyre's load-deflection curve: pulse heights and flight times");
     }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         const double m = v.at("exponent");

@@ -20,16 +20,8 @@ public:
     void apply(VehicleSpec& spec, const std::map<std::string, double>&) const override { spec.excitation = Excitation::Contact; }
     /// Only a base model with imposed excitation lacks lift-off.
     ExtensionSignature signature(const VehicleSpec&, const TestDefinition&) const override {
-        // A tyre that can leave the road lets the axle fly: the hubs' vertical channels from
-        // each impact until just after the landing, below the knocks' band.
-        ExtensionSignature s;
-        s.channels = hubChannels("", true, false);
-        s.windows = bothImpacts(0.02, 0.05);
-        s.low_hz = 0;
-        s.high_hz = kKnockBandFloor_hz;
-        s.why = "the axles' flight: the hubs' vertical channels, each impact to 50 ms after its landing, below " +
-                formatSignificant(kKnockBandFloor_hz, 2) + " Hz";
-        return s;
+        // A tyre that can leave the road lets the axle fly.
+        return flightSignature({}, "the axles' flight");
     }
     std::optional<std::string> whyNotApplicable(const VehicleSpec& base, const TestDefinition&) const override {
         if (base.excitation == Excitation::Imposed) return std::nullopt;
