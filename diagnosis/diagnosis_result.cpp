@@ -292,7 +292,8 @@ DiagnosisTotals writeDiagnosisResults(const std::string& outFolder, const Diagno
         {"signature_plot", writeSignatureSeries(out, r)},
         {"candidates", candidates},
         {"controls",
-         {{"rule", "per number k of added parameters among the candidates, the base model with the k pool terms "
+         {{"rule", "per number k of added parameters among the contenders (candidates passing every other test), "
+                   "the base model with the k pool terms "
                    "whose quarter-unit probe from the base fit changes the held-out mean square residual most, "
                    "fitted and held out like a candidate"},
           {"pool_ranking", ranking},

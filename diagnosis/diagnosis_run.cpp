@@ -199,24 +199,36 @@ void scoreAgainstBase(const Assessment& base, Assessment& a, double nEff) {
     a.runs = compareHeldoutRuns(base.runMs, a.runMs);
 }
 
-Judgement judge(const Assessment& base, std::vector<Assessment>& done, std::vector<Assessment>& controls,
-                const DiagnosisData& data, double nEff, const Say& say) {
-    Judgement j;
-    j.tCritical = perRunTCritical(data.heldoutRuns.size(), done.size(), kS.falseAlarm);
-    for (Assessment& c : controls) scoreAgainstBase(base, c, nEff);
+/// The candidates' criterion, gain, per-run test, significance and checks against
+/// `controls` (none yet: the signature and absorbing checks only).
+Verdict scoreCandidates(const Assessment& base, std::vector<Assessment>& done, const std::vector<Assessment>& controls,
+                        const DiagnosisData& data, double nEff, double tCritical) {
     checkPhysics(base, done, controls, data);
     std::vector<VerdictNumbers> numbers;
     for (Assessment& a : done) {
         scoreAgainstBase(base, a, nEff);
         numbers.push_back({a.criterion, a.gain_pct, a.runs.t, a.checks.pass()});
     }
-    const Verdict v = chooseVerdict(base.criterion, numbers, {kS.minimumGain_pct, j.tCritical});
+    const Verdict v = chooseVerdict(base.criterion, numbers, {kS.minimumGain_pct, tCritical});
+    for (std::size_t i = 0; i < done.size(); ++i) done[i].significant = v.significant[i];
+    return v;
+}
+
+double tCriticalFor(const DiagnosisData& data, std::size_t candidates) {
+    return perRunTCritical(data.heldoutRuns.size(), candidates, kS.falseAlarm);
+}
+
+Judgement judge(const Assessment& base, std::vector<Assessment>& done, std::vector<Assessment>& controls,
+                const DiagnosisData& data, double nEff, const Say& say) {
+    Judgement j;
+    j.tCritical = tCriticalFor(data, done.size());
+    for (Assessment& c : controls) scoreAgainstBase(base, c, nEff);
+    const Verdict v = scoreCandidates(base, done, controls, data, nEff, j.tCritical);
     for (const Assessment& c : controls)
         say(c.id + " (" + std::to_string(c.model->addedParameterCount()) + " free base terms): held-out gain " +
             numberText(c.gain_pct) + " %, BIC " + criterionText(c.criterion));
     for (std::size_t i = 0; i < done.size(); ++i) {
-        Assessment& a = done[i];
-        a.significant = v.significant[i];
+        const Assessment& a = done[i];
         std::string checks;
         for (const std::string& r : a.checks.reasons()) checks += "; " + r;
         say("candidate " + a.id + ": held-out gain " + numberText(a.gain_pct) + " %, in its signature " +
@@ -229,7 +241,13 @@ Judgement judge(const Assessment& base, std::vector<Assessment>& done, std::vect
     return j;
 }
 
-/// The controls: for every number of added parameters among the candidates, the base model
+/// Significant, below the base model's criterion, its signature fell, nothing absorbing:
+/// everything but the control (the candidates scored, scoreCandidates).
+bool isContender(const Assessment& base, const Assessment& a) {
+    return a.significant && a.criterion < base.criterion && a.checks.signature.fell() && a.checks.absorbing.empty();
+}
+
+/// The controls: for every number of added parameters among the contenders, the base model
 /// with that many pool terms free (diagnosis_control.h), fitted like a candidate.
 struct Controls {
     CalibrationSpec pool;
@@ -243,11 +261,17 @@ Controls buildControls(const DiagnosisInputs& in, const CalibrationSpec& spec, c
                        const DiagnosisRunOptions& o, const Say& say) {
     Controls c;
     c.pool = controlPool(spec, map, in.calibration, o.vehicleFile, base.model->vehicle(base.fit.physical));
+    // A control decides only between a candidate that passes every other test and the
+    // verdict: only their numbers of added parameters need one.
     std::set<int> ks;
     for (const Assessment& a : done)
-        if (a.model->addedParameterCount() > 0) ks.insert(a.model->addedParameterCount());
-    if (c.pool.parameters.empty() || ks.empty()) {
-        say("control: no pool of free base terms" + std::string(c.pool.parameters.empty() ? "" : " needed"));
+        if (a.model->addedParameterCount() > 0 && isContender(base, a)) ks.insert(a.model->addedParameterCount());
+    if (c.pool.parameters.empty()) {
+        say("control: no pool of free base terms");
+        return c;
+    }
+    if (ks.empty()) {
+        say("control: not needed, no candidate passes the other tests");
         return c;
     }
     const std::vector<double> warm(base.fit.physical.begin(), base.fit.physical.begin() + static_cast<long>(map.size()));
@@ -329,7 +353,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         selectCandidates(in.vehicle, data, map, warm, say), data,
         [&](const std::string& id) { return fitOptions(out / "candidates" / id); }, stepBudget, o.jobs, say);
 
-    // 3. The controls: as many free base terms as each candidate adds, fitted alike.
+    // 3. The controls: as many free base terms as each contender adds, fitted alike.
+    scoreCandidates(base, done, {}, data, nEff, tCriticalFor(data, done.size()));
     Controls controls = buildControls(in, spec, map, base, done, stepBudget, o, say);
     controls.models = fitCandidates(
         std::move(controls.models), data,

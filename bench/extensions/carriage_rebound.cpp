@@ -31,8 +31,10 @@ public:
         const ExtensionParameter k = parameters()[0];
         std::vector<std::string> channels = hubChannels("F", true, true);
         channels.push_back("CH_az");
+        // The strap's lower bound is the free carriage, the effect itself, not an absorbing
+        // end: only the stop's soft end (a carriage on a 1.5 Hz spring) is watched.
         return knockSignature(channels, k.lower, k.upper, assemblyMass_kg(base, "carriage"),
-                              {"support_stiffness_N_per_m", "strap_preload_N"}, "the carriage and forks on the mast stop");
+                              {"support_stiffness_N_per_m"}, "the carriage and forks on the mast stop");
     }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         JointSpec& mount = jointOf(spec, "carriage", id());
