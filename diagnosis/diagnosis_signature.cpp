@@ -50,7 +50,7 @@ ResolvedSignature resolveSignature(const std::string& id, const ExtensionSignatu
 
     // Windows: sample ranges inside the compared window [begin, end).
     const std::vector<double>& t = data.average.time_s;
-    const double windowBegin_s = t[data.begin], windowEnd_s = t[data.end - 1];
+    const double windowEnd_s = t[data.end - 1];
     const double tf = data.windows.frontImpact_s, tr = data.windows.rearImpact_s;
     std::vector<std::pair<std::size_t, std::size_t>> spans;
     auto sampleAt = [&](double time_s) {

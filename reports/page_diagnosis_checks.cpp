@@ -65,10 +65,10 @@ double drawSignaturePlot(PdfDocument& doc, const ReportContext& c, const json& d
     axes.line(t, m, {Colour::Black, 0.6, 1});
     axes.line(t, b, {Colour::Blue, 0.6, 1});
     axes.line(t, e, {Colour::Red, 0.6, 1});
-    axes.legend({{LegendEntry::Kind::Line, "measured (held-out even runs)", {Colour::Black, 0.6, 1}},
-                 {LegendEntry::Kind::Line, "base model", {Colour::Blue, 0.6, 1}},
-                 {LegendEntry::Kind::Line, "with " + model, {Colour::Red, 0.6, 1}},
-                 {LegendEntry::Kind::Swatch, "signature windows", {}, Colour::ShadeOrange}},
+    axes.legend({LegendEntry::line("measured (held-out even runs)", {Colour::Black, 0.6, 1}),
+                 LegendEntry::line("base model", {Colour::Blue, 0.6, 1}),
+                 LegendEntry::line("with " + model, {Colour::Red, 0.6, 1}),
+                 LegendEntry::swatch("signature windows", Colour::ShadeOrange)},
                 LegendPlace::InsideTopRight);
     return box.bottom - 10;
 }
