@@ -165,8 +165,18 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     std::vector<State> restartPoints{placed};
     double previousGap = -frontObstaclePenetration(model, placed);
     double contact = -1;
-    for (long k = 1; contact < 0; ++k) {
-        const double t = tPlace + static_cast<double>(k) * dt;
+    // Far from the obstacle the probe strides from restart point to restart point: every
+    // report costs the integrator a full realization, while its internal steps do not depend
+    // on the report times (but the first, see below), so the skipped samples change nothing:
+    // the kept states and the samples around the contact are the same as sample by sample. It goes sample by sample
+    // once the gap is within reach of a few strides at a generous closing speed.
+    const double strideGap_m = 3.0 * (1.5 * V + 0.5) * static_cast<double>(keepEvery) * dt;
+    for (long k = 0; contact < 0;) {
+        // The first report is the next sample either way: CPodes sizes its first step by it.
+        const long next = k > 0 && previousGap > strideGap_m ? (k / keepEvery + 1) * keepEvery : k + 1;
+        const double tPrevious = tPlace + static_cast<double>(k) * dt;
+        const double t = tPlace + static_cast<double>(next) * dt;
+        k = next;
         if (t > latest)
             throw ComputationError("the front tyres did not touch the obstacle by t = " + std::to_string(latest) +
                                    " s (expected near " + std::to_string(t0 + test.front_impact_time_s) +
@@ -175,7 +185,7 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
         const State& sample = integ->getState();
         model.system().realize(sample, Stage::Position);
         const double gap = -frontObstaclePenetration(model, sample);
-        if (gap <= 0) contact = t - dt * (-gap) / (previousGap - gap);  // linear in the gap
+        if (gap <= 0) contact = t - (t - tPrevious) * (-gap) / (previousGap - gap);  // linear in the gap
         previousGap = gap;
         if (k % keepEvery == 0) restartPoints.push_back(sample);
     }

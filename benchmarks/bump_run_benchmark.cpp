@@ -2,7 +2,10 @@
 // span: run-up and record) as the median of N runs, and the pk1 difference to a
 // tight-tolerance reference run (accuracy 1e-6, maximum step 0.25 ms).
 //
-//   ./build/benchmarks/bump_run_benchmark [vehicle.json] [test folder] [runs]
+//   ./build/benchmarks/bump_run_benchmark [vehicle.json] [test folder] [runs] [--no-reference]
+//
+// --no-reference skips the tight run (for profiling the timed runs alone, e.g. under
+// valgrind --tool=callgrind with runs = 1).
 #include "measurement/simulation.h"
 #include "common/stopwatch.h"
 
@@ -15,7 +18,8 @@ int main(int argc, char** argv) {
     using namespace forkbench;
     const std::string vehicleFile = argc > 1 ? argv[1] : "data/vehicles/traigo80/vehicle.json";
     const std::string testDir = argc > 2 ? argv[2] : "data/tests/traigo80-bump-11kmh";
-    const int runs = argc > 3 ? std::stoi(argv[3]) : 5;
+    const int runs = argc > 3 ? std::stoi(argv[3]) : 3;
+    const bool withReference = !(argc > 4 && std::string(argv[4]) == "--no-reference");
     const VehicleSpec vehicle = readVehicleSpec(vehicleFile);
     const TestDefinition test = readTestDefinition(testDir);
     SimulationOptions options;
@@ -34,14 +38,20 @@ int main(int argc, char** argv) {
     std::sort(ratios.begin(), ratios.end());
     const double median = ratios[ratios.size() / 2];
 
+    if (!withReference) {
+        std::printf("median %.3f s wall per simulated second (goal 0.1); pk1 %.4f, pk2 %.4f m/s^2 (no reference run)\n",
+                    median, last.pk1.value_mps2, last.pk2.value_mps2);
+        return 0;
+    }
     VehicleSpec tight = vehicle;
     tight.solver.accuracy = 1e-6;
     tight.solver.max_step_s = 2.5e-4;
     const SimulationOutcome reference = simulateBumpTest(tight, test, options);
     const double pk1Error = 100.0 * (last.pk1.value_mps2 - reference.pk1.value_mps2) / reference.pk1.value_mps2;
-    std::printf("median %.3f s wall per simulated second (target 0.25, goal 0.1); pk1 %.4f vs reference %.4f m/s^2 "
-                "(%+.3f %%, target within 1 %%); pk2 %.4f vs %.4f\n",
+    std::printf("median %.3f s wall per simulated second (goal 0.1); pk1 %.4f vs reference %.4f m/s^2 "
+                "(%+.3f %%, target within 1 %%); pk2 %.4f vs %.4f (%+.3f %%)\n",
                 median, last.pk1.value_mps2, reference.pk1.value_mps2, pk1Error, last.pk2.value_mps2,
-                reference.pk2.value_mps2);
+                reference.pk2.value_mps2,
+                100.0 * (last.pk2.value_mps2 - reference.pk2.value_mps2) / reference.pk2.value_mps2);
     return 0;
 }
