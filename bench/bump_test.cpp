@@ -211,17 +211,22 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     TimeHistory rawChannels, rawLoads;
     sensors.addChannels(rawChannels);
     loads.addChannels(rawLoads);
+    for (TimeHistory* h : {&rawChannels, &rawLoads}) {  // no reallocation while recording
+        h->time_s.reserve(static_cast<std::size_t>(total));
+        for (Channel& c : h->channels) c.values.reserve(static_cast<std::size_t>(total));
+    }
     say("record");
     for (long k = 0; k < total; ++k) {
         const double t = recordStart + static_cast<double>(k - pad) * dt;
         advanceTo(stepper, *integ, t, options.maxSteps);
         const State& sample = integ->getState();  // realized in place: a copy costs as much as a step
         model.system().realize(sample, Stage::Acceleration);
-        checkSane(model, sample, model.contacts().calcContacts(sample));
+        const std::vector<TyreContactSample> contacts = model.contacts().calcContacts(sample);
+        checkSane(model, sample, contacts);
         rawChannels.time_s.push_back(t);
         rawLoads.time_s.push_back(t);
         sensors.appendSample(sample, rawChannels);
-        loads.appendSample(sample, rawLoads);
+        loads.appendSample(sample, contacts, rawLoads);
         if (options.onSample) options.onSample(sample);
         if (k % static_cast<long>(fs / 2) == 0)
             say("recorded " + std::to_string(static_cast<int>(100.0 * k / total)) + " %");

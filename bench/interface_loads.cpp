@@ -90,6 +90,11 @@ void InterfaceLoads::addChannels(TimeHistory& h) const {
 }
 
 void InterfaceLoads::appendSample(const State& s, TimeHistory& h) const {
+    appendSample(s, model_.contacts().calcContacts(s), h);
+}
+
+void InterfaceLoads::appendSample(const State& s, const std::vector<TyreContactSample>& contacts,
+                                  TimeHistory& h) const {
     const std::vector<InterfaceLoad> loads = calcLoads(s);
     std::size_t column = 0;
     auto put = [&](double v) { h.channels[column++].values.push_back(v); };
@@ -106,7 +111,7 @@ void InterfaceLoads::appendSample(const State& s, TimeHistory& h) const {
         if (!l.childFrameName.empty()) put(putIn(l.child, l));
     for (const auto& l : loads)
         if (!l.name.empty()) putIn(l.parent, l);
-    for (const auto& c : model_.contacts().calcContacts(s))
+    for (const auto& c : contacts)
         for (const ContactSample* k : {&c.ground, &c.obstacle}) {
             put(k->normalForce_N);
             put(k->tangentialForce_N);

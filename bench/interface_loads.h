@@ -42,6 +42,9 @@ public:
     void addChannels(TimeHistory& history) const;
     /// Appends one sample of every channel. Needs Stage::Acceleration.
     void appendSample(const SimTK::State& state, TimeHistory& history) const;
+    /// The same with the tyre contacts of this state already at hand (calcContacts).
+    void appendSample(const SimTK::State& state, const std::vector<TyreContactSample>& contacts,
+                      TimeHistory& history) const;
 
 private:
     const ForkliftModel& model_;
