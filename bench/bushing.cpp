@@ -110,10 +110,12 @@ BushingForce::BushingForce(const MobilizedBody& parent, const Transform& X_PA, c
     : parent_(parent), X_PA_(X_PA), child_(child), X_CB_(X_CB), law_(std::move(law)) {}
 
 BushingSample BushingForce::calcSample(const State& state) const {
+    return calcSample(state, parent_.getBodyTransform(state), child_.getBodyTransform(state));
+}
+
+BushingSample BushingForce::calcSample(const State& state, const Transform& X_GP, const Transform& X_GC) const {
     // One cache read per body (Simbody's getters are costly); station kinematics by hand.
     BushingSample s;
-    const Transform& X_GP = parent_.getBodyTransform(state);
-    const Transform& X_GC = child_.getBodyTransform(state);
     const SpatialVec& V_GP = parent_.getBodyVelocity(state);
     const SpatialVec& V_GC = child_.getBodyVelocity(state);
     const Transform X_GA = X_GP * X_PA_;
@@ -136,13 +138,15 @@ BushingSample BushingForce::calcSample(const State& state) const {
 }
 
 void BushingForce::calcForce(const State& state, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const {
-    const BushingSample s = calcSample(state);
+    const Transform& X_GP = parent_.getBodyTransform(state);
+    const Transform& X_GC = child_.getBodyTransform(state);
+    const BushingSample s = calcSample(state, X_GP, X_GC);
     const Vec3 f_G = s.R_GA * s.load.force_A;
     const Vec3 m_G = s.R_GA * s.load.moment_A;
     // Spatial forces about each body origin, in Ground; the parent gets the reaction at
     // the same point in space.
-    const Vec3 fromChild = s.point_G - child_.getBodyTransform(state).p();
-    const Vec3 fromParent = s.point_G - parent_.getBodyTransform(state).p();
+    const Vec3 fromChild = s.point_G - X_GC.p();
+    const Vec3 fromParent = s.point_G - X_GP.p();
     bodyForces[child_.getMobilizedBodyIndex()] += SpatialVec(m_G + cross(fromChild, f_G), f_G);
     bodyForces[parent_.getMobilizedBodyIndex()] -= SpatialVec(m_G + cross(fromParent, f_G), f_G);
 }

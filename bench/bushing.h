@@ -86,6 +86,10 @@ public:
     bool dependsOnlyOnPositions() const override { return false; }
 
 private:
+    /// calcSample with the two bodies' transforms already read from the state cache.
+    BushingSample calcSample(const SimTK::State& state, const SimTK::Transform& X_GP,
+                             const SimTK::Transform& X_GC) const;
+
     const SimTK::MobilizedBody& parent_;
     SimTK::Transform X_PA_;
     const SimTK::MobilizedBody& child_;

@@ -102,7 +102,7 @@ double TyreContactForce::getObstacleOffset(const State& state) const {
     return Value<Real>::downcast(state.getDiscreteVariable(subsystem_, offsetIndex_));
 }
 
-ContactSample TyreContactForce::evaluate(const MobilizedBody& wheel, const Vec3& centreVelocity_G,
+ContactSample TyreContactForce::evaluate(const WheelKinematics& wheel, const Vec3& centreVelocity_G,
                                          const ProfileContact& g, const ContactLawSpec& law, double y_G,
                                          ZIndex bristles, const State& state) const {
     ContactSample c;
@@ -115,8 +115,7 @@ ContactSample TyreContactForce::evaluate(const MobilizedBody& wheel, const Vec3&
         return c;
     }
     // Velocity of the wheel's material point now at the contact point (includes spin).
-    const Vec3 station_B = wheel.findStationAtGroundPoint(state, c.point_G);
-    const Vec3 v = wheel.findStationVelocityInGround(state, station_B);
+    const Vec3 v = wheel.pointVelocity(c.point_G);
     // d/dt |c - P| = n . v_c for a fixed surface (face or edge alike).
     const double penetrationRate = -dot(centreVelocity_G, n);
     c.normalForce_N = calcNormalForce(law, g.penetration_m, penetrationRate);
@@ -131,7 +130,7 @@ double TyreContactForce::calcObstaclePenetration(const State& state, std::size_t
     return obstacle_.shifted(getObstacleOffset(state)).calcCircleContact({c_G[0], c_G[2]}, tyre.radius_m).penetration_m;
 }
 
-ContactSample TyreContactForce::evaluateImposed(const MobilizedBody& wheel, const TyreGeometry& tyre, const Vec3& c_G,
+ContactSample TyreContactForce::evaluateImposed(const WheelKinematics& wheel, const TyreGeometry& tyre, const Vec3& c_G,
                                                const Vec3& cv_G, const ObstacleProfile& obstacle,
                                                ZIndex bristles, const State& state) const {
     ContactSample c;
@@ -143,7 +142,7 @@ ContactSample TyreContactForce::evaluateImposed(const MobilizedBody& wheel, cons
     // Bilateral: it pulls as well as pushes, so the wheel follows the road (no lift-off).
     c.normalForce_N = tyre.imposedLoad_N + tyre.imposedStiffness_N_per_m * (c.penetration_m - tyre.imposedDeflection_m) +
                       imposedDamping_N_s_per_m(tyre.ground) * rate;
-    const Vec3 v = wheel.findStationVelocityInGround(state, wheel.findStationAtGroundPoint(state, c.point_G));
+    const Vec3 v = wheel.pointVelocity(c.point_G);
     c.force_G = Vec3(0, 0, c.normalForce_N);
     addFriction(tyre.ground, Vec3(v[0], v[1], 0), Vec3(1, 0, 0), std::max(0.0, c.normalForce_N), bristles, state, c);
     return c;
@@ -154,9 +153,10 @@ std::vector<TyreContactSample> TyreContactForce::calcContacts(const State& state
     std::vector<TyreContactSample> out(tyres_.size());
     for (std::size_t i = 0; i < tyres_.size(); ++i) {
         const TyreGeometry& tyre = tyres_[i];
-        const MobilizedBody& wheel = matter_.getMobilizedBody(tyre.wheel);
-        const Vec3 c_G = wheel.findStationLocationInGround(state, tyre.centre_B);
-        const Vec3 cv_G = wheel.findStationVelocityInGround(state, tyre.centre_B);
+        const MobilizedBody& body = matter_.getMobilizedBody(tyre.wheel);
+        const WheelKinematics wheel{body.getBodyTransform(state), body.getBodyVelocity(state)};
+        const Vec3 c_G = wheel.X_GB * tyre.centre_B;
+        const Vec3 cv_G = wheel.stationVelocity(tyre.centre_B);
         if (tyre.imposed) {
             out[i].ground = evaluateImposed(wheel, tyre, c_G, cv_G, obstacle, groundBristles_[i], state);
             continue;
@@ -175,10 +175,13 @@ void TyreContactForce::calcForce(const State& state, Vector_<SpatialVec>& bodyFo
     const std::vector<TyreContactSample> contacts = calcContacts(state);
     for (std::size_t i = 0; i < tyres_.size(); ++i) {
         const MobilizedBody& wheel = matter_.getMobilizedBody(tyres_[i].wheel);
+        const Transform& X_GB = wheel.getBodyTransform(state);
+        SpatialVec& F_GB = bodyForces[tyres_[i].wheel];
         for (const ContactSample* c : {&contacts[i].ground, &contacts[i].obstacle}) {
             if (c->normalForce_N == 0) continue;
-            const Vec3 station_B = wheel.findStationAtGroundPoint(state, c->point_G);
-            wheel.applyForceToBodyPoint(state, station_B, c->force_G, bodyForces);
+            // MobilizedBody::applyForceToBodyPoint at the wheel's material point there.
+            const Vec3 station_B = ~X_GB * c->point_G;
+            F_GB += SpatialVec((X_GB.R() * station_B) % c->force_G, c->force_G);
         }
     }
 }

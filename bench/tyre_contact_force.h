@@ -78,11 +78,22 @@ public:
     void realizeDynamics(const SimTK::State& state) const override;
 
 private:
-    ContactSample evaluateImposed(const SimTK::MobilizedBody& wheel, const TyreGeometry& tyre,
+    /// The wheel body's pose and velocity, read from the state cache once per tyre (each
+    /// MobilizedBody getter is a checked cache lookup); station kinematics by hand, the
+    /// same arithmetic as MobilizedBody's find* helpers.
+    struct WheelKinematics {
+        const SimTK::Transform& X_GB;
+        const SimTK::SpatialVec& V_GB;
+        SimTK::Vec3 stationVelocity(const SimTK::Vec3& station_B) const {
+            return V_GB[1] + V_GB[0] % (X_GB.R() * station_B);
+        }
+        SimTK::Vec3 pointVelocity(const SimTK::Vec3& point_G) const { return stationVelocity(~X_GB * point_G); }
+    };
+    ContactSample evaluateImposed(const WheelKinematics& wheel, const TyreGeometry& tyre,
                                   const SimTK::Vec3& centre_G, const SimTK::Vec3& centreVelocity_G,
                                   const ObstacleProfile& obstacle, SimTK::ZIndex bristles,
                                   const SimTK::State& state) const;
-    ContactSample evaluate(const SimTK::MobilizedBody& wheel, const SimTK::Vec3& centreVelocity_G,
+    ContactSample evaluate(const WheelKinematics& wheel, const SimTK::Vec3& centreVelocity_G,
                            const ProfileContact& geometry, const ContactLawSpec& law, double y_G,
                            SimTK::ZIndex bristles, const SimTK::State& state) const;
     /// Friction of a pressed contact from the slip velocity of the tread (in the tangent
