@@ -213,6 +213,22 @@ TEST_F(ReportFromRunFolder, ShowsCalibrationAndDiagnosisFilesWhenTheyExist) {
     for (const char* part : {"own physics", "signature.csv is absent", "absorbing: rear_backlash.gap_m at its widest",
                              "no pool of free base terms"})
         EXPECT_TRUE(contains(checks, part)) << part;
+
+    // With the signature series the page plots it, titled by the named cause and its band.
+    nlohmann::json withPlot = readJsonFile((full / "diagnose" / "diagnosis.json").string());
+    withPlot["signature_plot"] = {{"file", "signature.csv"}, {"model", "battery_rattle"}, {"named", true},
+                                  {"band", "40-285 Hz"}, {"channels", {"CH_az", "SE_az"}}};
+    writeJsonFile((full / "diagnose" / "diagnosis.json").string(), withPlot);
+    std::string csv = "time_s,measured_heldout [m/s^2],base [m/s^2],extended [m/s^2],in_signature\n";
+    for (int k = 0; k < 200; ++k)
+        csv += std::to_string(0.7 + 0.005 * k) + "," + std::to_string(0.1 + 0.01 * (k % 7)) + ",0.05," +
+               std::to_string(0.09 + 0.01 * (k % 5)) + "," + (k > 20 && k < 120 ? "1" : "0") + "\n";
+    writeFileAtomically((full / "diagnose" / "signature.csv").string(), csv);
+    EXPECT_EQ(writeTestReport(full.string(), pdf.string()).pages, 11);
+    const std::string plotted = pdfText(pdf, 11);
+    for (const char* part : {"Named cause battery_rattle: its signature", "40-285 Hz", "signature windows"})
+        EXPECT_TRUE(contains(plotted, part)) << part;
+    EXPECT_FALSE(contains(plotted, "signature.csv is absent"));
 }
 
 /// A record-objective calibration.json as calibrate writes it (calibration/record_calibration.cpp
