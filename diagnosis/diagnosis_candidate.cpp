@@ -28,7 +28,7 @@ CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& base
         baseMap.coordinates(warmStart, LinearScaling::QuarterRange, warm ? kDiagnosisSettings.warmBaseUnit : 1.0);
     const std::size_t firstAdded = baseMap.size() - std::min(addedFromMap, baseMap.size());
     const std::vector<ParameterCoordinate> addedCoordinates =
-        baseMap.coordinates(warmStart, LinearScaling::QuarterRange, 1.0);
+        addedFromMap > 0 ? baseMap.coordinates(warmStart, LinearScaling::QuarterRange, 1.0) : coordinates_;
     for (std::size_t i = 0; i < baseMap.size(); ++i) {
         const BoundParameter& b = baseMap.parameters()[i];
         DiagnosisParameter p;

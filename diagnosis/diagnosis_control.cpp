@@ -38,7 +38,7 @@ CalibrationSpec withParameters(const CalibrationSpec& base, const std::vector<Pa
 
 }  // namespace
 
-CalibrationSpec controlPool(const CalibrationSpec& base, const ParameterMap& baseMap,
+CalibrationSpec controlPool(const ParameterMap& baseMap,
                             const std::optional<VehicleCalibrationRecord>& record, const std::string& vehicleFile,
                             const VehicleSpec& vehicle) {
     CalibrationSpec candidates;
@@ -59,7 +59,6 @@ CalibrationSpec controlPool(const CalibrationSpec& base, const ParameterMap& bas
         if (!taken.insert(termKey(b)).second) continue;
         pool.parameters.push_back(absolute(candidates.parameters[i], b));
     }
-    (void)base;
     return pool;
 }
 

@@ -23,9 +23,9 @@
 
 namespace forkbench {
 
-/// The pool's parameters (absolute bounds), those already in `base` left out.
+/// The pool's parameters (absolute bounds), those `baseMap` fits already left out.
 /// @throws InputError as the calibration spec readers.
-CalibrationSpec controlPool(const CalibrationSpec& base, const ParameterMap& baseMap,
+CalibrationSpec controlPool(const ParameterMap& baseMap,
                             const std::optional<VehicleCalibrationRecord>& record, const std::string& vehicleFile,
                             const VehicleSpec& vehicle);
 

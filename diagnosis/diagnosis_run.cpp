@@ -20,7 +20,6 @@
 #include <cmath>
 #include <deque>
 #include <exception>
-#include <map>
 #include <set>
 #include <filesystem>
 #include <functional>
@@ -160,9 +159,8 @@ nlohmann::json baseVehicleJson(const DiagnosisRunOptions& o, const DiagnosisInpu
     return j;
 }
 
-/// The signature, absorbing and control checks of each candidate (diagnosis_physics_checks.h).
-void checkPhysics(const Assessment& base, std::vector<Assessment>& done, const std::vector<Assessment>& controls,
-                  const DiagnosisData& data) {
+/// The signature and absorbing checks of each candidate (diagnosis_physics_checks.h).
+void checkSignatures(const Assessment& base, std::vector<Assessment>& done, const DiagnosisData& data) {
     for (Assessment& a : done) {
         PhysicsChecks& c = a.checks;
         if (a.signature) {
@@ -174,6 +172,13 @@ void checkPhysics(const Assessment& base, std::vector<Assessment>& done, const s
                                        : 0.0;
             c.absorbing = findAbsorbing(*a.model, a.fit.physical, a.signature->declared.effectParameters);
         }
+    }
+}
+
+/// Each candidate against the control with its number of added parameters, if one was fitted.
+void checkControls(std::vector<Assessment>& done, const std::vector<Assessment>& controls) {
+    for (Assessment& a : done) {
+        PhysicsChecks& c = a.checks;
         const int k = a.model->addedParameterCount();
         for (const Assessment& control : controls)
             if (control.model->addedParameterCount() == k) {
@@ -199,11 +204,9 @@ void scoreAgainstBase(const Assessment& base, Assessment& a, double nEff) {
     a.runs = compareHeldoutRuns(base.runMs, a.runMs);
 }
 
-/// The candidates' criterion, gain, per-run test, significance and checks against
-/// `controls` (none yet: the signature and absorbing checks only).
-Verdict scoreCandidates(const Assessment& base, std::vector<Assessment>& done, const std::vector<Assessment>& controls,
-                        const DiagnosisData& data, double nEff, double tCritical) {
-    checkPhysics(base, done, controls, data);
+/// The candidates' criterion, gain, per-run test and significance, and the verdict from
+/// them and the checks made so far.
+Verdict scoreCandidates(const Assessment& base, std::vector<Assessment>& done, double nEff, double tCritical) {
     std::vector<VerdictNumbers> numbers;
     for (Assessment& a : done) {
         scoreAgainstBase(base, a, nEff);
@@ -223,7 +226,8 @@ Judgement judge(const Assessment& base, std::vector<Assessment>& done, std::vect
     Judgement j;
     j.tCritical = tCriticalFor(data, done.size());
     for (Assessment& c : controls) scoreAgainstBase(base, c, nEff);
-    const Verdict v = scoreCandidates(base, done, controls, data, nEff, j.tCritical);
+    checkControls(done, controls);
+    const Verdict v = scoreCandidates(base, done, nEff, j.tCritical);
     for (const Assessment& c : controls)
         say(c.id + " (" + std::to_string(c.model->addedParameterCount()) + " free base terms): held-out gain " +
             numberText(c.gain_pct) + " %, BIC " + criterionText(c.criterion));
@@ -260,7 +264,7 @@ Controls buildControls(const DiagnosisInputs& in, const CalibrationSpec& spec, c
                        const Assessment& base, const std::vector<Assessment>& done, long stepBudget,
                        const DiagnosisRunOptions& o, const Say& say) {
     Controls c;
-    c.pool = controlPool(spec, map, in.calibration, o.vehicleFile, base.model->vehicle(base.fit.physical));
+    c.pool = controlPool(map, in.calibration, o.vehicleFile, base.model->vehicle(base.fit.physical));
     // A control decides only between a candidate that passes every other test and the
     // verdict: only their numbers of added parameters need one.
     std::set<int> ks;
@@ -354,7 +358,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         [&](const std::string& id) { return fitOptions(out / "candidates" / id); }, stepBudget, o.jobs, say);
 
     // 3. The controls: as many free base terms as each contender adds, fitted alike.
-    scoreCandidates(base, done, {}, data, nEff, tCriticalFor(data, done.size()));
+    checkSignatures(base, done, data);
+    scoreCandidates(base, done, nEff, tCriticalFor(data, done.size()));
     Controls controls = buildControls(in, spec, map, base, done, stepBudget, o, say);
     controls.models = fitCandidates(
         std::move(controls.models), data,

@@ -17,8 +17,7 @@ namespace {
 std::optional<double> flightEnd(const DiagnosisData& data, char axle, double from_s, double until_s) {
     std::optional<double> end;
     for (const std::string& name : data.channels) {
-        if (name.size() != 5 || name[0] != axle || name.substr(2) != "_az" || name == "CH_az" || name == "SE_az")
-            continue;
+        if (!isHubVertical(name) || name[0] != axle) continue;
         const Channel* c = data.average.find(name);
         if (!c) continue;
         for (const FreeFallPlateau& p : findFreeFallPlateaus(data.average.time_s, c->values))

@@ -12,10 +12,6 @@ namespace forkbench {
 namespace {
 constexpr const DiagnosisSettings& kS = kDiagnosisSettings;
 
-bool isHubZ(const std::string& name) {
-    return name.size() == 5 && name.substr(2) == "_az" && name != "CH_az" && name != "SE_az";
-}
-
 double bandRms(const std::vector<double>& x, const std::vector<double>& t, double begin_s, double end_s) {
     double sum = 0;
     std::size_t n = 0;
@@ -69,7 +65,7 @@ std::vector<Symptom> analyseResiduals(const DiagnosisData& d, const TimeHistory&
         out.push_back({"hf_burst_excess_rear", name,
                        bandRms(hm, t, tr, tr + kS.burstSpan_s) - bandRms(hs, t, tr, tr + kS.burstSpan_s), "m/s^2"});
 
-        if (isHubZ(name)) {
+        if (isHubVertical(name)) {
             const auto fm = findFreeFallPlateaus(t, mm);
             const auto fsim = findFreeFallPlateaus(t, s);
             out.push_back({"free_fall_measured_only", name, overlap(fm, fsim), "s"});

@@ -97,14 +97,15 @@ public:
         ExtensionSignature s;
         s.channels = {"CH_az", "RL_az", "RR_az"};
         s.windows = {{SignatureAnchor::FrontImpact, 0.02, 0.0, true}};
+        const double fUpper = contactFrequency_hz(k.upper, J);
         s.low_hz = contactFrequency_hz(k.lower, J);
-        s.high_hz = std::min(contactFrequency_hz(k.upper, J), test.lowpass_hz > 0 ? test.lowpass_hz : INFINITY);
+        s.high_hz = std::min(fUpper, test.lowpass_hz > 0 ? test.lowpass_hz : INFINITY);
         s.effectParameters = {"bending_stiffness_N_m_per_rad"};
         s.why = "the chassis halves (" + formatSignificant(Jf, 3) + " and " + formatSignificant(Jr, 3) +
                 " kg m^2 in pitch about the mid-wheelbase hinge, reduced " + formatSignificant(J, 3) +
                 " kg m^2) on a bending stiffness of " + formatSignificant(k.lower, 2) + " to " +
                 formatSignificant(k.upper, 2) + " N m/rad: a bending line at " + formatSignificant(s.low_hz, 3) +
-                " to " + formatSignificant(contactFrequency_hz(k.upper, J), 3) +
+                " to " + formatSignificant(fUpper, 3) +
                 " Hz on the chassis and the rear hubs, from the first impact to the window's end";
         return s;
     }
