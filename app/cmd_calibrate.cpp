@@ -11,7 +11,7 @@
 namespace forkbench::app {
 
 namespace {
-/// The default signal channels, "FL_az, RL_az, CH_az".
+/// The default signal channels, by role: "{reference}, {rear}, {chassis}".
 std::string defaultSignalChannels() {
     std::string text;
     for (const char* c : kCalibrationSettings.signalChannels) text += std::string(text.empty() ? "" : ", ") + c;

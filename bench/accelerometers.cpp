@@ -26,8 +26,8 @@ void Accelerometers::appendSample(const State& s, TimeHistory& h) const {
         const MobilizedBody& body = model_.matter().getMobilizedBody(sensor.body);
         const Vec3 a_G = body.findStationAccelerationInGround(s, sensor.station_B);
         const Vec3 reading = ~body.getBodyRotation(s) * (a_G - gravity_) - restReading_[i];
-        h.channels[column++].values.push_back(reading[0]);
-        h.channels[column++].values.push_back(reading[2]);
+        h.channels[column++].values.push_back(~sensor.x_B * reading);
+        h.channels[column++].values.push_back(~sensor.z_B * reading);
     }
 }
 

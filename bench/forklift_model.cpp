@@ -196,7 +196,9 @@ const TyreContactForce* addTyreContacts(const SimbodyMatterSubsystem& matter, Ge
 std::vector<ModelSensor> locateSensors(const VehicleSpec& spec, const BodyTree& tree) {
     std::vector<ModelSensor> sensors;
     for (const auto& s : spec.sensors)
-        sensors.push_back({&s, tree.bodies.at(s.body), toVec3(s.location_m) - toVec3(tree.origins.at(s.body))});
+        // Body frames are parallel to the vehicle's at build time, so the axes carry over.
+        sensors.push_back({&s, tree.bodies.at(s.body), toVec3(s.location_m) - toVec3(tree.origins.at(s.body)),
+                           toVec3(s.x_axis), toVec3(s.z_axis)});
     return sensors;
 }
 

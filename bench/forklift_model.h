@@ -33,6 +33,7 @@ struct ModelSensor {
     const SensorSpec* spec = nullptr;
     SimTK::MobilizedBodyIndex body;
     SimTK::Vec3 station_B{0};
+    SimTK::Vec3 x_B{1, 0, 0}, z_B{0, 0, 1};  ///< measuring axes in the body frame
 };
 
 struct ModelStation {

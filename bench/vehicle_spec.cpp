@@ -11,6 +11,7 @@
 #include "common/errors.h"
 #include "common/json_input.h"
 #include "common/named_choice.h"
+#include "common/number_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,6 +44,21 @@ Excitation parseExcitation(const std::string& name) {
 }
 
 namespace {
+
+/// How far from unit length and from a right angle a sensor's axes may be (rounded input).
+constexpr double kSensorAxisTolerance = 1e-6;
+
+/// A sensor axis: a unit vector (within kSensorAxisTolerance), `fallback` when absent.
+Vec3d readSensorAxis(const JsonObject& o, const std::string& key, const Vec3d& fallback) {
+    if (!o.has(key)) return fallback;
+    const Vec3d a = o.getVec3(key);
+    const double norm = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    if (!(std::abs(norm - 1.0) <= kSensorAxisTolerance))
+        throw InputError(o.where(key) + ": length " + formatNumber(norm) +
+                         " (expected a unit vector in vehicle axes, length 1 within " +
+                         formatNumber(kSensorAxisTolerance) + ")");
+    return a;
+}
 
 WheelStationSpec readStation(const JsonObject& o) {
     WheelStationSpec s;
@@ -118,6 +134,12 @@ VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path)
         s.name = o.getString("name");
         s.body = o.getString("body");
         s.location_m = o.getVec3("location_m");
+        s.x_axis = readSensorAxis(o, "x_axis", s.x_axis);
+        s.z_axis = readSensorAxis(o, "z_axis", s.z_axis);
+        const double dot = s.x_axis[0] * s.z_axis[0] + s.x_axis[1] * s.z_axis[1] + s.x_axis[2] * s.z_axis[2];
+        if (std::abs(dot) > kSensorAxisTolerance)
+            throw InputError(o.where("z_axis") + ": the sensor's x_axis and z_axis are not at right angles (cosine " +
+                             formatNumber(dot) + ", expected within " + formatNumber(kSensorAxisTolerance) + " of 0)");
         o.allow("description");
         o.rejectUnknownKeys();
         return s;

@@ -171,6 +171,10 @@ struct SensorSpec {
     std::string name;                   ///< "FL", ..., "CH", "SE"
     std::string body;
     Vec3d location_m{0, 0, 0};
+    /// The accelerometer's measuring axes (its _ax and _az channels) in vehicle axes at rest:
+    /// unit vectors, at right angles; by default the truck's x (forward) and z (up). A sensor
+    /// mounted tilted on its body reads along its own axes.
+    Vec3d x_axis{1, 0, 0}, z_axis{0, 0, 1};
 };
 
 /// How the driven wheels are driven, by the name in the vehicle file: "speed_controller"

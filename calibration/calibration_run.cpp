@@ -172,7 +172,7 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& options) {
     const CalibrationAcceptance& acc = result.acceptance;
     result.warnings = calibrationWarnings(result, tol);
     result.evaluations = static_cast<int>(evaluator.points().size());
-    nlohmann::json resultJson = calibrationJson(result, map, spec, measured);
+    nlohmann::json resultJson = calibrationJson(result, map, problem.spec(), measured);
     // Never better on paper and worse in fact: the held-out record before and after, with the
     // record objective's conditioning, whenever the dataset has runs to hold out.
     std::optional<HeldoutRecordCheck> heldout;

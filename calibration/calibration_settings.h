@@ -71,9 +71,10 @@ struct CalibrationSettings {
     double failurePenalty = 10.0;
 
     // --- The whole-signal objective ---------------------------------------------------------
-    /// The channels: the front-left and rear-left hub and the chassis vertical
+    /// The channels, by their role in the test (common/test_definition.h): the reference
+    /// channel (FL_az), the first rear hub's (RL_az) and the chassis's (CH_az) vertical
     /// accelerations.
-    const char* signalChannels[3] = {"FL_az", "RL_az", "CH_az"};
+    const char* signalChannels[3] = {"{reference}", "{rear}", "{chassis}"};
     /// The window [t_f - 0.05 s, t_r + 0.8 s] around the front (t_f) and rear (t_r)
     /// impacts: from just before the front wheel meets the obstacle to 0.8 s after the rear
     /// wheel does.

@@ -74,6 +74,7 @@ CalibrationProblem::CalibrationProblem(VehicleSpec base, TestDefinition test, Me
     while (signalBegin_ < avg.sampleCount() && avg.time_s[signalBegin_] < signalBegin_s - 1e-6 * step) ++signalBegin_;
     signalEnd_ = signalBegin_;
     while (signalEnd_ < avg.sampleCount() && avg.time_s[signalEnd_] <= signalEnd_s + 1e-6 * step) ++signalEnd_;
+    spec_.signal.channels = resolveChannelRoles(spec_.signal.channels, test_, spec_.file + ": signal.channels");
     const double C = static_cast<double>(spec_.signal.channels.size());
     for (const std::string& name : spec_.signal.channels) {
         const Channel* c = avg.find(name);

@@ -37,7 +37,7 @@ double rmsOf(const std::vector<double>& v) {
 
 RecordFeatures calcRecordFeatures(const TimeHistory& record, const TestDefinition& test, double wheelbase_m) {
     RecordFeatures f;
-    const FeatureDefinition definition;
+    const FeatureDefinition definition = featureDefinitionFor(test);
     const FeatureWindows w =
         calcFeatureWindows(test, wheelbase_m, record.time_s.back() + record.sampleStep(), definition);
     const auto& fl = record.get(definition.peakChannel).values;
@@ -100,7 +100,7 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
     const TimeHistory& avg = split.fitAverage;
     const double step = avg.sampleStep();
     t.windows = calcFeatureWindows(test, wheelbase_m, avg.time_s.back() + step);
-    t.channels = spec.channels;
+    t.channels = resolveChannelRoles(spec.channels, test, "calibration spec record.channels");
     for (const std::string& c : t.channels)
         if (!avg.find(c)) throw InputError(test.folder + "/average.csv: the record objective's channel \"" + c +
                                            "\" is not a column (calibration spec record.channels)");

@@ -27,6 +27,43 @@ std::size_t TestDefinition::sampleCount() const {
     return static_cast<std::size_t>(std::llround(record_length_s * sample_rate_hz));
 }
 
+std::vector<std::string> TestDefinition::hubSensors() const {
+    std::vector<std::string> all = front_sensors;
+    all.insert(all.end(), rear_sensors.begin(), rear_sensors.end());
+    return all;
+}
+
+std::vector<std::string> TestDefinition::verticalChannels(const std::vector<std::string>& sensors) {
+    std::vector<std::string> channels;
+    for (const auto& s : sensors) channels.push_back(s + "_az");
+    return channels;
+}
+
+std::string resolveChannelRole(const std::string& channel, const TestDefinition& test, const std::string& where) {
+    if (channel.empty() || channel.front() != '{') return channel;
+    if (channel == "{reference}") return test.reference_channel;
+    if (channel == "{rear}") return test.rearReferenceChannel();
+    if (channel == "{chassis}") {
+        if (test.chassis_sensor.empty())
+            throw InputError(where + ": \"{chassis}\" names the chassis sensor, and " + test.folder +
+                             "/test.json has none (give \"chassis_sensor\" there, or name the channel)");
+        return test.chassis_sensor + "_az";
+    }
+    throw InputError(where + ": \"" + channel + "\" is not a channel role (expected {reference}, {rear} or {chassis})");
+}
+
+std::vector<std::string> resolveChannelRoles(const std::vector<std::string>& channels, const TestDefinition& test,
+                                             const std::string& where) {
+    std::vector<std::string> out;
+    for (const auto& c : channels) out.push_back(resolveChannelRole(c, test, where));
+    return out;
+}
+
+bool TestDefinition::isHubVertical(const std::string& channel) const {
+    const std::vector<std::string> hubs = verticalChannels(hubSensors());
+    return std::find(hubs.begin(), hubs.end(), channel) != hubs.end();
+}
+
 namespace {
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
@@ -167,6 +204,76 @@ std::string testFile(const std::string& folder) {
     return (std::filesystem::path(folder) / "test.json").string();
 }
 
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) out += (out.empty() ? "" : ", ") + quoted(n);
+    return "[" + out + "]";
+}
+
+/// One axle's hub sensors: the field's list, each listed in "sensors", one or two, none
+/// twice; without the field, those of the conventional names (FL, FR or RL, RR) that
+/// "sensors" lists, at least one.
+std::vector<std::string> readHubSensors(const JsonObject& root, const std::string& field,
+                                        const std::vector<std::string>& conventional,
+                                        const std::vector<std::string>& sensors) {
+    auto listed = [&](const std::string& s) { return std::find(sensors.begin(), sensors.end(), s) != sensors.end(); };
+    if (!root.has(field)) {
+        std::vector<std::string> found;
+        for (const auto& c : conventional)
+            if (listed(c)) found.push_back(c);
+        if (found.empty())
+            throw InputError(root.where(field) + ": not given, and \"sensors\" " + joined(sensors) +
+                             " holds none of the conventional hub sensors " + joined(conventional) +
+                             " (name the axle's hub sensors, left before right)");
+        return found;
+    }
+    const std::vector<std::string> list = root.getStringArray(field);
+    if (list.empty() || list.size() > 2)
+        throw InputError(root.where(field) + ": " + std::to_string(list.size()) +
+                         " sensors given (expected one or two hub sensors of the axle, left before right)");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        if (!listed(list[i]))
+            throw InputError(root.where(field) + "[" + std::to_string(i) + "]: sensor " + quoted(list[i]) +
+                             " is not listed in \"sensors\" " + joined(sensors));
+        if (i > 0 && list[i] == list[0])
+            throw InputError(root.where(field) + ": sensor " + quoted(list[i]) + " is listed twice");
+    }
+    return list;
+}
+
+/// reference_channel, front_sensors, rear_sensors, chassis_sensor and cabin_sensor: what the features,
+/// the body-line identification, the record objective and the diagnosis read by role.
+void readChannelRoles(const JsonObject& root, TestDefinition& test) {
+    const std::vector<std::string>& sensors = test.sensors;
+    auto listed = [&](const std::string& s) { return std::find(sensors.begin(), sensors.end(), s) != sensors.end(); };
+    test.front_sensors = readHubSensors(root, "front_sensors", {"FL", "FR"}, sensors);
+    test.rear_sensors = readHubSensors(root, "rear_sensors", {"RL", "RR"}, sensors);
+    for (const auto& f : test.front_sensors)
+        if (std::find(test.rear_sensors.begin(), test.rear_sensors.end(), f) != test.rear_sensors.end())
+            throw InputError(root.where("rear_sensors") + ": sensor " + quoted(f) + " is also a front sensor");
+    const bool given = root.has("reference_channel");
+    test.reference_channel = given ? root.getString("reference_channel") : std::string("FL_az");
+    const std::string& ref = test.reference_channel;
+    const std::size_t us = ref.rfind('_');
+    const bool known = us != std::string::npos && listed(ref.substr(0, us)) &&
+                       (ref.substr(us) == "_az" || ref.substr(us) == "_ax");
+    if (!known)
+        throw InputError(root.where("reference_channel") + (given ? ": value " : ": not given, and the default ") +
+                         quoted(ref) + " is not the _ax or _az channel of a sensor listed in \"sensors\" " +
+                         joined(sensors));
+    // A body sensor's role: the field's sensor, else the conventional name when it is listed.
+    auto bodySensor = [&](const std::string& field, const std::string& conventional) {
+        if (!root.has(field)) return listed(conventional) ? conventional : std::string();
+        const std::string name = root.getString(field);
+        if (!listed(name))
+            throw InputError(root.where(field) + ": sensor " + quoted(name) + " is not listed in \"sensors\" " +
+                             joined(sensors));
+        return name;
+    };
+    test.chassis_sensor = bodySensor("chassis_sensor", "CH");
+    test.cabin_sensor = bodySensor("cabin_sensor", "SE");
+}
+
 TestDefinition parseTestDefinition(const nlohmann::json& json, const std::string& folder) {
     const std::string file = testFile(folder);
     const JsonObject root(json, file, "");
@@ -204,6 +311,7 @@ TestDefinition parseTestDefinition(const nlohmann::json& json, const std::string
 
     if (root.has("runs")) test.runs = root.getInteger("runs", 1, 100000);
     if (root.has("channels")) test.channels = readChannels(root, test.sensors);
+    readChannelRoles(root, test);
     if (root.has("units")) {
         const std::string units = root.getString("units");
         if (units != "m/s^2")

@@ -38,8 +38,26 @@ struct TestDefinition {
     std::vector<std::string> sensors;   ///< e.g. FL, FR, RL, RR, CH, SE
     int runs = -1;                      ///< -1 when test.json does not say
     std::vector<std::string> channels;  ///< empty when test.json does not say
+    /// The channel the study's peaks pk1 and pk2 are read on ("reference_channel").
+    std::string reference_channel = "FL_az";
+    /// The hub sensors of each axle, left before right where there are two
+    /// ("front_sensors", "rear_sensors"): the body lines are identified on their vertical
+    /// channels, a flying axle is found on them, the knocks of an axle are looked for there.
+    std::vector<std::string> front_sensors{"FL", "FR"}, rear_sensors{"RL", "RR"};
+    /// The chassis sensor ("chassis_sensor": the record objective's body channel, the knocks
+    /// of the bodies it carries) and the cabin sensor ("cabin_sensor": the cabin mounts'
+    /// channels); empty: none.
+    std::string chassis_sensor = "CH", cabin_sensor = "SE";
 
     double speed_mps() const { return speed_kmh / 3.6; }
+    /// The front hub sensors, then the rear ones.
+    std::vector<std::string> hubSensors() const;
+    /// "<sensor>_az" of each sensor, in order.
+    static std::vector<std::string> verticalChannels(const std::vector<std::string>& sensors);
+    /// A hub sensor's vertical channel: the channels whose -1 g plateaus mark a flying axle.
+    bool isHubVertical(const std::string& channel) const;
+    /// The vertical channel of the first rear hub sensor (the record objective's rear channel).
+    std::string rearReferenceChannel() const { return rear_sensors.front() + "_az"; }
     /// round(record_length_s * sample_rate_hz)
     std::size_t sampleCount() const;
 };
@@ -48,6 +66,14 @@ struct TestDefinition {
 /// least three points, x starting at 0 and never decreasing, z >= 0, starting and ending on
 /// the ground, rising above it. @throws InputError quoting `where`, the point and its value.
 void checkObstacleSection(const std::vector<double>& x_m, const std::vector<double>& z_m, const std::string& where);
+
+/// A channel of a calibration spec or another input by name ("RL_az") or by its role in
+/// the test: "{reference}" (reference_channel), "{rear}" (the first rear hub sensor's
+/// vertical channel), "{chassis}" (the chassis sensor's). @throws InputError quoting
+/// `where` for an unknown role or a role the test does not fill.
+std::string resolveChannelRole(const std::string& channel, const TestDefinition& test, const std::string& where);
+std::vector<std::string> resolveChannelRoles(const std::vector<std::string>& channels, const TestDefinition& test,
+                                             const std::string& where);
 
 /// Reads and validates `<folder>/test.json`. Required fields and ranges as in the data
 /// format; descriptive extra fields are ignored. @throws InputError naming file and field.

@@ -77,10 +77,6 @@ std::vector<double> channelRmsResidual(const DiagnosisData& d, const TimeHistory
     return out;
 }
 
-bool isHubVertical(const std::string& name) {
-    return name.size() == 5 && name.substr(2) == "_az" && name != "CH_az" && name != "SE_az";
-}
-
 BandSplit modelBands(const DiagnosisData& d, const TimeHistory& simulated) {
     checkLength(d, simulated);
     return splitBands({&simulated}, d.split);

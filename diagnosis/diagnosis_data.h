@@ -58,10 +58,6 @@ BandSplit modelBands(const DiagnosisData& data, const TimeHistory& simulated);
 std::vector<double> bandResidualChannelRms(const DiagnosisData& data, const BandSplit& model, const BandSplit& measured);
 double bandResidualMeanSquare(const DiagnosisData& data, const BandSplit& model, const BandSplit& measured);
 
-/// A hub's vertical channel ("FL_az", "RR_az": two letters and "_az", not the chassis's or
-/// the seat's): the channels whose -1 g plateaus mark a flying wheel station.
-bool isHubVertical(const std::string& name);
-
 /// The plain time-domain residual per channel (the symptoms' residual_rms): RMS over the
 /// window's samples of (s - m), m/s^2, in data.channels order.
 /// @throws ComputationError if the simulated record is shorter than the window.

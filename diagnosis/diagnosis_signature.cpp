@@ -14,10 +14,10 @@ namespace {
 
 /// The last sample time + 1 of the measured flight of the anchor's axle that begins at or
 /// after `from_s` and before `until_s`, or nothing.
-std::optional<double> flightEnd(const DiagnosisData& data, char axle, double from_s, double until_s) {
+std::optional<double> flightEnd(const DiagnosisData& data, bool front, double from_s, double until_s) {
     std::optional<double> end;
-    for (const std::string& name : data.channels) {
-        if (!isHubVertical(name) || name[0] != axle) continue;
+    for (const std::string& name :
+         TestDefinition::verticalChannels(front ? data.test.front_sensors : data.test.rear_sensors)) {
         const Channel* c = data.average.find(name);
         if (!c) continue;
         for (const FreeFallPlateau& p : findFreeFallPlateaus(data.average.time_s, c->values))
@@ -64,7 +64,7 @@ ResolvedSignature resolveSignature(const std::string& id, const ExtensionSignatu
             close = windowEnd_s;
         } else if (w.length_s > 0) {
             close = anchor + w.length_s;
-        } else if (const auto landed = flightEnd(data, front ? 'F' : 'R', anchor, front ? tr : windowEnd_s)) {
+        } else if (const auto landed = flightEnd(data, front, anchor, front ? tr : windowEnd_s)) {
             close = *landed + w.ringing_s;
         }
         const std::size_t a = std::max(data.begin, sampleAt(anchor - w.before_s));

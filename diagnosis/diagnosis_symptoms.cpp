@@ -23,6 +23,16 @@ double bandRms(const std::vector<double>& x, const std::vector<double>& t, doubl
     return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
 }
 
+/// The vertical channels searched for unexplained lines: the first front and the first rear
+/// hub, and every sensor that is not a hub (the chassis, the seat).
+std::vector<std::string> lineChannels(const TestDefinition& test) {
+    std::vector<std::string> names{test.front_sensors.front() + "_az", test.rearReferenceChannel()};
+    const std::vector<std::string> hubs = test.hubSensors();
+    for (const auto& s : test.sensors)
+        if (std::find(hubs.begin(), hubs.end(), s) == hubs.end()) names.push_back(s + "_az");
+    return names;
+}
+
 double overlap(const std::vector<FreeFallPlateau>& a, const std::vector<FreeFallPlateau>& b) {
     double total = 0;
     for (const auto& p : a) {
@@ -65,7 +75,7 @@ std::vector<Symptom> analyseResiduals(const DiagnosisData& d, const TimeHistory&
         out.push_back({"hf_burst_excess_rear", name,
                        bandRms(hm, t, tr, tr + kS.burstSpan_s) - bandRms(hs, t, tr, tr + kS.burstSpan_s), "m/s^2"});
 
-        if (isHubVertical(name)) {
+        if (d.test.isHubVertical(name)) {
             const auto fm = findFreeFallPlateaus(t, mm);
             const auto fsim = findFreeFallPlateaus(t, s);
             out.push_back({"free_fall_measured_only", name, overlap(fm, fsim), "s"});
@@ -73,7 +83,7 @@ std::vector<Symptom> analyseResiduals(const DiagnosisData& d, const TimeHistory&
         }
     }
     // Spectral lines of the measured hubs, chassis and seat (vertical) no mode explains.
-    for (const char* name : {"FL_az", "RL_az", "CH_az", "SE_az"}) {
+    for (const std::string& name : lineChannels(d.test)) {
         if (!m.find(name)) continue;
         const double end_s = m.time_s.back();
         if (end_s - tf < 1.0) continue;

@@ -81,4 +81,16 @@ SignalFeatures extractFeatures(const TimeHistory& history, const TestDefinition&
     return f;
 }
 
+SignalFeatures extractFeatures(const TimeHistory& history, const TestDefinition& test, double wheelbase_m) {
+    return extractFeatures(history, test, wheelbase_m, featureDefinitionFor(test));
+}
+
+FeatureDefinition featureDefinitionFor(const TestDefinition& test) {
+    FeatureDefinition d;
+    d.peakChannel = test.reference_channel;
+    d.pitch.front = TestDefinition::verticalChannels(test.front_sensors);
+    d.pitch.rear = TestDefinition::verticalChannels(test.rear_sensors);
+    return d;
+}
+
 }  // namespace forkbench

@@ -64,6 +64,12 @@ struct SignalFeatures {
 /// @throws InputError for missing channels or windows outside the record; ComputationError
 /// if the pitch identification finds fewer than two lines.
 SignalFeatures extractFeatures(const TimeHistory& history, const TestDefinition& test, double wheelbase_m,
-                               const FeatureDefinition& definition = {});
+                               const FeatureDefinition& definition);
+/// The same with featureDefinitionFor(test).
+SignalFeatures extractFeatures(const TimeHistory& history, const TestDefinition& test, double wheelbase_m);
+
+/// The contract's definition on the test's channels: the peaks on its reference channel,
+/// the body lines on its front and rear hub sensors' vertical channels.
+FeatureDefinition featureDefinitionFor(const TestDefinition& test);
 
 }  // namespace forkbench

@@ -19,7 +19,8 @@ namespace {
 const double kPi = std::acos(-1.0);
 
 struct Decimated {
-    std::vector<std::vector<double>> channels;  // FL, FR, RL, RR
+    std::vector<std::vector<double>> channels;  // the front hubs, then the rear ones
+    std::size_t frontCount = 0;
     double rate_hz = 0;
     double start_s = 0;
 };
@@ -32,8 +33,14 @@ Decimated decimateHubs(const TimeHistory& h, const PitchIdentificationOptions& o
     Decimated d;
     d.rate_hz = fs / static_cast<double>(factor);
     d.start_s = h.time_s.front();
-    for (const std::string* name : {&o.frontLeft, &o.frontRight, &o.rearLeft, &o.rearRight}) {
-        const std::vector<double>& x = h.get(*name).values;
+    if (o.front.empty() || o.rear.empty() || o.front.size() > 2 || o.rear.size() > 2)
+        throw InputError("pitch identification: each axle needs one or two hub channels (front " +
+                         std::to_string(o.front.size()) + ", rear " + std::to_string(o.rear.size()) + ")");
+    d.frontCount = o.front.size();
+    std::vector<std::string> names = o.front;
+    names.insert(names.end(), o.rear.begin(), o.rear.end());
+    for (const std::string& name : names) {
+        const std::vector<double>& x = h.get(name).values;
         const std::vector<double> smooth = factor > 1 ? lowpassZeroPhase(x, fs, 0.25 * d.rate_hz, 4) : x;
         std::vector<double> out;
         for (std::size_t k = 0; k < smooth.size(); k += factor) out.push_back(smooth[k]);
@@ -89,7 +96,7 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 ModeLineEvidence describeLine(const DampedSineFit& fit, std::size_t line, const std::vector<std::vector<double>>& filtered,
-                              std::size_t begin, double spectralPeak_hz) {
+                              std::size_t begin, double spectralPeak_hz, std::size_t frontCount) {
     ModeLineEvidence e;
     e.frequency_hz = fit.lines[line].frequency_hz;
     e.spectralPeak_hz = spectralPeak_hz;
@@ -98,35 +105,40 @@ ModeLineEvidence describeLine(const DampedSineFit& fit, std::size_t line, const 
     e.dampingRatio = e.decayRate_1ps / std::hypot(e.decayRate_1ps, w);
     std::complex<double> frontRear = 0, frontPair = 0, rearPair = 0;
     double ff = 0, rr = 0;
+    const std::size_t nf = frontCount, nh = fit.amplitude.size();
+    // An axle's signal is the mean of its hubs; its pair phase, left against right, is 0 for
+    // an axle with one sensor.
+    auto axleMean = [&](auto get, std::size_t from, std::size_t to) {
+        decltype(get(0)) sum = 0;
+        for (std::size_t h = from; h < to; ++h) sum += get(h);
+        return sum / static_cast<double>(to - from);
+    };
     for (std::size_t s = 0; s < fit.amplitude.front().size(); ++s) {
-        const auto& fl = fit.amplitude[0][s][line];
-        const auto& fr = fit.amplitude[1][s][line];
-        const auto& rl = fit.amplitude[2][s][line];
-        const auto& rrr = fit.amplitude[3][s][line];
-        const std::complex<double> front = 0.5 * (fl + fr), rear = 0.5 * (rl + rrr);
+        auto amp = [&](std::size_t h) { return fit.amplitude[h][s][line]; };
+        const std::complex<double> front = axleMean(amp, 0, nf), rear = axleMean(amp, nf, nh);
         frontRear += front * std::conj(rear);
-        frontPair += fl * std::conj(fr);
-        rearPair += rl * std::conj(rrr);
+        if (nf == 2) frontPair += amp(0) * std::conj(amp(1));
+        if (nh - nf == 2) rearPair += amp(nf) * std::conj(amp(nf + 1));
         ff += std::norm(front);
         rr += std::norm(rear);
     }
     e.frontRearPhase_deg = phaseDeg(frontRear);
-    e.frontPairPhase_deg = phaseDeg(frontPair);
-    e.rearPairPhase_deg = phaseDeg(rearPair);
+    e.frontPairPhase_deg = nf == 2 ? phaseDeg(frontPair) : 0.0;
+    e.rearPairPhase_deg = nh - nf == 2 ? phaseDeg(rearPair) : 0.0;
     e.modalConsistency = ff > 0 && rr > 0 ? std::abs(frontRear) / std::sqrt(ff * rr) : 0.0;
     e.frontAmplitude_mps2 = std::sqrt(ff);
     e.rearAmplitude_mps2 = std::sqrt(rr);
     // Line-isolated data: band-passed hubs less the other lines' fitted parts.
     std::vector<double> front, rear;
     for (std::size_t k = begin; k < filtered.front().size(); ++k) {
-        double hub[4];
-        for (std::size_t h = 0; h < 4; ++h) {
-            hub[h] = filtered[h][k];
+        auto isolated = [&](std::size_t h) {
+            double x = filtered[h][k];
             for (std::size_t j = 0; j < fit.lines.size(); ++j)
-                if (j != line) hub[h] -= fit.filteredComponent[h][j][k];
-        }
-        front.push_back(0.5 * (hub[0] + hub[1]));
-        rear.push_back(0.5 * (hub[2] + hub[3]));
+                if (j != line) x -= fit.filteredComponent[h][j][k];
+            return x;
+        };
+        front.push_back(axleMean(isolated, 0, nf));
+        rear.push_back(axleMean(isolated, nf, nh));
     }
     e.frontRearCorrelation = correlation(front, rear);
     return e;
@@ -180,8 +192,8 @@ PitchIdentification identifyPitchAndBounce(const TimeHistory& hubs, double analy
     const DampedSineFit fit = fitDampedSines(
         problem, {{f1, initialDampingRatio * 2.0 * kPi * f1}, {f2, initialDampingRatio * 2.0 * kPi * f2}});
 
-    const ModeLineEvidence line1 = describeLine(fit, 0, problem.channels, begin, f1);
-    const ModeLineEvidence line2 = describeLine(fit, 1, problem.channels, begin, f2);
+    const ModeLineEvidence line1 = describeLine(fit, 0, problem.channels, begin, f1, d.frontCount);
+    const ModeLineEvidence line2 = describeLine(fit, 1, problem.channels, begin, f2, d.frontCount);
     const bool firstIsPitch = std::abs(line1.frontRearPhase_deg) > std::abs(line2.frontRearPhase_deg);
     out.pitch = firstIsPitch ? line1 : line2;
     out.bounce = firstIsPitch ? line2 : line1;

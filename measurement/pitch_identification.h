@@ -40,9 +40,12 @@ struct PitchIdentificationOptions {
     double maxFrequency_hz = 12.0;
     /// The weaker line's spectral amplitude relative to the stronger one, at least.
     double minLineRatio = 0.05;
-    /// FL vs FR and RL vs RR must be within this of 0 deg for a consistent pattern.
+    /// The two hubs of an axle (where it has two sensors) must be within this of 0 deg for a
+    /// consistent pattern.
     double pairPhaseTolerance_deg = 45.0;
-    std::string frontLeft = "FL_az", frontRight = "FR_az", rearLeft = "RL_az", rearRight = "RR_az";
+    /// The vertical channels of each axle's hub sensors (TestDefinition::front_sensors and
+    /// rear_sensors), one or two each, left before right. An axle's signal is their mean.
+    std::vector<std::string> front{"FL_az", "FR_az"}, rear{"RL_az", "RR_az"};
 };
 
 /// One resonance line with the evidence that classifies it.
@@ -52,8 +55,8 @@ struct ModeLineEvidence {
     double decayRate_1ps = 0;         ///< sigma of exp(-sigma t)
     double dampingRatio = 0;          ///< sigma / sqrt(sigma^2 + (2 pi f)^2)
     double frontRearPhase_deg = 0;    ///< in (-180, 180]
-    double frontPairPhase_deg = 0;    ///< FL vs FR
-    double rearPairPhase_deg = 0;     ///< RL vs RR
+    double frontPairPhase_deg = 0;    ///< front left vs front right (0 with one front sensor)
+    double rearPairPhase_deg = 0;     ///< rear left vs rear right (0 with one rear sensor)
     double modalConsistency = 0;      ///< in [0, 1]
     double frontRearCorrelation = 0;  ///< in [-1, 1]
     double frontAmplitude_mps2 = 0;   ///< sqrt(sum_s |F_s|^2)

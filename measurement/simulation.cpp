@@ -33,7 +33,7 @@ SimulationOutcome simulateBumpTest(const VehicleSpec& vehicle, const TestDefinit
         out.pitchModal_hz = std::numeric_limits<double>::quiet_NaN();
     }
     const TimeHistory& ch = out.run.channels;
-    const FeatureDefinition definition;
+    const FeatureDefinition definition = featureDefinitionFor(test);
     out.windows = calcFeatureWindows(test, vehicle.wheelbase_m(), ch.time_s.back() + ch.sampleStep(), definition);
     const auto& fl = ch.get(definition.peakChannel).values;
     out.pk1 = findMaximum(ch.time_s, fl, out.windows.pk1Begin_s, out.windows.pk1End_s, false);

@@ -139,15 +139,16 @@ double maxDb(const Spectrogram& sg, double maxFrequency) {
 void drawSpectraPage(PdfDocument& doc, const ReportContext& c) {
     const auto& a = c.analysis;
     const ReportSeriesSettings settings;
+    const std::string& ref = c.inputs.dataset.test.reference_channel;
     double top = drawPageFrame(
-        doc, c, "FL_az spectra: PSD with the modes, spectrogram",
+        doc, c, ref + " spectra: PSD with the modes, spectrogram",
         "PSD over [t_f, end of record], one Hann segment (resolution 1 / " +
             formatFixed(a.measured.windows.recordEnd_s - a.measured.windows.frontImpact_s, 2) +
             " s). The study finds two lines near 3.0 and 3.8 Hz and nothing relevant above 12 Hz; the pitch line "
             "decays more slowly and dominates. Vertical lines: the linearised model's labelled modes (dotted; red "
             "after updating) and the lines identified in the measurement (black, dashed).",
         withCalibrated(c, {"dataset average.csv", "simulate/channels.csv", "simulate/summary.json (modes)",
-                           "report_data/psd_FL_az.csv", "report_data/spectrogram_FL_az.csv"}));
+                           "report_data/psd_" + ref + ".csv", "report_data/spectrogram_" + ref + ".csv"}));
     const Box detail{PageLayout::plotLeft, top - 82, PageLayout::plotRight, top - 6};
     drawPsd(doc, c, detail, settings.spectrogramMax_hz, true, "PSD 0-13 Hz, modes marked", 5, false);
     const Box overview{PageLayout::plotLeft, detail.bottom - 62, PageLayout::plotRight, detail.bottom - 16};
@@ -194,12 +195,17 @@ void drawModesPage(PdfDocument& doc, const ReportContext& c) {
                                                   "simulate/summary.json (modes)", "report_data/bandpass_hubs.csv"}));
     const FeatureWindows& w = a.measured.windows;
     struct Hub {
-        const char* name;
+        std::string name;
         Colour colour;
         int style;
     };
-    const Hub hubs[] = {{"FL_az", Colour::Blue, 1}, {"FR_az", Colour::Teal, 2}, {"RL_az", Colour::Red, 1},
-                        {"RR_az", Colour::Orange, 2}};
+    // Front hubs in blues, rear hubs in reds; the right-hand hub of an axle dashed.
+    std::vector<Hub> hubs;
+    const TestDefinition& test = c.inputs.dataset.test;
+    for (std::size_t i = 0; i < test.front_sensors.size(); ++i)
+        hubs.push_back({test.front_sensors[i] + "_az", i == 0 ? Colour::Blue : Colour::Teal, i == 0 ? 1 : 2});
+    for (std::size_t i = 0; i < test.rear_sensors.size(); ++i)
+        hubs.push_back({test.rear_sensors[i] + "_az", i == 0 ? Colour::Red : Colour::Orange, i == 0 ? 1 : 2});
     // The simulation shown is the one after updating when the run made one.
     const std::optional<BandpassedHubs>& simulated = s.bandpassCalibrated ? s.bandpassCalibrated : s.bandpassInitial;
     const BandpassedHubs* panels[] = {s.bandpassMeasured ? &*s.bandpassMeasured : nullptr,

@@ -27,13 +27,15 @@ void drawImpactLines(const Axes& axes, const FeatureWindows& w) {
     axes.vline(w.rearImpact_s, {Colour::DarkGrey, 0.5, 2}, "t_r");
 }
 
-/// The FL_az curves: every run in grey, the average in black, each simulation in its colour.
+/// The reference channel's curves (FL_az by default): every run in grey, the average in
+/// black, each simulation in its colour.
 void drawFlAzCurves(const Axes& axes, const ReportContext& c) {
     const auto& in = c.inputs;
-    for (const auto& run : in.dataset.runs) axes.line(run.time_s, values(run, "FL_az"), {Colour::Grey, 0.35, 1});
-    axes.line(in.dataset.average.time_s, values(in.dataset.average, "FL_az"), {Colour::Black, 0.9, 1});
+    const std::string& ref = in.dataset.test.reference_channel;
+    for (const auto& run : in.dataset.runs) axes.line(run.time_s, values(run, ref), {Colour::Grey, 0.35, 1});
+    axes.line(in.dataset.average.time_s, values(in.dataset.average, ref), {Colour::Black, 0.9, 1});
     for (const auto& s : listSimulations(c))
-        axes.line(s.channels->time_s, values(*s.channels, "FL_az"), {s.colour, 0.9, 1});
+        axes.line(s.channels->time_s, values(*s.channels, ref), {s.colour, 0.9, 1});
 }
 
 /// Peak markers: measured (circle), each simulation (triangle) with its error.
@@ -88,6 +90,7 @@ std::vector<LegendEntry> flAzLegend(const ReportContext& c) {
 }  // namespace
 
 void drawFlAzPage(PdfDocument& doc, const ReportContext& c) {
+    const std::string& ref = c.inputs.dataset.test.reference_channel;
     const auto& in = c.inputs;
     const auto& a = c.analysis;
     const FeatureWindows& w = a.measured.windows;
@@ -95,23 +98,23 @@ void drawFlAzPage(PdfDocument& doc, const ReportContext& c) {
     if (in.calibrated) sources.push_back("simulate-calibrated/channels.csv");
     sources.push_back("report_data/features.csv");
     double top = drawPageFrame(
-        doc, c, "FL_az: measured runs, average and simulation",
-        "The study's reference signal. pk1 is the largest FL_az in [t_f, t_r) (the first rebound after the front "
+        doc, c, ref + ": measured runs, average and simulation",
+        "The study's reference signal. pk1 is the largest " + ref + " in [t_f, t_r) (the first rebound after the front "
         "wheels jump the bump), pk2 the largest in [t_r + 0.2 s, t_r + 0.8 s] (the rear wheels' crossing seen at "
         "the front hub). Shaded: free-fall plateaus near -1 g, where the front axle flies. Below: the two peak "
         "windows enlarged and the feature errors against the measured average.",
         sources);
 
-    std::vector<const std::vector<double>*> all{&values(in.dataset.average, "FL_az")};
-    for (const auto& r : in.dataset.runs) all.push_back(&values(r, "FL_az"));
-    for (const auto& s : listSimulations(c)) all.push_back(&values(*s.channels, "FL_az"));
+    std::vector<const std::vector<double>*> all{&values(in.dataset.average, ref)};
+    for (const auto& r : in.dataset.runs) all.push_back(&values(r, ref));
+    for (const auto& s : listSimulations(c)) all.push_back(&values(*s.channels, ref));
     const auto [lo, hi] = findRange(all, 0.06);
     const double end = w.recordEnd_s;
 
     const Box main{PageLayout::plotLeft, top - 92, PageLayout::plotRight, top - 8};
-    Axes axes(doc, main, {0.0, end, "time [s]"}, {lo, hi, "FL_az [m/s²]"});
+    Axes axes(doc, main, {0.0, end, "time [s]"}, {lo, hi, ref + " [m/s²]"});
     shadePlateaus(axes, c);
-    axes.drawFrame("FL_az over the whole record");
+    axes.drawFrame(ref + " over the whole record");
     drawImpactLines(axes, w);
     drawFlAzCurves(axes, c);
     markPeaks(axes, c, true, false);
@@ -139,7 +142,7 @@ void drawFlAzPage(PdfDocument& doc, const ReportContext& c) {
                 if (t >= z.begin && t <= z.end) inWindow.push_back((*s)[i]);
             }
         const auto [zlo, zhi] = findRange({&inWindow}, 0.08);
-        Axes zoom(doc, box, {z.begin, z.end, "time [s]"}, {zlo, zhi, "FL_az [m/s²]"});
+        Axes zoom(doc, box, {z.begin, z.end, "time [s]"}, {zlo, zhi, ref + " [m/s²]"});
         shadePlateaus(zoom, c);
         zoom.drawFrame(z.title);
         drawFlAzCurves(zoom, c);

@@ -71,7 +71,8 @@ void drawTitlePage(PdfDocument& doc, const ReportContext& c) {
 
     // Key figures: features and static loads.
     const bool calibrated = in.calibrated.has_value();
-    std::vector<TableColumn> cols{{"feature (FL_az)", 34, 0}, {"measured", 22, 1}, {"simulated", 22, 1},
+    const std::string& ref = in.dataset.test.reference_channel;
+    std::vector<TableColumn> cols{{"feature (" + ref + ")", 34, 0}, {"measured", 22, 1}, {"simulated", 22, 1},
                                   {"error", 18, 1},           {"pass", 12, 0.5}};
     if (calibrated) {
         cols.push_back({"after updating", 26, 1});
@@ -97,12 +98,16 @@ void drawTitlePage(PdfDocument& doc, const ReportContext& c) {
     doc.text(L, y - 5, "Features", TextSize::heading, 0.0, Font::SansBold);
     y = doc.table(L, y - 8, cols, rows, rowH, textH);
     y = doc.paragraph(L, y - 1.5, R - L,
-                      "pk1, pk2: FL_az maxima in [t_f, t_r) and [t_r + 0.2 s, t_r + 0.8 s]; pitch: measured by "
+                      "pk1, pk2: " + ref + " maxima in [t_f, t_r) and [t_r + 0.2 s, t_r + 0.8 s]; pitch: measured by "
                       "band-pass phase identification, simulated from the linearised mode labelled pitch.",
                       TextSize::small, Font::Sans, Colour::DarkGrey);
 
     std::vector<std::vector<Cell>> statics;
-    for (const std::string station : {"FL", "FR", "RL", "RR"}) {
+    // Every wheel station of the vehicle (summary.json's static_hub_force_N, by name).
+    std::vector<std::string> stations;
+    if (const auto it = in.initial.summary.find("static_hub_force_N"); it != in.initial.summary.end() && it->is_object())
+        for (const auto& item : it->items()) stations.push_back(item.key());
+    for (const std::string& station : stations) {
         const double hub = findSummaryNumber(in.initial.summary, {"static_hub_force_N", station});
         const double tyre = findSummaryNumber(in.initial.summary, {"static_tyre_load_N", station});
         if (!std::isfinite(hub) && !std::isfinite(tyre)) continue;

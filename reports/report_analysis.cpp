@@ -148,7 +148,7 @@ ReportFeatures calcReportFeatures(const TimeHistory& history, const TestDefiniti
         f.pitch = s.pitch;
     } catch (const ComputationError& e) {
         // Only the pitch identification throws ComputationError; the other features stand.
-        const FeatureDefinition definition;
+        const FeatureDefinition definition = featureDefinitionFor(test);
         f.windows = calcFeatureWindows(test, wheelbase_m, history.time_s.back() + history.sampleStep(), definition);
         const Channel& reference = history.get(definition.peakChannel);
         f.pk1 = findMaximum(history.time_s, reference.values, f.windows.pk1Begin_s, f.windows.pk1End_s, false);

@@ -14,18 +14,17 @@ namespace forkbench {
 
 namespace {
 
-const char* const kHubs[] = {"FL_az", "FR_az", "RL_az", "RR_az"};
-
 /// A CSV cell: the number, or empty when it is not available (NaN).
 std::string cell(double x) { return std::isfinite(x) ? formatNumber(x) : std::string(); }
 
-Psd recordPsd(const TimeHistory& h, const FeatureWindows& w) {
-    return calcChannelPsd(h, "FL_az", w.frontImpact_s, w.recordEnd_s, w.recordEnd_s - w.frontImpact_s);
+Psd recordPsd(const TimeHistory& h, const std::string& channel, const FeatureWindows& w) {
+    return calcChannelPsd(h, channel, w.frontImpact_s, w.recordEnd_s, w.recordEnd_s - w.frontImpact_s);
 }
 
 }  // namespace
 
-BandpassedHubs calcBandpassedHubs(const TimeHistory& history, const PitchIdentification& band, double begin_s) {
+BandpassedHubs calcBandpassedHubs(const TimeHistory& history, const std::vector<std::string>& hubs,
+                                  const PitchIdentification& band, double begin_s) {
     BandpassedHubs out;
     out.centre_hz = band.bandCentre_hz;
     out.bandwidth_hz = band.bandWidth_hz;
@@ -37,7 +36,7 @@ BandpassedHubs calcBandpassedHubs(const TimeHistory& history, const PitchIdentif
     while (first < history.sampleCount() && history.time_s[first] < begin_s) ++first;
     first -= first % factor;
     for (std::size_t k = first; k < history.sampleCount(); k += factor) out.hubs.time_s.push_back(history.time_s[k]);
-    for (const char* name : kHubs) {
+    for (const std::string& name : hubs) {
         const std::vector<double>& x = history.get(name).values;
         const std::vector<double> smooth = factor > 1 ? lowpassZeroPhase(x, fs, 0.25 * rate, 4) : x;
         std::vector<double> reduced;
@@ -53,21 +52,26 @@ BandpassedHubs calcBandpassedHubs(const TimeHistory& history, const PitchIdentif
 
 ReportSeries calcReportSeries(const ReportInputs& in, const ReportAnalysis& a, const ReportSeriesSettings& s) {
     ReportSeries out;
-    out.psdMeasured = recordPsd(in.dataset.average, a.measured.windows);
-    out.psdInitial = recordPsd(in.initial.channels, a.initial.windows);
-    if (in.calibrated) out.psdCalibrated = recordPsd(in.calibrated->channels, a.calibrated->windows);
+    const TestDefinition& test = in.dataset.test;
+    const std::string& ref = test.reference_channel;
+    out.referenceChannel = ref;
+    out.psdMeasured = recordPsd(in.dataset.average, ref, a.measured.windows);
+    out.psdInitial = recordPsd(in.initial.channels, ref, a.initial.windows);
+    if (in.calibrated) out.psdCalibrated = recordPsd(in.calibrated->channels, ref, a.calibrated->windows);
     out.spectrogramMeasured =
-        calcChannelSpectrogram(in.dataset.average, "FL_az", s.spectrogramSegment_s, s.spectrogramOverlap);
+        calcChannelSpectrogram(in.dataset.average, ref, s.spectrogramSegment_s, s.spectrogramOverlap);
     out.spectrogramInitial =
-        calcChannelSpectrogram(in.initial.channels, "FL_az", s.spectrogramSegment_s, s.spectrogramOverlap);
+        calcChannelSpectrogram(in.initial.channels, ref, s.spectrogramSegment_s, s.spectrogramOverlap);
     if (in.calibrated)
         out.spectrogramCalibrated =
-            calcChannelSpectrogram(in.calibrated->channels, "FL_az", s.spectrogramSegment_s, s.spectrogramOverlap);
+            calcChannelSpectrogram(in.calibrated->channels, ref, s.spectrogramSegment_s, s.spectrogramOverlap);
+    const std::vector<std::string> hubs = TestDefinition::verticalChannels(test.hubSensors());
     if (a.measured.pitch) {
         const double begin = a.measured.windows.frontImpact_s - s.bandpassLead_s;
-        out.bandpassMeasured = calcBandpassedHubs(in.dataset.average, *a.measured.pitch, begin);
-        out.bandpassInitial = calcBandpassedHubs(in.initial.channels, *a.measured.pitch, begin);
-        if (in.calibrated) out.bandpassCalibrated = calcBandpassedHubs(in.calibrated->channels, *a.measured.pitch, begin);
+        out.bandpassMeasured = calcBandpassedHubs(in.dataset.average, hubs, *a.measured.pitch, begin);
+        out.bandpassInitial = calcBandpassedHubs(in.initial.channels, hubs, *a.measured.pitch, begin);
+        if (in.calibrated)
+            out.bandpassCalibrated = calcBandpassedHubs(in.calibrated->channels, hubs, *a.measured.pitch, begin);
     }
     return out;
 }
@@ -97,7 +101,7 @@ void writeReportData(const std::string& folder, const ReportAnalysis& a, const R
                 csv << "," << cell(k < s.psdCalibrated->density.size() ? s.psdCalibrated->density[k] : NAN);
             csv << "\n";
         }
-        writeFileAtomically(folder + "/psd_FL_az.csv", csv.str());
+        writeFileAtomically(folder + "/psd_" + s.referenceChannel + ".csv", csv.str());
     }
     {
         std::ostringstream csv;
@@ -110,7 +114,7 @@ void writeReportData(const std::string& folder, const ReportAnalysis& a, const R
                 for (std::size_t k = 0; k < sg->frequency_hz.size() && sg->frequency_hz[k] <= settings.spectrogramMax_hz + 1e-9; ++k)
                     csv << name << "," << formatNumber(sg->time_s[i]) << "," << formatNumber(sg->frequency_hz[k])
                         << "," << formatNumber(sg->density[i][k]) << "\n";
-        writeFileAtomically(folder + "/spectrogram_FL_az.csv", csv.str());
+        writeFileAtomically(folder + "/spectrogram_" + s.referenceChannel + ".csv", csv.str());
     }
     if (s.bandpassMeasured && s.bandpassInitial) {
         TimeHistory both;

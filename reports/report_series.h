@@ -1,6 +1,6 @@
 #pragma once
 /// The derived series the report plots and writes beside the PDF (report_data/): the PSD and
-/// spectrogram of FL_az and the band-passed hub signals of the mode-phase plot.
+/// spectrogram of the reference channel (FL_az) and the band-passed hub signals of the mode-phase plot.
 #include "loads/spectrum.h"
 #include "loads/time_history.h"
 #include "reports/report_analysis.h"
@@ -24,7 +24,7 @@ struct ReportSeriesSettings {
 };
 
 struct BandpassedHubs {
-    TimeHistory hubs;   ///< FL_az, FR_az, RL_az, RR_az band-passed, at the decimated rate
+    TimeHistory hubs;   ///< the hubs' vertical channels (front, then rear) band-passed, at the decimated rate
     double centre_hz = 0, bandwidth_hz = 0, transition_hz = 0;
 };
 
@@ -35,6 +35,7 @@ struct ReportSeries {
     std::optional<Spectrogram> spectrogramCalibrated;
     /// Empty when the measured pitch identification failed (no band to filter with).
     std::optional<BandpassedHubs> bandpassMeasured, bandpassInitial, bandpassCalibrated;
+    std::string referenceChannel = "FL_az";  ///< the PSD's and spectrogram's channel (the test's)
 };
 
 /// @throws InputError for missing channels.
@@ -42,10 +43,12 @@ ReportSeries calcReportSeries(const ReportInputs& inputs, const ReportAnalysis& 
                               const ReportSeriesSettings& settings = {});
 
 /// The measured study band (centre, width, transition of the measured identification)
-/// applied to the four hub channels of `history`, decimated as the identification does.
-BandpassedHubs calcBandpassedHubs(const TimeHistory& history, const PitchIdentification& band, double begin_s);
+/// applied to the hub channels `hubs` of `history`, decimated as the identification does.
+BandpassedHubs calcBandpassedHubs(const TimeHistory& history, const std::vector<std::string>& hubs,
+                                  const PitchIdentification& band, double begin_s);
 
-/// Writes report_data/: features.csv, psd_FL_az.csv, spectrogram_FL_az.csv, bandpass_hubs.csv.
+/// Writes report_data/: features.csv, psd_<reference>.csv, spectrogram_<reference>.csv (psd_FL_az.csv,
+/// spectrogram_FL_az.csv for the default reference channel), bandpass_hubs.csv.
 void writeReportData(const std::string& folder, const ReportAnalysis& analysis, const ReportSeries& series,
                      const ReportSeriesSettings& settings = {});
 

@@ -25,11 +25,13 @@ public:
         // candidate's neutral start would fail and its screening begin elsewhere.
         return {{"gap_m", 0.0}, {"support_stiffness_N_per_m", 5e8}, {"support_damping_N_s_per_m", 1e6}, {"friction_mu", 1.0}};
     }
-    ExtensionSignature signature(const VehicleSpec& base, const TestDefinition&) const override {
+    ExtensionSignature signature(const VehicleSpec& base, const TestDefinition& test) const override {
         // The battery knocks on its flange and its bay walls: the chassis and the cabin
         // floor above the bay are the sensors nearest it.
         const ExtensionParameter k = parameters()[1];
-        return knockSignature({"CH_az", "CH_ax", "SE_az", "SE_ax"}, k.lower, k.upper, base.body("battery").mass.mass_kg,
+        std::vector<std::string> channels = sensorChannels(test.chassis_sensor, true, true);
+        for (const std::string& c : sensorChannels(test.cabin_sensor, true, true)) channels.push_back(c);
+        return knockSignature(channels, k.lower, k.upper, base.body("battery").mass.mass_kg,
                               {"gap_m", "support_stiffness_N_per_m"}, "the battery on its flange");
     }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {

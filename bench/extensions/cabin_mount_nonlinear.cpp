@@ -24,7 +24,7 @@ public:
     std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
         return {{"reference_deflection_m", 0.05}};  // doubling at 50 mm: linear over the bearings' travel
     }
-    ExtensionSignature signature(const VehicleSpec& base, const TestDefinition&) const override {
+    ExtensionSignature signature(const VehicleSpec& base, const TestDefinition& test) const override {
         // The cabin on its bearings: f_cab = sqrt(k_z / m) / 2 pi from the linear mounts;
         // stiffened to twice at d_ref it rings at sqrt(2) f_cab, and a progressive spring's
         // third harmonic reaches 3 sqrt(2) f_cab. The seat channels, five of its periods after
@@ -35,7 +35,7 @@ public:
         const double m = assemblyMass_kg(base, "cabin");
         const double f = kz > 0 && m > 0 ? contactFrequency_hz(kz, m) : 10.0;
         ExtensionSignature s;
-        s.channels = {"SE_az", "SE_ax"};
+        s.channels = sensorChannels(test.cabin_sensor, true, true);
         s.windows = bothImpacts(0.02, 5.0 / f);
         s.low_hz = f;
         s.high_hz = 3 * std::sqrt(2.0) * f;

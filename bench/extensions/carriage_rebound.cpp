@@ -25,12 +25,12 @@ public:
         // solve: the stop must be compressed 0.3 mm from a start where it has no stiffness.)
         return {{"support_stiffness_N_per_m", 1e9}, {"support_damping_N_s_per_m", 1e6}, {"strap_preload_N", 1e5}};
     }
-    ExtensionSignature signature(const VehicleSpec& base, const TestDefinition&) const override {
+    ExtensionSignature signature(const VehicleSpec& base, const TestDefinition& test) const override {
         // The carriage with its forks bounces on the mast over the front axle: the front
         // hubs carry the mast, the chassis the rest.
         const ExtensionParameter k = parameters()[0];
-        std::vector<std::string> channels = hubChannels("F", true, true);
-        channels.push_back("CH_az");
+        std::vector<std::string> channels = hubChannels(test, HubAxle::Front, true, true);
+        for (const std::string& c : sensorChannels(test.chassis_sensor, true, false)) channels.push_back(c);
         // The strap's lower bound is the free carriage, the effect itself, not an absorbing
         // end: only the stop's soft end (a carriage on a 1.5 Hz spring) is watched.
         return knockSignature(channels, k.lower, k.upper, assemblyMass_kg(base, "carriage"),

@@ -24,8 +24,16 @@ BushingSpec& freeJointWithBushing(VehicleSpec& spec, JointSpec& joint, const Bus
 /// subtree away from the chassis), kg.
 double assemblyMass_kg(const VehicleSpec& spec, const std::string& body);
 
-/// The hub vertical and fore-aft channels of one axle ("F" or "R") or both ("").
-std::vector<std::string> hubChannels(const std::string& axle, bool vertical, bool foreAft);
+/// Which axle's hub sensors (TestDefinition::front_sensors, rear_sensors).
+enum class HubAxle { Front, Rear, Both };
+
+/// The vertical and/or fore-aft channels of the test's hub sensors of `axle`, per sensor
+/// vertical first.
+std::vector<std::string> hubChannels(const TestDefinition& test, HubAxle axle, bool vertical, bool foreAft);
+
+/// The vertical and/or fore-aft channel of one sensor; none for an empty name (a role the
+/// test does not fill, e.g. no cabin sensor).
+std::vector<std::string> sensorChannels(const std::string& sensor, bool vertical, bool foreAft);
 
 /// A window at each impact, closing `ringing_s` after that axle's measured flight.
 std::vector<SignatureWindow> bothImpacts(double before_s, double ringing_s);
@@ -33,7 +41,8 @@ std::vector<SignatureWindow> bothImpacts(double before_s, double ringing_s);
 /// The signature of an effect on the axles' flight (the tyre's load-deflection curve, its
 /// lift-off): the hubs' vertical channels from each impact to 50 ms after that axle's
 /// landing, below kKnockBandFloor_hz (the tyre hop modes lie under it).
-ExtensionSignature flightSignature(std::vector<std::string> effectParameters, const std::string& what);
+ExtensionSignature flightSignature(const TestDefinition& test, std::vector<std::string> effectParameters,
+                                   const std::string& what);
 
 /// A knock's signature (kKnockBandFloor_hz, model_extension.h): the band from the contact's
 /// stiffness bounds on `mass_kg`, the windows at both impacts, `what` naming the contact.

@@ -95,7 +95,8 @@ public:
         const double J = Jf * Jr / (Jf + Jr);
         const ExtensionParameter k = parameters()[0];
         ExtensionSignature s;
-        s.channels = {"CH_az", "RL_az", "RR_az"};
+        s.channels = sensorChannels(test.chassis_sensor, true, false);
+        for (const std::string& c : hubChannels(test, HubAxle::Rear, true, false)) s.channels.push_back(c);
         s.windows = {{SignatureAnchor::FrontImpact, 0.02, 0.0, true}};
         const double fUpper = contactFrequency_hz(k.upper, J);
         s.low_hz = contactFrequency_hz(k.lower, J);

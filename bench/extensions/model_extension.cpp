@@ -139,13 +139,21 @@ double assemblyMass_kg(const VehicleSpec& spec, const std::string& body) {
     return m;
 }
 
-std::vector<std::string> hubChannels(const std::string& axle, bool vertical, bool foreAft) {
+std::vector<std::string> sensorChannels(const std::string& sensor, bool vertical, bool foreAft) {
     std::vector<std::string> out;
-    for (const char* hub : {"FL", "FR", "RL", "RR"}) {
-        if (!axle.empty() && hub[0] != axle[0]) continue;
-        if (vertical) out.push_back(std::string(hub) + "_az");
-        if (foreAft) out.push_back(std::string(hub) + "_ax");
-    }
+    if (sensor.empty()) return out;
+    if (vertical) out.push_back(sensor + "_az");
+    if (foreAft) out.push_back(sensor + "_ax");
+    return out;
+}
+
+std::vector<std::string> hubChannels(const TestDefinition& test, HubAxle axle, bool vertical, bool foreAft) {
+    const std::vector<std::string> hubs = axle == HubAxle::Front  ? test.front_sensors
+                                          : axle == HubAxle::Rear ? test.rear_sensors
+                                                                  : test.hubSensors();
+    std::vector<std::string> out;
+    for (const std::string& hub : hubs)
+        for (const std::string& c : sensorChannels(hub, vertical, foreAft)) out.push_back(c);
     return out;
 }
 
@@ -154,9 +162,10 @@ std::vector<SignatureWindow> bothImpacts(double before_s, double ringing_s) {
             {SignatureAnchor::RearImpact, before_s, ringing_s, false}};
 }
 
-ExtensionSignature flightSignature(std::vector<std::string> effectParameters, const std::string& what) {
+ExtensionSignature flightSignature(const TestDefinition& test, std::vector<std::string> effectParameters,
+                                   const std::string& what) {
     ExtensionSignature s;
-    s.channels = hubChannels("", true, false);
+    s.channels = hubChannels(test, HubAxle::Both, true, false);
     s.windows = bothImpacts(0.02, 0.05);
     s.low_hz = 0;
     s.high_hz = kKnockBandFloor_hz;

@@ -36,7 +36,7 @@ public:
         const double length_m = o.shape == ObstacleShape::Trapezoid ? o.top_width_m + 2 * o.ramp_width_m : 0.3;
         const double crossing_s = (length_m + 0.1) / std::max(test.speed_mps(), 0.1);
         ExtensionSignature s;
-        s.channels = hubChannels("", true, true);
+        s.channels = hubChannels(test, HubAxle::Both, true, true);
         s.windows = {{SignatureAnchor::FrontImpact, 0.05, 0.0, false, crossing_s},
                      {SignatureAnchor::RearImpact, 0.05, 0.0, false, crossing_s}};
         s.low_hz = 0;

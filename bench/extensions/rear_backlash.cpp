@@ -19,12 +19,12 @@ public:
     std::map<std::string, double> neutralValues(const VehicleSpec&) const override {
         return {{"gap_m", 0.0}, {"stiffness_N_per_m", 1e10}};  // no play, a rigid pin
     }
-    ExtensionSignature signature(const VehicleSpec& base, const TestDefinition&) const override {
+    ExtensionSignature signature(const VehicleSpec& base, const TestDefinition& test) const override {
         // The swing axle with its knuckles, hubs and wheels knocks in the pivot: the rear
         // hubs are the sensors on it, the chassis the one across the pin.
         const ExtensionParameter k = parameters()[1];
-        std::vector<std::string> channels = hubChannels("R", true, true);
-        channels.push_back("CH_az");
+        std::vector<std::string> channels = hubChannels(test, HubAxle::Rear, true, true);
+        for (const std::string& c : sensorChannels(test.chassis_sensor, true, false)) channels.push_back(c);
         return knockSignature(channels, k.lower, k.upper, assemblyMass_kg(base, "rear_axle"), {"gap_m", "stiffness_N_per_m"},
                               "the rear axle assembly in its pivot");
     }

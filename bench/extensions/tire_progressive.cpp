@@ -28,9 +28,9 @@ public:
             if (laws.ground.normal_law == NormalLaw::Impact) return {{"exponent", laws.ground.exponent}};
         return {};
     }
-    ExtensionSignature signature(const VehicleSpec&, const TestDefinition&) const override {
+    ExtensionSignature signature(const VehicleSpec&, const TestDefinition& test) const override {
         // The load-deflection curve sets the impact pulses' heights and how long an axle flies.
-        return flightSignature({"exponent"}, "the tyre's load-deflection curve: pulse heights and flight times");
+        return flightSignature(test, {"exponent"}, "the tyre's load-deflection curve: pulse heights and flight times");
     }
     void apply(VehicleSpec& spec, const std::map<std::string, double>& v) const override {
         const double m = v.at("exponent");

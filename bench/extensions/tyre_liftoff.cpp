@@ -19,9 +19,9 @@ public:
     std::vector<ExtensionParameter> parameters() const override { return {}; }
     void apply(VehicleSpec& spec, const std::map<std::string, double>&) const override { spec.excitation = Excitation::Contact; }
     /// Only a base model with imposed excitation lacks lift-off.
-    ExtensionSignature signature(const VehicleSpec&, const TestDefinition&) const override {
+    ExtensionSignature signature(const VehicleSpec&, const TestDefinition& test) const override {
         // A tyre that can leave the road lets the axle fly.
-        return flightSignature({}, "the axles' flight");
+        return flightSignature(test, {}, "the axles' flight");
     }
     std::optional<std::string> whyNotApplicable(const VehicleSpec& base, const TestDefinition&) const override {
         if (base.excitation == Excitation::Imposed) return std::nullopt;

@@ -218,3 +218,23 @@ TEST(Extensions, KnockBandFollowsTheContactsBounds) {
     EXPECT_NEAR(s.high_hz, 3 * std::sqrt(kUpper / m) / (2 * pi), 1e-9 * s.high_hz);
     EXPECT_EQ(s.windows.size(), 2u);
 }
+
+TEST(Extensions, SignatureChannelsFollowTheTestsSensorRoles) {
+    // A test whose one rear hub sensor is "R" and whose chassis sensor is "BODY": the rear
+    // play's knock is looked for on R and BODY, the tyre's flight on every hub, the battery
+    // on the chassis only (no cabin sensor).
+    const VehicleSpec base = readVehicleSpec(kVehicle);
+    TestDefinition test;
+    test.sensors = {"FL", "FR", "R", "BODY"};
+    test.front_sensors = {"FL", "FR"};
+    test.rear_sensors = {"R"};
+    test.chassis_sensor = "BODY";
+    test.cabin_sensor = "";
+    EXPECT_EQ(findExtension("rear_backlash").signature(base, test).channels,
+              (std::vector<std::string>{"R_az", "R_ax", "BODY_az"}));
+    EXPECT_EQ(findExtension("tire_progressive").signature(base, test).channels,
+              (std::vector<std::string>{"FL_az", "FR_az", "R_az"}));
+    EXPECT_EQ(findExtension("battery_rattle").signature(base, test).channels,
+              (std::vector<std::string>{"BODY_az", "BODY_ax"}));
+    EXPECT_TRUE(findExtension("cabin_mount_nonlinear").signature(base, test).channels.empty());
+}

@@ -99,3 +99,37 @@ TEST(PitchIdentification, ConcurrentCallsGiveTheSerialResultBitForBit) {
         EXPECT_EQ(r.pitch.frontRearPhase_deg, serial.pitch.frontRearPhase_deg);
     }
 }
+
+TEST(PitchIdentification, AnAxleWithOneSensorIsThatSensorAlone) {
+    // Without noise RL = RR, so their mean is either of them: the three-sensor layout of a
+    // three-wheeler (one rear sensor) must give what the four-sensor one gives, but for the
+    // damped-sine fit's weighting (four channels count the rear twice).
+    const TimeHistory four = makeSyntheticHubs({{3.0, 0.9, 2.0, 4.0, 0.3}, {3.8, 0.5, 5.0, -3.0, 1.1}},
+                                               {tf, tr}, {1.0, 0.7}, 0.0);
+    TimeHistory three;
+    three.time_s = four.time_s;
+    three.add("FL_az", "m/s^2").values = four.get("FL_az").values;
+    three.add("FR_az", "m/s^2").values = four.get("FR_az").values;
+    three.add("R_az", "m/s^2").values = four.get("RL_az").values;
+    PitchIdentificationOptions one;
+    one.rear = {"R_az"};
+    const PitchIdentification a = identifyPitchAndBounce(four, tf, {tf, tr});
+    const PitchIdentification b = identifyPitchAndBounce(three, tf, {tf, tr}, one);
+    EXPECT_NEAR(b.pitch_hz, 3.80, 0.01);
+    EXPECT_NEAR(b.bounce_hz, 3.00, 0.01);
+    EXPECT_NEAR(b.pitch_hz, a.pitch_hz, 1e-4);
+    EXPECT_NEAR(b.bounce_hz, a.bounce_hz, 1e-4);
+    EXPECT_NEAR(b.pitch.frontRearPhase_deg, a.pitch.frontRearPhase_deg, 0.05);
+    EXPECT_EQ(b.pitch.rearPairPhase_deg, 0.0);
+    EXPECT_TRUE(b.patternConsistent);
+}
+
+TEST(PitchIdentification, AnAxleWithoutSensorsOrWithThreeIsAnInputError) {
+    const TimeHistory h = makeSyntheticHubs({{3.0, 0.9, 2.0, 4.0, 0.3}, {3.8, 0.5, 5.0, -3.0, 1.1}}, {tf}, {1.0}, 0.0);
+    PitchIdentificationOptions none;
+    none.rear = {};
+    EXPECT_THROW(identifyPitchAndBounce(h, tf, {tf}, none), InputError);
+    PitchIdentificationOptions three;
+    three.front = {"FL_az", "FR_az", "RL_az"};
+    EXPECT_THROW(identifyPitchAndBounce(h, tf, {tf}, three), InputError);
+}

@@ -181,3 +181,85 @@ TEST(TestDefinition, BundledDatasetReads) {
     EXPECT_EQ(t.runs, 15);
     EXPECT_EQ(t.sensors.size(), 6u);
 }
+
+// --- Channel roles: reference channel, hub sensors per axle, chassis and cabin sensors ---
+
+TEST(TestDefinitionRoles, DefaultsAreTheStudysChannels) {
+    const TestDefinition t = readTestDefinition(writeTestFolder("roles_default", kValidJson));
+    EXPECT_EQ(t.reference_channel, "FL_az");
+    EXPECT_EQ(t.front_sensors, (std::vector<std::string>{"FL", "FR"}));
+    EXPECT_EQ(t.rear_sensors, (std::vector<std::string>{"RL", "RR"}));
+    EXPECT_EQ(t.chassis_sensor, "CH");
+    EXPECT_EQ(t.cabin_sensor, "SE");
+    EXPECT_TRUE(t.isHubVertical("RR_az"));
+    EXPECT_FALSE(t.isHubVertical("CH_az"));
+    EXPECT_FALSE(t.isHubVertical("FL_ax"));
+    EXPECT_EQ(t.rearReferenceChannel(), "RL_az");
+}
+
+TEST(TestDefinitionRoles, AThreeWheelerNamesItsOneRearSensor) {
+    std::string text = replaced(kValidJson, R"("sensors": ["FL", "FR", "RL", "RR", "CH", "SE"])",
+                                R"("sensors": ["FL", "FR", "R", "BODY"], "rear_sensors": ["R"],
+                                   "chassis_sensor": "BODY", "reference_channel": "FR_az")");
+    text = replaced(text, R"("channels": ["FL_ax", "FL_az", "FR_ax", "FR_az", "RL_ax", "RL_az", "RR_ax", "RR_az",
+               "CH_ax", "CH_az", "SE_ax", "SE_az"],)",
+                    "");
+    const TestDefinition t = readTestDefinition(writeTestFolder("roles_three", text));
+    EXPECT_EQ(t.rear_sensors, (std::vector<std::string>{"R"}));
+    EXPECT_EQ(t.front_sensors, (std::vector<std::string>{"FL", "FR"}));
+    EXPECT_EQ(t.reference_channel, "FR_az");
+    EXPECT_EQ(t.chassis_sensor, "BODY");
+    EXPECT_EQ(t.cabin_sensor, "");  // no SE listed: no cabin sensor
+    EXPECT_TRUE(t.isHubVertical("R_az"));
+    EXPECT_EQ(resolveChannelRoles({"{reference}", "{rear}", "{chassis}", "FL_ax"}, t, "spec"),
+              (std::vector<std::string>{"FR_az", "R_az", "BODY_az", "FL_ax"}));
+}
+
+TEST(TestDefinitionRoles, MappingsThatNameNoListedSensorAreInputErrors) {
+    struct Case {
+        const char* added;
+        const char* field;
+        const char* value;
+    };
+    const Case cases[] = {
+        {R"("rear_sensors": ["RL", "XX"])", "rear_sensors[1]", "XX"},
+        {R"("front_sensors": [])", "front_sensors", "0 sensors"},
+        {R"("front_sensors": ["FL", "FR", "CH"])", "front_sensors", "3 sensors"},
+        {R"("rear_sensors": ["RL", "FL"])", "rear_sensors", "also a front sensor"},
+        {R"("reference_channel": "XX_az")", "reference_channel", "XX_az"},
+        {R"("reference_channel": "FL_Fz")", "reference_channel", "FL_Fz"},
+        {R"("chassis_sensor": "FRAME")", "chassis_sensor", "FRAME"},
+        {R"("cabin_sensor": "SEAT")", "cabin_sensor", "SEAT"},
+    };
+    for (const Case& c : cases) {
+        const std::string text = replaced(kValidJson, R"("runs": 15)", std::string(R"("runs": 15, )") + c.added);
+        const std::string msg = readError(writeTestFolder("roles_bad", text));
+        EXPECT_NE(msg.find(c.field), std::string::npos) << c.added << " -> " << msg;
+        EXPECT_NE(msg.find(c.value), std::string::npos) << c.added << " -> " << msg;
+        EXPECT_NE(msg.find("test.json"), std::string::npos) << msg;
+    }
+}
+
+TEST(TestDefinitionRoles, WithoutAnyConventionalHubSensorTheAxleMustBeNamed) {
+    std::string text = replaced(kValidJson, R"("sensors": ["FL", "FR", "RL", "RR", "CH", "SE"])",
+                                R"("sensors": ["FL", "FR", "R"])");
+    text = replaced(text, R"("channels": ["FL_ax", "FL_az", "FR_ax", "FR_az", "RL_ax", "RL_az", "RR_ax", "RR_az",
+               "CH_ax", "CH_az", "SE_ax", "SE_az"],)",
+                    "");
+    const std::string msg = readError(writeTestFolder("roles_unnamed", text));
+    EXPECT_NE(msg.find("rear_sensors"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("not given"), std::string::npos) << msg;
+}
+
+TEST(TestDefinitionRoles, UnknownOrUnfilledRolesAreInputErrors) {
+    TestDefinition t;
+    t.chassis_sensor = "";
+    EXPECT_THROW(resolveChannelRole("{front}", t, "spec record.channels"), InputError);
+    try {
+        resolveChannelRole("{chassis}", t, "spec record.channels");
+        FAIL() << "no chassis sensor must throw";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("chassis_sensor"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(resolveChannelRole("RL_az", t, "spec"), "RL_az");
+}
