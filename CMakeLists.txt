@@ -64,6 +64,11 @@ add_custom_target(forkbench_git_revision
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# The installed layout (cmake/install.cmake): the executable in bindir, the bundled data in
+# <datadir>/forkbench/data, the documents in <docdir> (share/doc/forkbench).
+include(GNUInstallDirs)
+set(FORKBENCH_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/forkbench)
+
 add_subdirectory(common)
 add_subdirectory(loads)
 add_subdirectory(bench)
@@ -76,6 +81,7 @@ add_subdirectory(benchmarks)
 if(FORKBENCH_FUZZ)
   add_subdirectory(fuzz)
 endif()
+include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

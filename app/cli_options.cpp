@@ -1,12 +1,25 @@
 #include "app/cli_options.h"
 
 #include "bench/vehicle_spec.h"
+#include "common/bundled_data.h"
 
 namespace forkbench::app {
 
+namespace {
+/// A defaulted option shows its default as given (`data/...`) and is forced through its
+/// transform so the default is looked up like a value the user typed.
+CLI::Option* withPresence(CLI::Option* option, Presence presence) {
+    return presence == Presence::required ? option->required() : option->capture_default_str()->force_callback();
+}
+}  // namespace
+
+CLI::Option* lookUpBundledData(CLI::Option* option) {
+    return option->transform([](const std::string& path) { return resolveBundledPath(path); });
+}
+
 CLI::Option* addVehicleOption(CLI::App& command, std::string& file, Presence presence) {
     CLI::Option* o = command.add_option("--vehicle", file, "vehicle file (data/vehicles/<truck>/vehicle.json)");
-    return presence == Presence::required ? o->required() : o->capture_default_str();
+    return withPresence(lookUpBundledData(o), presence);
 }
 
 CLI::Option* addTestOption(CLI::App& command, std::string& folder, Presence presence, DatasetUse use) {
@@ -14,7 +27,7 @@ CLI::Option* addTestOption(CLI::App& command, std::string& folder, Presence pres
                                         use == DatasetUse::testJsonOnly
                                             ? "measured dataset folder; only its test.json is used"
                                             : "measured dataset folder (test.json, average.csv, runs/)");
-    return presence == Presence::required ? o->required() : o->capture_default_str();
+    return withPresence(lookUpBundledData(o), presence);
 }
 
 CLI::Option* addOutFolderOption(CLI::App& command, std::string& folder, const std::string& help) {

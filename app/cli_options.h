@@ -15,6 +15,11 @@ enum class Presence { required, defaulted };
 /// What a command reads of the measured dataset folder given by --test.
 enum class DatasetUse { wholeDataset, testJsonOnly };
 
+/// Lets an input option name the bundled data as the repository does (`data/...`) from any
+/// working directory: a relative path that does not exist there is looked up in the
+/// installation's data (common/bundled_data.h). Defaults go through the same lookup.
+CLI::Option* lookUpBundledData(CLI::Option* option);
+
 /// --vehicle FILE: the vehicle file (data/vehicles/<truck>/vehicle.json).
 CLI::Option* addVehicleOption(CLI::App& command, std::string& file, Presence presence = Presence::required);
 

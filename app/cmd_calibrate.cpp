@@ -57,9 +57,9 @@ void addCalibrateCommand(CLI::App& root, CommandAction& action) {
     addVehicleOption(*cmd, args->vehicleFile);
     addTestOption(*cmd, args->testFolder);
     addOutFolderOption(*cmd, args->outFolder);
-    cmd->add_option("--spec", args->specFile,
-                    "calibration spec (JSON); default: the bundled data/calibration/record.json for the record "
-                    "objective, data/calibration/published.json for the others");
+    lookUpBundledData(cmd->add_option("--spec", args->specFile,
+                                      "calibration spec (JSON); default: the bundled data/calibration/record.json for "
+                                      "the record objective, data/calibration/published.json for the others"));
     cmd->add_option("--algorithm", args->algorithm,
                     "cobyla (NLopt COBYLA), auglag (NLopt AUGLAG + LD_MMA, finite-difference gradients), isres "
                     "(stochastic ranking evolution strategy, parallel generations), mlsl (multistart of COBYLA "

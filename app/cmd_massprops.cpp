@@ -1,3 +1,4 @@
+#include "app/cli_options.h"
 #include "app/commands.h"
 #include "bench/mesh_mass_properties.h"
 #include "common/errors.h"
@@ -44,7 +45,7 @@ void addMassPropsCommand(CLI::App& root, CommandAction& action) {
                      "closed, consistently oriented mesh (STL, OBJ, PLY, glTF, ... as assimp reads them), by the "
                      "divergence theorem. Prints JSON to stdout: volume_m3, density_kg_per_m3, mass_kg, com_m, "
                      "inertia_kgm2 (3x3). Open or inconsistently oriented meshes are an error.");
-    cmd->add_option("--mesh", args->mesh, "mesh file")->required()->check(CLI::ExistingFile);
+    lookUpBundledData(cmd->add_option("--mesh", args->mesh, "mesh file"))->required()->check(CLI::ExistingFile);
     auto* mass = cmd->add_option("--mass", args->mass_kg, "scale to this mass [kg] (the weighed mass)");
     cmd->add_option("--density", args->density_kg_per_m3, "density [kg/m^3] (default 7850, steel, if no --mass)")
         ->excludes(mass);

@@ -19,7 +19,7 @@ void addRunCommand(CLI::App& root, CommandAction& action) {
         "report.pdf with report_data/. Calibrate and diagnose use every core. A step whose computation fails is "
         "marked failed in run.json and in the report, the other steps still run, and the exit code is 1. Previous "
         "results in the run folder are removed first. Default paths are relative to the working directory (the "
-        "repository root).");
+        "repository root), else found in the installation's share/forkbench.");
     addVehicleOption(*cmd, args->vehicle, Presence::defaulted);
     addTestOption(*cmd, args->test, Presence::defaulted);
     addOutFolderOption(*cmd, args->out, "run folder");

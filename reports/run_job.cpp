@@ -100,7 +100,9 @@ void requireExisting(const std::string& path, bool folder, const std::string& op
     std::ostringstream msg;
     msg << option << ": " << (folder ? "folder" : "file") << " \"" << path << "\" not found";
     if (fs::path(path).is_relative()) msg << " (relative to the working directory " << fs::current_path().string() << ")";
-    if (path == defaultValue) msg << "; this is the bundled default: run from the repository root or pass " << option;
+    if (path == defaultValue)
+        msg << "; this is the bundled default: run from the repository root, install forkbench (its bundled data "
+               "is then found in <prefix>/share/forkbench) or pass " << option;
     throw InputError(msg.str());
 }
 
