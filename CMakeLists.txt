@@ -82,6 +82,7 @@ if(FORKBENCH_FUZZ)
   add_subdirectory(fuzz)
 endif()
 include(cmake/install.cmake)
+include(cmake/packaging.cmake)
 
 enable_testing()
 add_subdirectory(tests)
