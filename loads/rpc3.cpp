@@ -129,6 +129,10 @@ void writeRpc3File(const std::string& path, const TimeHistory& history) {
 }
 
 TimeHistory readRpc3File(const std::string& path) {
+    return readRpc3Record(path).history;
+}
+
+Rpc3Record readRpc3Record(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open file");
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -175,7 +179,10 @@ TimeHistory readRpc3File(const std::string& path) {
         throw bad("data truncated: " + std::to_string(bytes.size()) + " bytes, the header describes " +
                   std::to_string(needed));
 
-    TimeHistory history;
+    Rpc3Record record;
+    record.deltaT_s = step;
+    record.pointsPerFrame = static_cast<std::size_t>(pointsPerFrame);
+    TimeHistory& history = record.history;
     history.time_s.resize(samples);
     for (std::size_t k = 0; k < samples; ++k) history.time_s[k] = static_cast<double>(k) * step;
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data()) + dataStart;
@@ -200,7 +207,7 @@ TimeHistory readRpc3File(const std::string& path) {
             }
         }
     }
-    return history;
+    return record;
 }
 
 }  // namespace forkbench

@@ -36,11 +36,23 @@ std::string encodeRpc3TimeHistory(const TimeHistory& history);
 /// encodeRpc3TimeHistory, written atomically (write-and-rename).
 void writeRpc3File(const std::string& path, const TimeHistory& history);
 
+/// A file as readRpc3Record reads it, with the framing a reader of a record of known length
+/// needs to tell the last frame's padding from data.
+struct Rpc3Record {
+    TimeHistory history;             ///< FRAMES x PTS_PER_FRAME samples per channel, time k x DELTA_T
+    double deltaT_s = 0;             ///< DELTA_T
+    std::size_t pointsPerFrame = 0;  ///< PTS_PER_FRAME
+};
+
 /// Reads a TIME_HISTORY file with FLOATING_POINT (taken as engineering units, as the
 /// public readers do) or SHORT_INTEGER data (value = integer x SCALE.CHAN_n), little or big
 /// endian, one partition, no half frames. Returns FRAMES x PTS_PER_FRAME samples per
-/// channel; name = DESC.CHAN_n, unit = UNITS.CHAN_n.
+/// channel, the padding of the last frame included; name = DESC.CHAN_n ("CHAN_n" without
+/// one), unit = UNITS.CHAN_n ("" without one).
 /// @throws InputError naming the file and the keyword or size that is wrong.
+Rpc3Record readRpc3Record(const std::string& path);
+
+/// readRpc3Record's samples alone.
 TimeHistory readRpc3File(const std::string& path);
 
 }  // namespace forkbench
