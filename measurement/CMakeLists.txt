@@ -5,6 +5,7 @@
 # (no SimTK namespace there).
 add_library(forkbench_measurement
   measured_dataset.cpp
+  measured_rpc3.cpp
   damped_sine_fit.cpp
   pitch_identification.cpp
   free_fall.cpp

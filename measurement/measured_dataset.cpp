@@ -1,6 +1,7 @@
 #include "measurement/measured_dataset.h"
 
 #include "common/errors.h"
+#include "measurement/measured_rpc3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,40 +20,65 @@ std::string headerCell(const std::string& path, std::size_t columnIndex, const s
     return path + ": line 1, column " + std::to_string(columnIndex + 1) + " (\"" + name + "\")";
 }
 
+/// Where a measured file names its channels, for messages: a CSV's header line (time_s is
+/// column 1) or an RPC III header's DESC.CHAN_n entries.
+struct ChannelSource {
+    std::string file;
+    bool rpc3 = false;
+
+    explicit ChannelSource(const std::string& path) : file(path), rpc3(isRpc3RunFile(path)) {}
+    std::string header() const { return file + (rpc3 ? ": RPC III header" : ": line 1"); }
+    std::string channel(std::size_t index, const std::string& name) const {
+        return rpc3 ? file + ": DESC.CHAN_" + std::to_string(index + 1) + " (\"" + name + "\")"
+                    : headerCell(file, index + 1, name);
+    }
+    const char* noun() const { return rpc3 ? "channel" : "column"; }
+};
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
 /// The header: every column a listed sensor's _ax/_ay/_az in m/s^2; every sensor with x and z.
-void checkColumns(const std::string& path, const TimeHistory& h, const TestDefinition& test) {
+void checkColumns(const ChannelSource& source, const TimeHistory& h, const TestDefinition& test) {
     const std::set<std::string> sensors(test.sensors.begin(), test.sensors.end());
     std::set<std::string> names;
     for (std::size_t i = 0; i < h.channels.size(); ++i) {
         const Channel& c = h.channels[i];
-        const std::string where = headerCell(path, i + 1, c.name);
+        const std::string where = source.channel(i, c.name);
         const auto us = c.name.rfind("_a");
         const bool wellFormed = us != std::string::npos && us + 3 == c.name.size() &&
                                 std::string("xyz").find(c.name.back()) != std::string::npos;
         if (!wellFormed)
-            throw InputError(where + ": column name is not of the form <SENSOR>_ax, <SENSOR>_ay or <SENSOR>_az");
+            throw InputError(where + ": " + source.noun() +
+                             " name is not of the form <SENSOR>_ax, <SENSOR>_ay or <SENSOR>_az");
         const std::string sensor = c.name.substr(0, us);
         if (!sensors.count(sensor))
             throw InputError(where + ": sensor \"" + sensor + "\" is not listed in " +
                              (fs::path(test.folder) / "test.json").string() + " \"sensors\"");
         if (!c.unit.empty() && c.unit != "m/s^2")
             throw InputError(where + ": unit \"" + c.unit + "\" is not supported (only m/s^2)");
-        names.insert(c.name);
+        // The CSV reader already refuses a repeated column; an RPC III header is not checked.
+        if (!names.insert(c.name).second)
+            throw InputError(where + ": " + source.noun() + " name repeats an earlier one");
     }
     for (const auto& s : test.sensors)
         for (const char* axis : {"_ax", "_az"})
             if (!names.count(s + axis))
-                throw InputError(path + ": line 1: sensor \"" + s + "\" has no \"" + s + axis +
-                                 "\" column (x and z are required for every listed sensor)");
+                throw InputError(source.header() + ": sensor \"" + s + "\" has no \"" + s + axis + "\" " +
+                                 source.noun() + " (x and z are required for every listed sensor)");
     if (!test.channels.empty()) {
         const std::set<std::string> declared(test.channels.begin(), test.channels.end());
         for (std::size_t i = 0; i < h.channels.size(); ++i)
             if (!declared.count(h.channels[i].name))
-                throw InputError(headerCell(path, i + 1, h.channels[i].name) +
-                                 ": column is not among the \"channels\" declared in test.json");
+                throw InputError(source.channel(i, h.channels[i].name) + ": " + source.noun() +
+                                 " is not among the \"channels\" declared in test.json (" +
+                                 joined(test.channels) + ")");
         for (const auto& d : test.channels)
             if (!names.count(d))
-                throw InputError(path + ": line 1: column \"" + d +
+                throw InputError(source.header() + ": " + source.noun() + " \"" + d +
                                  "\" declared in test.json \"channels\" is missing");
     }
 }
@@ -93,9 +119,9 @@ void checkTimeBase(const std::string& path, const TimeHistory& h, const TestDefi
     }
 }
 
-/// run_<digits>.csv -> number, or -1.
-long parseRunNumber(const std::string& name) {
-    const std::string prefix = "run_", suffix = ".csv";
+/// run_<digits><suffix> -> number, or -1.
+long parseRunNumber(const std::string& name, const std::string& suffix) {
+    const std::string prefix = "run_";
     if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
         name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
         return -1;
@@ -105,17 +131,30 @@ long parseRunNumber(const std::string& name) {
     return std::stol(digits);
 }
 
+/// The run files of one format: run_<number>.csv, or run_<number>.rsp (RPC III). A folder
+/// holding both is refused rather than merged: which file is run 3 would be a guess.
 std::vector<std::string> findRunFiles(const std::string& folder, const TestDefinition& test) {
     const fs::path dir = fs::path(folder) / "runs";
     std::map<long, std::string> numbered;
+    std::string csvExample, rspExample;
     if (fs::is_directory(dir)) {
-        for (const auto& entry : fs::directory_iterator(dir)) {
-            if (!entry.is_regular_file() || entry.path().extension() != ".csv") continue;
-            const long number = parseRunNumber(entry.path().filename().string());
+        std::vector<fs::path> entries;
+        for (const auto& entry : fs::directory_iterator(dir))
+            if (entry.is_regular_file()) entries.push_back(entry.path());
+        std::sort(entries.begin(), entries.end());  // the messages name the same files every time
+        for (const auto& file : entries) {
+            const std::string suffix = file.extension().string();
+            if (suffix != ".csv" && suffix != ".rsp") continue;
+            (suffix == ".csv" ? csvExample : rspExample) = file.filename().string();
+            if (!csvExample.empty() && !rspExample.empty())
+                throw InputError(dir.string() + ": holds both CSV (" + csvExample + ") and RPC III (" + rspExample +
+                                 ") run files; the runs of a dataset must all be run_NN.csv or all run_NN.rsp");
+            const long number = parseRunNumber(file.filename().string(), suffix);
             if (number < 1)
-                throw InputError(entry.path().string() + ": not a run file name (expected run_01.csv, run_02.csv, ...)");
-            if (!numbered.emplace(number, entry.path().string()).second)
-                throw InputError(entry.path().string() + ": run " + std::to_string(number) +
+                throw InputError(file.string() + ": not a run file name (expected run_01" + suffix + ", run_02" +
+                                 suffix + ", ...)");
+            if (!numbered.emplace(number, file.string()).second)
+                throw InputError(file.string() + ": run " + std::to_string(number) +
                                  " is present twice (" + numbered[number] + ")");
         }
     } else if (test.runs > 0) {
@@ -139,7 +178,7 @@ std::vector<std::string> findRunFiles(const std::string& folder, const TestDefin
 }
 
 TimeHistory checkedMeasuredCsv(const std::string& path, TimeHistory h, const TestDefinition& test) {
-    checkColumns(path, h, test);
+    checkColumns(ChannelSource(path), h, test);
     checkTimeBase(path, h, test);
     for (auto& c : h.channels) c.unit = "m/s^2";
     return h;
@@ -155,21 +194,29 @@ TimeHistory readMeasuredCsv(std::istream& in, const std::string& file, const Tes
     return checkedMeasuredCsv(file, readTimeHistoryCsv(in, file), test);
 }
 
+TimeHistory readMeasuredRun(const std::string& path, const TestDefinition& test) {
+    if (!isRpc3RunFile(path)) return readMeasuredCsv(path, test);
+    TimeHistory h = readMeasuredRpc3Samples(path, test);
+    checkColumns(ChannelSource(path), h, test);
+    return h;
+}
+
 MeasuredDataset readMeasuredDataset(const std::string& folder) {
     MeasuredDataset data;
     data.test = readTestDefinition(folder);
     data.average = readMeasuredCsv((fs::path(folder) / "average.csv").string(), data.test);
     data.runFiles = findRunFiles(folder, data.test);
     for (const auto& file : data.runFiles) {
-        TimeHistory run = readMeasuredCsv(file, data.test);
+        TimeHistory run = readMeasuredRun(file, data.test);
+        const ChannelSource source(file);
         for (std::size_t i = 0; i < data.average.channels.size(); ++i)
             if (!run.find(data.average.channels[i].name))
-                throw InputError(file + ": line 1: column \"" + data.average.channels[i].name +
+                throw InputError(source.header() + ": " + source.noun() + " \"" + data.average.channels[i].name +
                                  "\" of average.csv is missing");
         for (std::size_t i = 0; i < run.channels.size(); ++i)
             if (!data.average.find(run.channels[i].name))
-                throw InputError(headerCell(file, i + 1, run.channels[i].name) +
-                                 ": column is not in average.csv");
+                throw InputError(source.channel(i, run.channels[i].name) + ": " + source.noun() +
+                                 " is not in average.csv");
         data.runs.push_back(std::move(run));
     }
     return data;

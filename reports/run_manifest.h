@@ -52,8 +52,8 @@ struct RunManifest {
 
 /// Every file the run reads, hashed: the vehicle entry file and every file it names (a JSON
 /// string naming a file beside the file that holds it: subsystem sections, which are
-/// searched in turn, and meshes), the dataset's test.json, average.csv and runs/run_*.csv in
-/// run order. Each file once.
+/// searched in turn, and meshes), the dataset's test.json, average.csv and runs/run_*.csv
+/// (or run_*.rsp) in run order. Each file once.
 /// @throws InputError naming a file that cannot be read.
 std::vector<RunInput> collectRunInputs(const std::string& vehicleFile, const std::string& testFolder,
                                        const std::vector<std::string>& runFiles);
