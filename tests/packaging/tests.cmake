@@ -4,7 +4,9 @@ add_test(NAME InstalledForkbench.RelocatedPrefixSimulatesBundledData
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -P ${CMAKE_CURRENT_LIST_DIR}/install_test.cmake)
 set_tests_properties(InstalledForkbench.RelocatedPrefixSimulatesBundledData PROPERTIES LABELS quick TIMEOUT 300)
 
-# The Debian package needs dpkg-deb (and dpkg-shlibdeps for its Depends): Debian only.
+# The Debian package needs dpkg-deb (and dpkg-shlibdeps for its Depends): Debian only. cpack
+# first brings the build up to date (its preinstall step, as `make package` does): a few
+# seconds of checks after a build, so run it after building, as ctest always is.
 find_program(FORKBENCH_DPKG_DEB dpkg-deb)
 find_program(FORKBENCH_DPKG_SHLIBDEPS dpkg-shlibdeps)
 if(FORKBENCH_DPKG_DEB AND FORKBENCH_DPKG_SHLIBDEPS)
