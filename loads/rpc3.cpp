@@ -136,6 +136,10 @@ Rpc3Record readRpc3Record(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open file");
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return decodeRpc3Record(bytes, path);
+}
+
+Rpc3Record decodeRpc3Record(const std::string& bytes, const std::string& path) {
     const Rpc3Header h = Rpc3Header::decode(bytes, path);
 
     const std::string& format = h.get("FORMAT", path);
@@ -166,6 +170,17 @@ Rpc3Record readRpc3Record(const std::string& path) {
     if (!(step > 0)) throw bad("DELTA_T = " + h.get("DELTA_T", path) + " is not positive");
     if (h.getInteger("HALF_FRAMES", 0, path) != 0) throw bad("HALF_FRAMES other than 0 are not supported");
     if (h.getInteger("PARTITIONS", 1, path) != 1) throw bad("files with several PARTITIONS are not supported");
+
+    // Every point of every channel takes valueBytes of the file: a header claiming more points
+    // than the file can hold is refused before FRAMES x PTS_PER_FRAME is formed, which could
+    // overflow and wrap to a size that passes the size check below. (A group may be larger
+    // than the data of a short single-channel record, never larger than the file itself.)
+    const std::size_t maxPoints = bytes.size() / valueBytes / static_cast<std::size_t>(channels);
+    if (static_cast<std::size_t>(pointsPerGroup) > bytes.size() ||
+        static_cast<std::size_t>(frames) > maxPoints / static_cast<std::size_t>(pointsPerFrame))
+        throw bad("data truncated: FRAMES = " + std::to_string(frames) + " x PTS_PER_FRAME = " +
+                  std::to_string(pointsPerFrame) + " (PTS_PER_GROUP = " + std::to_string(pointsPerGroup) +
+                  ") points per channel do not fit the " + std::to_string(bytes.size()) + "-byte file");
 
     const std::size_t nChannels = static_cast<std::size_t>(channels);
     const std::size_t group = static_cast<std::size_t>(pointsPerGroup);

@@ -52,6 +52,9 @@ struct Rpc3Record {
 /// @throws InputError naming the file and the keyword or size that is wrong.
 Rpc3Record readRpc3Record(const std::string& path);
 
+/// readRpc3Record of the bytes of `file` (named in messages), the in-memory entry point.
+Rpc3Record decodeRpc3Record(const std::string& bytes, const std::string& file);
+
 /// readRpc3Record's samples alone.
 TimeHistory readRpc3File(const std::string& path);
 

@@ -98,7 +98,8 @@ Rpc3Header Rpc3Header::decode(const std::string& bytes, const std::string& file)
     }
     const long blocks = h.getInteger("NUM_HEADER_BLOCKS", file);
     const long params = h.getInteger("NUM_PARAMS", file);
-    if (blocks < 1 || static_cast<unsigned long>(blocks) * kBlockBytes > bytes.size())
+    // Compared as a block count: blocks x 512 can overflow and wrap into the file's size.
+    if (blocks < 1 || static_cast<unsigned long>(blocks) > bytes.size() / kBlockBytes)
         throw InputError(file + ": RPC III NUM_HEADER_BLOCKS = " + std::to_string(blocks) + " does not fit the " +
                          std::to_string(bytes.size()) + "-byte file");
     if (params < 3 || static_cast<unsigned long>(params) > static_cast<unsigned long>(blocks) * 4)

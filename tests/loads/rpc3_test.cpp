@@ -170,3 +170,33 @@ TEST(Rpc3, WriterRejectsWhatTheFormatCannotHold) {
     }
     EXPECT_THROW(encodeRpc3TimeHistory(TimeHistory{}), InputError);
 }
+
+TEST(Rpc3, HeaderSizesThatWouldOverflowAreRefusedAsInputErrors) {
+    // Products of header numbers wrap around in 64 bits: 2^55 + 1 blocks of 512 bytes is 512
+    // bytes, and 2^33 frames of 2^31 points is 0 points. Each must be an input error naming
+    // the keyword, not an out-of-range read or an empty record.
+    auto decodeError = [](const std::vector<std::pair<std::string, std::string>>& entries) {
+        Rpc3Header header;
+        for (const auto& [k, v] : entries) header.set(k, v);
+        const std::string bytes = header.encode() + std::string(4096, '\0');
+        try {
+            decodeRpc3Record(bytes, "crafted.rsp");
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string blocks = decodeError({{"FORMAT", "BINARY_IEEE_LITTLE_END"},
+                                            {"NUM_HEADER_BLOCKS", "36028797018963969"},
+                                            {"NUM_PARAMS", "3"}});
+    EXPECT_NE(blocks.find("crafted.rsp: RPC III NUM_HEADER_BLOCKS = 36028797018963969 does not fit"),
+              std::string::npos) << blocks;
+    const std::string frames = decodeError({{"FORMAT", "BINARY_IEEE_LITTLE_END"}, {"NUM_HEADER_BLOCKS", "3"},
+                                            {"NUM_PARAMS", "11"}, {"FILE_TYPE", "TIME_HISTORY"},
+                                            {"DELTA_T", "0.01"}, {"CHANNELS", "1"},
+                                            {"PTS_PER_FRAME", "2147483648"}, {"PTS_PER_GROUP", "2147483648"},
+                                            {"FRAMES", "8589934592"}, {"DATA_TYPE", "FLOATING_POINT"},
+                                            {"HALF_FRAMES", "0"}});
+    EXPECT_NE(frames.find("crafted.rsp: RPC III data truncated: FRAMES = 8589934592 x PTS_PER_FRAME = 2147483648"),
+              std::string::npos) << frames;
+}
