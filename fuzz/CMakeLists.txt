@@ -12,6 +12,7 @@ forkbench_add_fuzz_target(calibration_spec_fuzzer LIBRARIES forkbench_calibratio
 forkbench_add_fuzz_target(test_definition_fuzzer LIBRARIES forkbench_common)
 forkbench_add_fuzz_target(time_history_csv_fuzzer LIBRARIES forkbench_loads)
 forkbench_add_fuzz_target(measured_csv_fuzzer LIBRARIES forkbench_measurement)
+forkbench_add_fuzz_target(rpc3_fuzzer LIBRARIES forkbench_loads)
 
 add_custom_target(fuzz_targets DEPENDS vehicle_spec_fuzzer calibration_spec_fuzzer test_definition_fuzzer
-                                       time_history_csv_fuzzer measured_csv_fuzzer)
+                                       time_history_csv_fuzzer measured_csv_fuzzer rpc3_fuzzer)
