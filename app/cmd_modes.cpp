@@ -1,6 +1,7 @@
 #include "app/cli_options.h"
 #include "app/commands.h"
 #include "common/file_output.h"
+#include "common/output_folder.h"
 #include "reports/simulation_outputs.h"
 
 #include <iostream>
@@ -15,8 +16,9 @@ struct ModesArgs {
 
 int runModes(const ModesArgs& a) {
     const VehicleSpec vehicle = readVehicleSpec(a.vehicle);
+    const OutputFolderLock lock(a.out, "modes");
+    removeEarlierResults(a.out, {"modes.json"});
     const std::vector<Mode> modes = calcVehicleModes(vehicle);
-    makeDirectories(a.out);
     writeJsonFile(a.out + "/modes.json", nlohmann::json{{"modes", makeModesJson(modes, true)}});
     std::cout << "modes: " << vehicle.name << ":";
     for (const auto& m : modes)

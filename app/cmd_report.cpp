@@ -1,7 +1,9 @@
 #include "app/commands.h"
 #include "common/errors.h"
+#include "common/output_folder.h"
 #include "reports/test_report.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include "forkbench_revision.h"
@@ -18,6 +20,10 @@ int runReport(const ReportArgs& a) {
         throw InputError("--out: \"" + a.out + "\" must name a .pdf file");
     ReportOptions options;
     options.generator = "forkbench " FORKBENCH_VERSION " (" FORKBENCH_GIT_REVISION ")";
+    // The PDF's folder is its --out folder (a run's report lives in the run folder, which
+    // `run` holds while it writes its report itself).
+    const std::string folder = std::filesystem::path(a.out).parent_path().string();
+    const OutputFolderLock lock(folder.empty() ? "." : folder, "report");
     std::cerr << "report: reading " << a.from << "\n";
     const ReportResult r = writeTestReport(a.from, a.out, options);
     std::cout << "report: " << r.pages << " pages -> " << r.pdf << " (data: " << r.dataFolder << "): " << r.verdict

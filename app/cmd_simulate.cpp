@@ -1,6 +1,6 @@
 #include "app/cli_options.h"
 #include "app/commands.h"
-#include "common/file_output.h"
+#include "common/output_folder.h"
 #include "bench/extensions/model_extension.h"
 #include "common/test_definition.h"
 #include "reports/simulation_outputs.h"
@@ -24,6 +24,8 @@ int runSimulate(const SimulateArgs& a) {
     for (const auto& text : a.extensions) settings.push_back(parseExtensionSetting(text));
     applyExtensions(vehicle, settings, "--extension");
     const TestDefinition test = readTestDefinition(a.test);
+    const OutputFolderLock lock(a.out, "simulate");
+    removeSimulationOutputs(a.out);
     SimulationOptions options;
     options.bump.progress = [](const std::string& m) { std::cerr << "simulate: " << m << "\n"; };
     const SimulationOutcome o = simulateBumpTest(vehicle, test, options);

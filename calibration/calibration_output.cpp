@@ -5,6 +5,7 @@
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "common/json_input.h"
+#include "common/output_folder.h"
 
 #include <cstdint>
 #include <cstdio>
@@ -23,11 +24,6 @@ std::string hex(std::uint64_t v) {
     return text;
 }
 
-void removeIfExists(const fs::path& p) {
-    std::error_code ec;
-    fs::remove(p, ec);
-}
-
 }  // namespace
 
 std::string readCalibrationInput(const std::string& path) {
@@ -39,9 +35,10 @@ std::string readCalibrationInput(const std::string& path) {
 }
 
 
-void prepareCalibrationOutput(const CalibrationRunOptions& o, const CalibrationSpec& spec, const std::string& specText) {
+OutputFolderLock prepareCalibrationOutput(const CalibrationRunOptions& o, const CalibrationSpec& spec,
+                                          const std::string& specText) {
     const fs::path out(o.outFolder);
-    makeDirectories(out.string());
+    OutputFolderLock lock(out.string(), "calibrate");
     const std::string inputs = readVehicleJsonInlined(o.vehicleFile).dump() + "\n" + specText + "\n" +
                                readCalibrationInput((fs::path(o.testFolder) / "test.json").string()) + "\n" +
                                readCalibrationInput((fs::path(o.testFolder) / "average.csv").string()) + "\n" + o.algorithm +
@@ -56,14 +53,15 @@ void prepareCalibrationOutput(const CalibrationRunOptions& o, const CalibrationS
                              "\" was written for other inputs (vehicle, spec, dataset, algorithm or objective) than "
                              "this run's \"" + print + "\": run without --resume or use another --out");
     }
-    for (const char* stale : {"calibration.json", "calibration.infeasible.json", "vehicle.calibrated.json", "timing.json"})
-        removeIfExists(out / stale);
+    removeEarlierResults(out.string(),
+                         {"calibration.json", "calibration.infeasible.json", "vehicle.calibrated.json", "timing.json"});
     writeJsonFile(resumeFile.string(), {{"fingerprint", print},
                                         {"algorithm", o.algorithm},
                                         {"objective", o.objective},
                                         {"vehicle", o.vehicleFile},
                                         {"test", o.testFolder},
                                         {"spec", o.specFile.empty() ? std::string(spec.file) : o.specFile}});
+    return lock;
 }
 
 }  // namespace forkbench

@@ -114,7 +114,7 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& options) {
     const std::size_t n = map.size();
 
     const fs::path out(o.outFolder);
-    prepareCalibrationOutput(o, spec, specText);
+    const OutputFolderLock lock = prepareCalibrationOutput(o, spec, specText);
     EvaluationHistory history((out / "history.csv").string(), map.names(), o.resume, problem.constraintCount());
     if (o.resume) say(std::to_string(history.resumedRows()) + " finished evaluations in history.csv");
 

@@ -90,7 +90,7 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
     const std::size_t n = map.size();
 
     const fs::path out(o.outFolder);
-    prepareCalibrationOutput(o, spec, specText);
+    const OutputFolderLock lock = prepareCalibrationOutput(o, spec, specText);
     EvaluationHistory history((out / "history.csv").string(), map.names(), false, 0);
 
     const std::vector<double> initial = map.initialPhysical();

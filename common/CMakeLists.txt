@@ -1,6 +1,7 @@
 add_library(forkbench_common
   json_input.cpp
   file_output.cpp
+  output_folder.cpp
   number_format.cpp
   parallel_for.cpp
   test_definition.cpp

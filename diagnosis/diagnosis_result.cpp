@@ -2,6 +2,7 @@
 #include "diagnosis/diagnosis_settings.h"
 #include "bench/extensions/model_extension.h"
 #include "common/file_output.h"
+#include "common/output_folder.h"
 #include "common/number_format.h"
 
 #include <cmath>
@@ -219,11 +220,10 @@ nlohmann::json writeSignatureSeries(const fs::path& out, const DiagnosisResult& 
 
 }  // namespace
 
-void removeDiagnosisResults(const std::string& outFolder) {
-    for (const char* stale : {"diagnosis.json", "vehicle.extended.json", "timing.json", "signature.csv"}) {
-        std::error_code ec;
-        fs::remove(fs::path(outFolder) / stale, ec);
-    }
+void removeDiagnosisResults(const std::string& outFolder, bool resume) {
+    removeEarlierResults(outFolder, {"diagnosis.json", "vehicle.extended.json", "timing.json", "signature.csv"});
+    // A resumed run reads the per-model histories back.
+    if (!resume) removeEarlierResults(outFolder, {"baseline", "candidates", "controls"});
 }
 
 DiagnosisTotals writeDiagnosisResults(const std::string& outFolder, const DiagnosisResult& r, const Stopwatch& clock) {

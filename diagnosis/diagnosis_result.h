@@ -43,9 +43,11 @@ struct DiagnosisTotals {
     double wall_s = 0;    ///< when timing.json was written
 };
 
-/// Removes diagnosis.json, vehicle.extended.json and timing.json of an earlier run, so that
-/// they are present only after a run that finished.
-void removeDiagnosisResults(const std::string& outFolder);
+/// Removes diagnosis.json, vehicle.extended.json, timing.json and signature.csv of an earlier
+/// run, so that they are present only after a run that finished; without `resume` also the
+/// per-model folders (baseline/, candidates/, controls/), so a candidate or control the earlier
+/// run tried and this one does not leaves nothing behind.
+void removeDiagnosisResults(const std::string& outFolder, bool resume);
 
 /// Writes every file, diagnosis.json last.
 DiagnosisTotals writeDiagnosisResults(const std::string& outFolder, const DiagnosisResult& r, const Stopwatch& clock);

@@ -13,6 +13,7 @@
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "common/number_format.h"
+#include "common/output_folder.h"
 #include "common/parallel_for.h"
 #include "common/stopwatch.h"
 
@@ -316,8 +317,8 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
     const int maxEvals = o.maxEvaluations ? *o.maxEvaluations : (o.fast ? kS.fastEvaluations : kS.fullEvaluations);
 
     const fs::path out(o.outFolder);
-    makeDirectories(out.string());
-    removeDiagnosisResults(out.string());
+    const OutputFolderLock lock(out.string(), "diagnose");
+    removeDiagnosisResults(out.string(), o.resume);
     auto fitOptions = [&](const fs::path& folder) {
         makeDirectories(folder.string());
         CandidateFitOptions f;

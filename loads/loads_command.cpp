@@ -3,6 +3,7 @@
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "common/number_format.h"
+#include "common/output_folder.h"
 #include "loads/durability_csv.h"
 #include "loads/rpc3.h"
 #include "loads/time_history.h"
@@ -172,7 +173,12 @@ std::string runLoadsCommand(const LoadsCommandArguments& a) {
     if (settings.basquin) files.emplace_back("damage.csv", formatDamageCsv(results));
     if (a.rpc) files.emplace_back(stem + ".rsp", std::move(rpcBytes));
 
-    makeDirectories(a.out);
+    const OutputFolderLock lock(a.out, "loads");
+    // Every result of an earlier run goes, so a damage.csv or an .rsp that this run's options
+    // do not ask for cannot be taken for this run's.
+    removeEarlierResults(a.out, {"rainflow.csv", "del.csv", "peaks.csv", "range_mean.csv", "level_crossings.csv",
+                                 "damage.csv"});
+    removeEarlierResultsWithExtension(a.out, ".rsp");
     std::string written;
     for (const auto& [name, content] : files) {
         writeFileAtomically((std::filesystem::path(a.out) / name).string(), content);

@@ -6,6 +6,7 @@
 #include "measurement/simulation.h"
 #include "common/errors.h"
 #include "common/file_output.h"
+#include "common/output_folder.h"
 #include "common/number_format.h"
 #include "common/stopwatch.h"
 #include "common/test_definition.h"
@@ -104,14 +105,6 @@ void requireExisting(const std::string& path, bool folder, const std::string& op
     throw InputError(msg.str());
 }
 
-void removeStaleResults(const std::string& out) {
-    for (const char* name : {"run.json", "report.pdf", "report_data", "simulate", "loads", "calibrate",
-                             "simulate-calibrated", "diagnose"}) {
-        std::error_code ec;
-        fs::remove_all(fs::path(out) / name, ec);
-        if (ec) throw InputError((fs::path(out) / name).string() + ": cannot remove the previous result (" + ec.message() + ")");
-    }
-}
 
 }  // namespace
 
@@ -147,8 +140,9 @@ RunJobResult runMainJob(const RunJobArguments& arguments) {
     manifest.inputs = collectRunInputs(arguments.vehicle, arguments.test, dataset.runFiles);
     progress("inputs: " + std::to_string(manifest.inputs.size()) + " files hashed (SHA-256)");
 
-    makeDirectories(arguments.out);
-    removeStaleResults(arguments.out);
+    const OutputFolderLock lock(arguments.out, "run");
+    removeEarlierResults(arguments.out, {"run.json", "report.pdf", "report_data", "simulate", "loads", "calibrate",
+                                         "simulate-calibrated", "diagnose"});
     const RunJobContext context{arguments, arguments.out, progress};
     const std::vector<RunStepDefinition> steps = listRunSteps();
     RunJobResult result;

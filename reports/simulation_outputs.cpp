@@ -1,6 +1,7 @@
 #include "reports/simulation_outputs.h"
 
 #include "common/file_output.h"
+#include "common/output_folder.h"
 
 #include <cmath>
 
@@ -63,6 +64,10 @@ json makeSimulationSummary(const VehicleSpec& vehicle, const TestDefinition& tes
             {"liftoff_intervals_s", liftoff},
             {"record_start_sim_s", o.run.recordStart_s},
             {"sim_time_s", o.run.simulatedTime_s}};
+}
+
+void removeSimulationOutputs(const std::string& outDir) {
+    removeEarlierResults(outDir, {"channels.csv", "loads.csv", "summary.json", "timing.json"});
 }
 
 void writeSimulationOutputs(const std::string& outDir, const VehicleSpec& vehicle, const TestDefinition& test,

@@ -14,6 +14,8 @@ namespace forkbench {
 nlohmann::json makeModesJson(const std::vector<Mode>& modes, bool withShapes);
 nlohmann::json makeSimulationSummary(const VehicleSpec& vehicle, const TestDefinition& test,
                                      const SimulationOutcome& outcome);
+/// Removes the files writeSimulationOutputs writes, left in `outDir` by an earlier run.
+void removeSimulationOutputs(const std::string& outDir);
 /// Writes channels.csv, loads.csv, summary.json, timing.json into `outDir`.
 void writeSimulationOutputs(const std::string& outDir, const VehicleSpec& vehicle, const TestDefinition& test,
                             const SimulationOutcome& outcome);

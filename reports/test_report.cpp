@@ -7,9 +7,13 @@
 #include "reports/report_series.h"
 #include "reports/run_manifest.h"
 
+#include "common/output_folder.h"
+
 #include <filesystem>
 
 namespace forkbench {
+
+namespace fs = std::filesystem;
 
 ReportResult writeTestReport(const std::string& runFolder, const std::string& pdfPath, const ReportOptions& options) {
     const ReportInputs inputs = readReportInputs(runFolder);
@@ -21,6 +25,9 @@ ReportResult writeTestReport(const std::string& runFolder, const std::string& pd
     const std::filesystem::path pdf(pdfPath);
     const std::string stem = pdf.stem().string();
     result.dataFolder = (pdf.parent_path() / (stem == "report" ? "report_data" : stem + "_data")).string();
+    // bandpass_hubs.csv is written only when the measured pitch was identified: an earlier
+    // report's must not stay beside this one.
+    removeEarlierResults(pdf.parent_path().string(), {pdf.filename().string(), fs::path(result.dataFolder).filename().string()});
     writeReportData(result.dataFolder, analysis, series);
 
     const report::ReportContext context{inputs, analysis, series, options.generator, formatUtcNow(),

@@ -1,5 +1,6 @@
 #pragma once
 /// The result files of a command's output folder, for tests that compare two runs.
+#include "common/output_folder.h"
 #include "tests/support/process.h"
 
 #include <filesystem>
@@ -21,9 +22,10 @@ std::map<std::string, std::string> filesBelow(const std::string& folder, Keep ke
     return files;
 }
 
-/// Every file below `folder` but timing.json, the only place for wall-clock figures.
+/// Every file below `folder` but timing.json, the only place for wall-clock figures, and the
+/// folder's lock file (not a result: it names the process that wrote the folder).
 inline std::map<std::string, std::string> resultFilesExceptTiming(const std::string& folder) {
-    return filesBelow(folder, [](const std::string& name) { return name != "timing.json"; });
+    return filesBelow(folder, [](const std::string& name) { return name != "timing.json" && name != kOutputLockFile; });
 }
 
 }  // namespace forkbench::testing_process
