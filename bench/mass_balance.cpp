@@ -4,6 +4,7 @@
 
 #include "bench/vehicle_spec_readers.h"
 #include "common/errors.h"
+#include "common/message_text.h"
 
 #include <array>
 #include <cmath>
@@ -57,7 +58,7 @@ SolidPart& findSolvedPart(VehicleSpec& spec, const PartRef& ref, const std::stri
     BodySpec* body = nullptr;
     for (auto& b : spec.bodies)
         if (b.name == ref.body) body = &b;
-    if (!body) throw InputError(field + ": no body \"" + ref.body + "\"");
+    if (!body) throw InputError(field + ": no body " + quoteForMessage(ref.body));
     SolidPart* found = nullptr;
     int matches = 0;
     for (auto& p : body->parts)
@@ -66,10 +67,10 @@ SolidPart& findSolvedPart(VehicleSpec& spec, const PartRef& ref, const std::stri
             ++matches;
         }
     if (matches == 0)
-        throw InputError(field + ": body \"" + ref.body + "\" has no part \"" + ref.part +
+        throw InputError(field + ": body " + quoteForMessage(ref.body) + " has no part \"" + ref.part +
                          "\" (a solved mass must be one of a body's parts)");
     if (matches > 1)
-        throw InputError(field + ": body \"" + ref.body + "\" has " + std::to_string(matches) + " parts named \"" +
+        throw InputError(field + ": body " + quoteForMessage(ref.body) + " has " + std::to_string(matches) + " parts named \"" +
                          ref.part + "\": a solved part needs a unique name");
     return *found;
 }
@@ -232,7 +233,7 @@ double heldComX_m(const VehicleSpec& spec) {
 
 void updateMassProperties(VehicleSpec& spec) {
     if (spec.mass_balance) solveMassBalance(spec);
-    for (auto& b : spec.bodies) assembleBodyMass(b, spec.file + ": bodies \"" + b.name + "\"");
+    for (auto& b : spec.bodies) assembleBodyMass(b, spec.file + ": bodies " + quoteForMessage(b.name));
 }
 
 MassBalanceSpec readMassBalance(const JsonObject& o) {
@@ -271,7 +272,7 @@ MassBalanceSpec readMassBalance(const JsonObject& o) {
         m.solved_parts[i] = {solved[i].substr(0, slash), solved[i].substr(slash + 1)};
     }
     if (solved[0] == solved[1])
-        throw InputError(o.where("solved_parts") + ": \"" + solved[0] + "\" is named twice: two different parts are solved");
+        throw InputError(o.where("solved_parts") + ": " + quoteForMessage(solved[0]) + " is named twice: two different parts are solved");
     o.allow("source");
     o.allow("description");
     o.rejectUnknownKeys();

@@ -9,6 +9,7 @@
 #include "bench/vehicle_file.h"
 #include "bench/vehicle_spec_readers.h"
 #include "common/errors.h"
+#include "common/message_text.h"
 #include "common/json_input.h"
 #include "common/named_choice.h"
 
@@ -38,7 +39,7 @@ std::string toString(Excitation excitation) {
 
 Excitation parseExcitation(const std::string& name) {
     const auto excitation = findNamed(name, {Excitation::Contact, Excitation::Imposed});
-    if (!excitation) throw InputError("unknown excitation \"" + name + "\"");
+    if (!excitation) throw InputError("unknown excitation " + quoteForMessage(name));
     return *excitation;
 }
 
@@ -188,56 +189,56 @@ void validateVehicleSpec(const VehicleSpec& spec) {
     const std::string& f = spec.file;
     std::set<std::string> bodies{"ground"};
     for (const auto& b : spec.bodies)
-        if (!bodies.insert(b.name).second) throw InputError(f + ": bodies: duplicate body name \"" + b.name + "\"");
+        if (!bodies.insert(b.name).second) throw InputError(f + ": bodies: duplicate body name " + quoteForMessage(b.name));
     std::set<std::string> children, jointNames;
     for (const auto& j : spec.joints) {
-        if (!jointNames.insert(j.name).second) throw InputError(f + ": joints: duplicate joint name \"" + j.name + "\"");
-        if (!bodies.count(j.parent)) throw InputError(f + ": joints \"" + j.name + "\".parent: unknown body \"" + j.parent + "\"");
+        if (!jointNames.insert(j.name).second) throw InputError(f + ": joints: duplicate joint name " + quoteForMessage(j.name));
+        if (!bodies.count(j.parent)) throw InputError(f + ": joints " + quoteForMessage(j.name) + ".parent: unknown body " + quoteForMessage(j.parent));
         if (!bodies.count(j.child) || j.child == "ground")
-            throw InputError(f + ": joints \"" + j.name + "\".child: unknown body \"" + j.child + "\"");
+            throw InputError(f + ": joints " + quoteForMessage(j.name) + ".child: unknown body " + quoteForMessage(j.child));
         if (!children.insert(j.child).second)
-            throw InputError(f + ": joints \"" + j.name + "\".child: body \"" + j.child + "\" already has a joint to its parent");
+            throw InputError(f + ": joints " + quoteForMessage(j.name) + ".child: body " + quoteForMessage(j.child) + " already has a joint to its parent");
     }
     for (const auto& b : spec.bodies)
-        if (!children.count(b.name)) throw InputError(f + ": bodies \"" + b.name + "\": no joint connects it to its parent");
+        if (!children.count(b.name)) throw InputError(f + ": bodies " + quoteForMessage(b.name) + ": no joint connects it to its parent");
     // Every body must reach ground through its parents (a tree, no loops).
     for (const auto& b : spec.bodies) {
         std::string at = b.name;
         for (std::size_t steps = 0; at != "ground"; ++steps) {
             if (steps > spec.joints.size())
-                throw InputError(f + ": joints: body \"" + b.name + "\" is in a loop that does not reach ground");
+                throw InputError(f + ": joints: body " + quoteForMessage(b.name) + " is in a loop that does not reach ground");
             for (const auto& j : spec.joints)
                 if (j.child == at) { at = j.parent; break; }
         }
     }
     std::set<std::string> bushings;
     for (const auto& b : spec.bushings) {
-        if (!bushings.insert(b.name).second) throw InputError(f + ": bushings: duplicate name \"" + b.name + "\"");
+        if (!bushings.insert(b.name).second) throw InputError(f + ": bushings: duplicate name " + quoteForMessage(b.name));
         if (!bodies.count(b.parent) || !bodies.count(b.child) || b.parent == b.child)
-            throw InputError(f + ": bushings \"" + b.name + "\": parent and child must be two different known bodies");
+            throw InputError(f + ": bushings " + quoteForMessage(b.name) + ": parent and child must be two different known bodies");
     }
     if (spec.stations.empty()) throw InputError(f + ": wheel_stations: at least one station is required");
     std::set<std::string> stations;
     for (const auto& s : spec.stations) {
-        if (!stations.insert(s.name).second) throw InputError(f + ": wheel_stations: duplicate name \"" + s.name + "\"");
-        const std::string w = f + ": wheel_stations \"" + s.name + "\"";
-        if (!bodies.count(s.hub_body)) throw InputError(w + ".hub_body: unknown body \"" + s.hub_body + "\"");
-        if (!bodies.count(s.wheel_body)) throw InputError(w + ".wheel_body: unknown body \"" + s.wheel_body + "\"");
-        if (!bushings.count(s.bushing)) throw InputError(w + ".bushing: unknown bushing \"" + s.bushing + "\"");
-        if (!spec.contacts.count(s.axle)) throw InputError(w + ".axle: no tyre_contacts entry \"" + s.axle + "\"");
+        if (!stations.insert(s.name).second) throw InputError(f + ": wheel_stations: duplicate name " + quoteForMessage(s.name));
+        const std::string w = f + ": wheel_stations " + quoteForMessage(s.name);
+        if (!bodies.count(s.hub_body)) throw InputError(w + ".hub_body: unknown body " + quoteForMessage(s.hub_body));
+        if (!bodies.count(s.wheel_body)) throw InputError(w + ".wheel_body: unknown body " + quoteForMessage(s.wheel_body));
+        if (!bushings.count(s.bushing)) throw InputError(w + ".bushing: unknown bushing " + quoteForMessage(s.bushing));
+        if (!spec.contacts.count(s.axle)) throw InputError(w + ".axle: no tyre_contacts entry " + quoteForMessage(s.axle));
         const JointSpec* spin = nullptr;
         for (const auto& j : spec.joints)
             if (j.name == s.spin_joint) spin = &j;
         if (!spin || spin->type != JointType::Pin || spin->parent != s.hub_body || spin->child != s.wheel_body)
-            throw InputError(w + ".spin_joint: \"" + s.spin_joint + "\" must be a pin from hub_body to wheel_body");
+            throw InputError(w + ".spin_joint: " + quoteForMessage(s.spin_joint) + " must be a pin from hub_body to wheel_body");
         if (std::abs(spin->axis[1]) < 0.999)
             throw InputError(w + ".spin_joint: the wheel spin axis must be the vehicle y axis");
     }
     std::set<std::string> sensors;
     for (const auto& s : spec.sensors) {
-        if (!sensors.insert(s.name).second) throw InputError(f + ": sensors: duplicate name \"" + s.name + "\"");
+        if (!sensors.insert(s.name).second) throw InputError(f + ": sensors: duplicate name " + quoteForMessage(s.name));
         if (!bodies.count(s.body) || s.body == "ground")
-            throw InputError(f + ": sensors \"" + s.name + "\".body: unknown body \"" + s.body + "\"");
+            throw InputError(f + ": sensors " + quoteForMessage(s.name) + ".body: unknown body " + quoteForMessage(s.body));
     }
     bool front = false, rear = false;
     for (const auto& s : spec.stations) {
@@ -250,21 +251,21 @@ void validateVehicleSpec(const VehicleSpec& spec) {
 const BodySpec& VehicleSpec::body(const std::string& n) const {
     for (const auto& b : bodies)
         if (b.name == n) return b;
-    throw InputError(file + ": no body named \"" + n + "\"");
+    throw InputError(file + ": no body named " + quoteForMessage(n));
 }
 BodySpec& VehicleSpec::updBody(const std::string& n) { return const_cast<BodySpec&>(body(n)); }
 
 const BushingSpec& VehicleSpec::bushing(const std::string& n) const {
     for (const auto& b : bushings)
         if (b.name == n) return b;
-    throw InputError(file + ": no bushing named \"" + n + "\"");
+    throw InputError(file + ": no bushing named " + quoteForMessage(n));
 }
 BushingSpec& VehicleSpec::updBushing(const std::string& n) { return const_cast<BushingSpec&>(bushing(n)); }
 
 const JointSpec& VehicleSpec::joint(const std::string& n) const {
     for (const auto& j : joints)
         if (j.name == n) return j;
-    throw InputError(file + ": no joint named \"" + n + "\"");
+    throw InputError(file + ": no joint named " + quoteForMessage(n));
 }
 
 double VehicleSpec::estimateStaticTyreLoad_N(const WheelStationSpec& station) const {

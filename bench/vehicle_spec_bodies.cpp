@@ -5,6 +5,7 @@
 #include "bench/mass_balance.h"
 #include "bench/mesh_mass_properties.h"
 #include "common/errors.h"
+#include "common/message_text.h"
 #include "common/named_choice.h"
 
 #include <cmath>
@@ -57,7 +58,7 @@ SolidPart readMeshSolid(const JsonObject& o, const std::string& name) {
     if (mass.has_value() == density.has_value())
         throw InputError(o.where("mesh") + ": a mesh needs exactly one of mass_kg and density_kg_per_m3");
     const TriangleMesh mesh = readTriangleMesh(p.mesh_file, scale);
-    const MeshMassProperties mp = calcMeshMassProperties(mesh, mass, density, o.where("mesh") + " \"" + file + "\"");
+    const MeshMassProperties mp = calcMeshMassProperties(mesh, mass, density, o.where("mesh") + " " + quoteForMessage(file));
     p.mass_kg = mp.mass.mass_kg;
     for (int i = 0; i < 3; ++i) p.center_m[i] = mp.mass.com_m[i] + position[i];
     p.mesh_inertia_kgm2 = mp.mass.inertia_kgm2;
@@ -147,7 +148,7 @@ BodySpec readBody(const JsonObject& o) {
     } else if (!pieces.empty()) {
         assembled = combineMassProperties(pieces);
     } else {
-        throw InputError(o.where() + ": body \"" + b.name + "\" needs \"parts\" or mass_kg, com_m and inertia_kgm2");
+        throw InputError(o.where() + ": body " + quoteForMessage(b.name) + " needs \"parts\" or mass_kg, com_m and inertia_kgm2");
     }
     const std::string why = checkInertiaPhysical(assembled.inertia_kgm2);
     if (!why.empty()) throw InputError(o.where(explicitMass ? "inertia_kgm2" : "parts") + ": " + why);

@@ -4,6 +4,7 @@
 
 #include "calibration/parameter_terms.h"
 #include "common/errors.h"
+#include "common/message_text.h"
 #include "common/json_input.h"
 #include "default_calibration_spec.h"  // generated from data/calibration/published.json
 
@@ -51,13 +52,13 @@ ParameterSpec readParameter(const JsonObject& o) {
                           (lower ? p.lowerOffset : p.upperOffset).has_value();
         if (position && (lower ? p.lowerFactor : p.upperFactor))
             throw InputError(o.where(side + "_factor") + ": \"" + p.name +
-                             "\" is a position: give \"" + side + "\" (absolute, m) or \"" + side +
+                             "\" is a position: give " + quoteForMessage(side) + " (absolute, m) or \"" + side +
                              "_offset\" (from the vehicle file's value, m), not a factor");
         if (!position && (lower ? p.lowerOffset : p.upperOffset))
             throw InputError(o.where(side + "_offset") + ": offsets are for positions (mass.<body>.<part>.<x|z>); give \"" +
                              side + "\" or \"" + side + "_factor\"");
         if (given > 1)
-            throw InputError(o.where(side) + ": give either \"" + side + "\" or \"" + side + "_" +
+            throw InputError(o.where(side) + ": give either " + quoteForMessage(side) + " or \"" + side + "_" +
                              (position ? "offset" : "factor") + "\", not both");
         if (given == 0)
             throw InputError(o.where(side) + ": required field is missing (or \"" + side + "_" +
@@ -84,7 +85,7 @@ ParameterSpec readParameter(const JsonObject& o) {
     }
     const std::string scale = o.getChoice("scale", {"log", "linear"}, position ? "linear" : "log");
     if (position && scale == "log")
-        throw InputError(o.where("scale") + ": \"" + p.name + "\" is a position (any sign): its scale is \"linear\"");
+        throw InputError(o.where("scale") + ": " + quoteForMessage(p.name) + " is a position (any sign): its scale is \"linear\"");
     p.scale = scale == "log" ? ParameterScale::Log : ParameterScale::Linear;
     o.allow("description");
     o.rejectUnknownKeys();
@@ -120,7 +121,7 @@ ParameterName parseParameterName(const std::string& name, const std::string& whe
             return n;
         }
     }
-    throw InputError(where + ": unknown parameter \"" + name + "\" (expected contact.<axle>.<" +
+    throw InputError(where + ": unknown parameter " + quoteForMessage(name) + " (expected contact.<axle>.<" +
                      termNames(kContactSurfaces) + ">.<" + termNames(kContactTerms) + "|" +
                      termNames(kContactAliases) + ">, hub.<axle>.<" + termNames(kHubTerms) + ">, mass.<body>.<part>.<" +
                      massTermNames(true) + "> or mass.<body>.<" + massTermNames(false) + ">)");
@@ -137,7 +138,7 @@ CalibrationSpec parseCalibrationSpec(const nlohmann::json& doc, const std::strin
     for (const JsonObject& o : root.getObjectArray("parameters")) {
         ParameterSpec p = readParameter(o);
         if (!names.insert(p.name).second)
-            throw InputError(o.where("name") + ": duplicate parameter \"" + p.name + "\"");
+            throw InputError(o.where("name") + ": duplicate parameter " + quoteForMessage(p.name));
         spec.parameters.push_back(std::move(p));
     }
     if (spec.parameters.empty()) throw InputError(root.where("parameters") + ": at least one parameter is needed");

@@ -1,5 +1,6 @@
 add_library(forkbench_common
   json_input.cpp
+  message_text.cpp
   file_output.cpp
   output_folder.cpp
   number_format.cpp

@@ -1,6 +1,7 @@
 #include "common/json_input.h"
 
 #include "common/errors.h"
+#include "common/message_text.h"
 
 #include <cmath>
 #include <fstream>
@@ -9,10 +10,10 @@
 namespace forkbench {
 
 namespace {
+/// A JSON value as the message quotes it: its JSON text, clipped (message_text.h).
 std::string describe(const nlohmann::json& value) {
-    std::string text = value.dump();
-    if (text.size() > 60) text = text.substr(0, 57) + "...";
-    return text;
+    // The replacement handler: a message must not throw on a string of invalid UTF-8.
+    return clipForMessage(value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 }  // namespace
 
@@ -134,7 +135,7 @@ std::string JsonObject::getChoice(const std::string& key,
         if (s == a) return s;
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    throw InputError(where(key) + ": value \"" + s + "\" is not one of: " + list);
+    throw InputError(where(key) + ": value " + quoteForMessage(s) + " is not one of: " + list);
 }
 
 std::string JsonObject::getChoice(const std::string& key, const std::vector<std::string>& allowed,
@@ -203,7 +204,7 @@ std::vector<JsonObject> JsonObject::getObjectArray(const std::string& key, bool 
 void JsonObject::rejectUnknownKeys() const {
     for (auto it = value_.begin(); it != value_.end(); ++it)
         if (!used_.count(it.key()))
-            throw InputError(where(it.key()) + ": unknown field (a typo?)");
+            throw InputError(where(clipForMessage(it.key())) + ": unknown field (a typo?)");
 }
 
 }  // namespace forkbench

@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 #include "common/json_input.h"
+#include "common/message_text.h"
 #include "common/named_choice.h"
 
 #include <algorithm>
@@ -29,8 +30,6 @@ std::size_t TestDefinition::sampleCount() const {
 
 namespace {
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
-
 /// "data/tests/bump/" and "data/tests/bump" both give "bump".
 std::string folderName(const std::string& folder) {
     std::filesystem::path p = std::filesystem::path(folder).lexically_normal();
@@ -44,9 +43,8 @@ void checkSensorName(const JsonObject& root, std::size_t index, const std::strin
     if (name.empty()) throw InputError(field + ": sensor name is empty");
     for (char c : name)
         if (!std::isalnum(static_cast<unsigned char>(c)))
-            throw InputError(field + ": sensor name " + quoted(name) +
-                             " may hold only letters and digits (it prefixes columns like " + name +
-                             "_az)");
+            throw InputError(field + ": sensor name " + quoteForMessage(name) +
+                             " may hold only letters and digits (it prefixes columns like <SENSOR>_az)");
 }
 
 std::vector<std::string> readSensors(const JsonObject& root) {
@@ -57,7 +55,7 @@ std::vector<std::string> readSensors(const JsonObject& root) {
         checkSensorName(root, i, sensors[i]);
         if (!seen.insert(sensors[i]).second)
             throw InputError(root.where("sensors") + "[" + std::to_string(i) + "]: sensor " +
-                             quoted(sensors[i]) + " is listed twice");
+                             quoteForMessage(sensors[i]) + " is listed twice");
     }
     return sensors;
 }
@@ -76,23 +74,42 @@ std::vector<std::string> readChannels(const JsonObject& root, const std::vector<
         const bool wellFormed = us != std::string::npos && us + 3 == c.size() &&
                                 (c.back() == 'x' || c.back() == 'y' || c.back() == 'z');
         if (!wellFormed)
-            throw InputError(field + ": channel " + quoted(c) +
+            throw InputError(field + ": channel " + quoteForMessage(c) +
                              " is not of the form <SENSOR>_ax, <SENSOR>_ay or <SENSOR>_az");
         if (!sensorSet.count(c.substr(0, us)))
-            throw InputError(field + ": channel " + quoted(c) + " belongs to sensor " +
-                             quoted(c.substr(0, us)) + ", which is not listed in \"sensors\"");
+            throw InputError(field + ": channel " + quoteForMessage(c) + " belongs to sensor " +
+                             quoteForMessage(c.substr(0, us)) + ", which is not listed in \"sensors\"");
         if (!seen.insert(c).second)
-            throw InputError(field + ": channel " + quoted(c) + " is listed twice");
+            throw InputError(field + ": channel " + quoteForMessage(c) + " is listed twice");
     }
     for (const auto& s : sensors)
         for (const char* axis : {"_ax", "_az"})
             if (!seen.count(s + axis))
-                throw InputError(root.where("channels") + ": sensor " + quoted(s) + " has no " +
-                                 quoted(s + axis) + " channel (x and z are required)");
+                throw InputError(root.where("channels") + ": sensor " + quoteForMessage(s) + " has no " +
+                                 quoteForMessage(s + axis) + " channel (x and z are required)");
     return channels;
 }
 
 ObstacleDefinition readObstacle(const JsonObject& root);
+
+/// round(record_length_s x sample_rate_hz) samples of the time column and the channels (the
+/// declared ones, else the x and z every sensor must have) must fit kRecordMemoryBudget_bytes.
+/// Computed in doubles: the product may be far beyond any integer type.
+void checkRecordMemory(const JsonObject& root, const TestDefinition& test) {
+    const double channels =
+        static_cast<double>(test.channels.empty() ? 2 * test.sensors.size() : test.channels.size());
+    const double samples = std::round(test.record_length_s * test.sample_rate_hz);
+    const double bytes = samples * (channels + 1) * sizeof(double);
+    if (bytes <= kRecordMemoryBudget_bytes) return;
+    std::ostringstream msg;
+    msg << root.where("record_length_s") << ": value " << test.record_length_s << " s x sample_rate_hz "
+        << test.sample_rate_hz << " Hz = " << samples << " samples x " << channels + 1 << " columns (time_s and "
+        << channels << " channels) x " << sizeof(double) << " bytes needs " << bytes
+        << " bytes per record, more than the budget of " << static_cast<long long>(kRecordMemoryBudget_bytes)
+        << " bytes (1 GiB); expected record_length_s x sample_rate_hz at most "
+        << static_cast<long long>(kRecordMemoryBudget_bytes / ((channels + 1) * sizeof(double))) << " samples";
+    throw InputError(msg.str());
+}
 
 }  // namespace
 
@@ -187,7 +204,7 @@ TestDefinition parseTestDefinition(const nlohmann::json& json, const std::string
     test.speed_kmh = root.getPositive("speed_kmh");
     test.obstacle = readObstacle(root);
     test.record_length_s = root.getPositive("record_length_s");
-    if (test.sampleCount() < 2) {
+    if (std::round(test.record_length_s * test.sample_rate_hz) < 2) {  // in doubles: no overflow
         std::ostringstream msg;
         msg << root.where("record_length_s") << ": value " << test.record_length_s
             << " s holds fewer than two samples at " << test.sample_rate_hz << " Hz";
@@ -204,10 +221,11 @@ TestDefinition parseTestDefinition(const nlohmann::json& json, const std::string
 
     if (root.has("runs")) test.runs = root.getInteger("runs", 1, 100000);
     if (root.has("channels")) test.channels = readChannels(root, test.sensors);
+    checkRecordMemory(root, test);
     if (root.has("units")) {
         const std::string units = root.getString("units");
         if (units != "m/s^2")
-            throw InputError(root.where("units") + ": value " + quoted(units) +
+            throw InputError(root.where("units") + ": value " + quoteForMessage(units) +
                              " is not supported (only \"m/s^2\" is accepted)");
     }
     // Descriptive fields (description, sensor_locations, lowpass_type, ...) are ignored on

@@ -26,6 +26,11 @@ struct ObstacleDefinition {
     double x_position_m = 0;
 };
 
+/// The most memory one record may take: the time column and every channel, one double per
+/// sample. The average and every run are each one record in memory, and a simulation holds
+/// its own; a test.json asking for more is refused before anything is read or simulated.
+inline constexpr double kRecordMemoryBudget_bytes = 1024.0 * 1024.0 * 1024.0;  // 1 GiB
+
 struct TestDefinition {
     std::string name;             ///< optional; the folder name when absent
     std::string folder;           ///< the dataset folder this was read from

@@ -1,0 +1,20 @@
+#pragma once
+/// Values quoted in error messages. An offending value can be a whole array, a megabyte
+/// string or a mistyped key pasted from elsewhere: the message quotes its start, enough to
+/// recognise it, and stays one readable line.
+#include <cstddef>
+#include <string>
+
+namespace forkbench {
+
+/// Longest quoted value, in bytes, ellipsis included.
+inline constexpr std::size_t kQuotedValueLimit = 80;
+
+/// `text` itself when it fits kQuotedValueLimit, else its start and "..." within that limit,
+/// never cutting a UTF-8 character in two.
+std::string clipForMessage(const std::string& text);
+
+/// The clipped text in double quotes: "value".
+std::string quoteForMessage(const std::string& text);
+
+}  // namespace forkbench
