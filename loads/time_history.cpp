@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 #include "common/file_output.h"
+#include "common/message_text.h"
 
 #include <charconv>
 #include <cmath>
@@ -62,6 +63,24 @@ std::string location(const std::string& path, std::size_t line, const std::strin
     return path + ": line " + std::to_string(line) + ", column " + column;
 }
 
+/// Spreadsheets saving "CSV UTF-8" put a byte-order mark before the first header cell; it is
+/// no part of the name.
+void dropByteOrderMark(std::string& line) {
+    const std::string bom = "\xEF\xBB\xBF";
+    if (line.compare(0, bom.size(), bom) == 0) line.erase(0, bom.size());
+}
+
+/// A spreadsheet set to a decimal comma exports with ';' between cells: say so, rather than
+/// report a strange first column or cell count.
+void rejectSemicolonSeparated(const std::string& path, const std::vector<std::string>& header) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+        if (header[i].find(';') != std::string::npos)
+            throw InputError(location(path, 1, std::to_string(i + 1)) + ": the header " +
+                             quoteForMessage(header[i]) +
+                             " holds ';': the file is semicolon-separated (a spreadsheet export with a decimal "
+                             "comma?); forkbench expects commas between cells and decimal points in numbers");
+}
+
 }  // namespace
 
 TimeHistory readTimeHistoryCsv(const std::string& path, const CsvReadOptions& options) {
@@ -74,12 +93,14 @@ TimeHistory readTimeHistoryCsv(std::istream& in, const std::string& path, const 
     std::string line;
     if (!std::getline(in, line)) throw InputError(path + ": file is empty (expected a header line)");
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    dropByteOrderMark(line);
 
     TimeHistory history;
     const std::vector<std::string> header = splitCells(line);
+    rejectSemicolonSeparated(path, header);
     if (header.empty() || header[0] != "time_s")
-        throw InputError(location(path, 1, "1") + ": first column must be \"time_s\", got \"" +
-                         (header.empty() ? "" : header[0]) + "\"");
+        throw InputError(location(path, 1, "1") + ": first column must be \"time_s\", got " +
+                         quoteForMessage(header.empty() ? "" : header[0]));
     std::set<std::string> seen;
     for (std::size_t i = 1; i < header.size(); ++i) {
         std::string name, unit;
@@ -87,7 +108,7 @@ TimeHistory readTimeHistoryCsv(std::istream& in, const std::string& path, const 
         if (name.empty())
             throw InputError(location(path, 1, std::to_string(i + 1)) + ": empty column name");
         if (!seen.insert(name).second)
-            throw InputError(location(path, 1, std::to_string(i + 1)) + ": duplicate column \"" + name + "\"");
+            throw InputError(location(path, 1, std::to_string(i + 1)) + ": duplicate column " + quoteForMessage(name));
         history.add(name, unit.empty() ? options.defaultUnit : unit);
     }
 
@@ -114,9 +135,9 @@ TimeHistory readTimeHistoryCsv(std::istream& in, const std::string& path, const 
             const char* end = begin + cell.size();
             const auto result = std::from_chars(begin, end, x);
             if (result.ec != std::errc() || result.ptr != end)
-                throw InputError(location(path, lineNo, column) + ": not a number: \"" + cell + "\"");
+                throw InputError(location(path, lineNo, column) + ": not a number: " + quoteForMessage(cell));
             if (!std::isfinite(x))
-                throw InputError(location(path, lineNo, column) + ": value is not finite: \"" + cell + "\"");
+                throw InputError(location(path, lineNo, column) + ": value is not finite: " + quoteForMessage(cell));
             if (i == 0) history.time_s.push_back(x);
             else history.channels[i - 1].values.push_back(x);
         }

@@ -15,4 +15,5 @@ forkbench_add_test_executable(loads_tests
     ${CMAKE_CURRENT_LIST_DIR}/rpc3_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/loads_command_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/loads_output_folder_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/spreadsheet_csv_test.cpp
   LIBRARIES forkbench_loads)

@@ -3,6 +3,7 @@ forkbench_add_test_executable(measurement_tests
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/test_definition_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/measured_dataset_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/spreadsheet_export_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/damped_sine_fit_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/pitch_identification_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/free_fall_test.cpp
