@@ -7,7 +7,7 @@ packages=(
   libsimbody-dev libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev libassimp-dev
   libfftw3-dev nlohmann-json3-dev libcli11-dev libboost-dev
   libplplot-dev plplot-driver-cairo libcairo2-dev libssl-dev
-  libgtest-dev libbenchmark-dev poppler-utils libceres-dev
+  libgtest-dev libbenchmark-dev poppler-utils libceres-dev libvalijson-dev
 )
 missing=()
 for p in "${packages[@]}"; do

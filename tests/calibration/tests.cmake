@@ -21,5 +21,13 @@ forkbench_add_test_executable(calibration_long_tests
     ${CMAKE_CURRENT_LIST_DIR}/calibrate_resume_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/record_calibration_test.cpp
   LIBRARIES forkbench_calibration forkbench_test_support)
+# The input files' JSON Schemas (docs/schema/) against the bundled data and the readers;
+# valijson is header-only.
+find_path(VALIJSON_INCLUDE_DIR valijson/validator.hpp REQUIRED)
+forkbench_add_test_executable(input_schema_tests
+  SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/input_schema_test.cpp
+  LIBRARIES forkbench_calibration)
+target_include_directories(input_schema_tests SYSTEM PRIVATE ${VALIJSON_INCLUDE_DIR})
 add_dependencies(calibration_command_tests forkbench)
 add_dependencies(calibration_long_tests forkbench)
