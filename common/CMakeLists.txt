@@ -1,6 +1,8 @@
 add_library(forkbench_common
   json_input.cpp
+  message_text.cpp
   file_output.cpp
+  output_folder.cpp
   number_format.cpp
   parallel_for.cpp
   test_definition.cpp
