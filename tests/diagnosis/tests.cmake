@@ -17,6 +17,7 @@ forkbench_add_test_executable(diagnosis_tests
     ${CMAKE_CURRENT_LIST_DIR}/synthetic_dataset_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_command_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_output_folder_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/diagnosis_rpc3_roundtrip_test.cpp
   LIBRARIES forkbench_diagnosis forkbench_test_support)
 forkbench_add_test_executable(diagnosis_long_tests
   LABEL long

@@ -5,6 +5,7 @@
 #include "common/errors.h"
 #include "loads/rpc3.h"
 #include "tests/scratch_dir.h"
+#include "tests/support/rpc3_dataset.h"
 
 #include <gtest/gtest.h>
 
@@ -22,22 +23,8 @@ namespace {
 
 const std::string kTraigo = std::string(FORKBENCH_DATA_DIR) + "/tests/traigo80-bump-11kmh";
 
-std::string runName(std::size_t number, const std::string& suffix) {
-    std::ostringstream name;
-    name << "run_" << (number < 10 ? "0" : "") << number << suffix;
-    return name.str();
-}
-
-/// A copy of `source` (test.json, average.csv) whose runs are written as RPC III, float32.
-std::string copyWithRpc3Runs(const std::string& source, const std::vector<TimeHistory>& runs, const std::string& tag) {
-    const fs::path dir = testing_scratch::scratchDir(tag);
-    fs::remove_all(dir);
-    fs::create_directories(dir / "runs");
-    fs::copy_file(fs::path(source) / "test.json", dir / "test.json");
-    fs::copy_file(fs::path(source) / "average.csv", dir / "average.csv");
-    for (std::size_t r = 0; r < runs.size(); ++r) writeRpc3File((dir / "runs" / runName(r + 1, ".rsp")).string(), runs[r]);
-    return dir.string();
-}
+using testing_rpc3::copyWithRpc3Runs;
+using testing_rpc3::runName;
 
 /// |a - b| within the rounding of a double to float32 (half an ulp, relative 2^-24), and a
 /// little more for what a computation on rounded inputs adds.
