@@ -25,4 +25,12 @@ inline std::string scratchDir(const std::string& tag) {
     return (std::filesystem::temp_directory_path() / name).string();
 }
 
+/// scratchDir(tag), emptied of an earlier run's files; created when `create`.
+inline std::filesystem::path freshScratchDir(const std::string& tag, bool create) {
+    const std::filesystem::path dir = scratchDir(tag);
+    std::filesystem::remove_all(dir);
+    if (create) std::filesystem::create_directories(dir);
+    return dir;
+}
+
 }  // namespace forkbench::testing_scratch

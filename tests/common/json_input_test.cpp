@@ -1,3 +1,4 @@
+#include "tests/support/input_error_message.h"
 #include "common/errors.h"
 #include "common/json_input.h"
 
@@ -7,14 +8,7 @@ using forkbench::InputError;
 using forkbench::JsonObject;
 
 namespace {
-std::string messageOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
+const auto& messageOf = forkbench::testing_errors::inputErrorMessage;
 }  // namespace
 
 TEST(JsonObject, MissingFieldNamesFileAndPath) {

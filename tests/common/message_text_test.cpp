@@ -1,4 +1,5 @@
 // Offending values quoted in input errors are cut to a readable length (common/message_text.h).
+#include "tests/support/input_error_message.h"
 #include "common/errors.h"
 #include "common/json_input.h"
 #include "common/message_text.h"
@@ -10,14 +11,7 @@
 using namespace forkbench;
 
 namespace {
-std::string messageOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
+const auto& messageOf = forkbench::testing_errors::inputErrorMessage;
 }  // namespace
 
 TEST(MessageText, ShortValuesAreQuotedWhole) {

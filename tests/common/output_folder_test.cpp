@@ -17,11 +17,7 @@ using namespace forkbench;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path freshFolder(const std::string& tag) {
-    const fs::path dir = testing_scratch::scratchDir(tag);
-    fs::remove_all(dir);
-    return dir;
-}
+fs::path freshFolder(const std::string& tag) { return testing_scratch::freshScratchDir(tag, false); }
 
 std::string lockMessage(const std::string& folder) {
     try {

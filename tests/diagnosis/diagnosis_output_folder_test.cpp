@@ -13,8 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path earlierRun(const std::string& tag) {
-    const fs::path dir = testing_scratch::scratchDir(tag);
-    fs::remove_all(dir);
+    const fs::path dir = testing_scratch::freshScratchDir(tag, false);
     for (const char* folder : {"baseline", "candidates/chassis_flex", "controls/control_2"})
         fs::create_directories(dir / folder);
     for (const char* file : {"diagnosis.json", "vehicle.extended.json", "timing.json", "signature.csv",

@@ -17,12 +17,7 @@ using namespace forkbench;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path freshFolder(const std::string& tag) {
-    const fs::path dir = testing_scratch::scratchDir(tag);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+fs::path freshFolder(const std::string& tag) { return testing_scratch::freshScratchDir(tag, true); }
 
 std::string writeInput(const fs::path& dir) {
     const fs::path input = dir / "loads.csv";
