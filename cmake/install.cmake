@@ -6,6 +6,10 @@
 #                           install (common/bundled_data.h)
 #   share/doc/forkbench/    README.md and docs/
 # The forkbench libraries are static: nothing else of the build is installed.
+# Installing and packaging never build: `make install` and cpack (whose preinstall step is
+# `make install`) take the tree as built. Otherwise the package test would rebuild targets,
+# the git revision stamp among them, while the other tests run those executables.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 install(TARGETS forkbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Everything a command reads by default or names as bundled: the vehicles, the measured

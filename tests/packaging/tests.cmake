@@ -5,8 +5,8 @@ add_test(NAME InstalledForkbench.RelocatedPrefixSimulatesBundledData
 set_tests_properties(InstalledForkbench.RelocatedPrefixSimulatesBundledData PROPERTIES LABELS quick TIMEOUT 300)
 
 # The Debian package needs dpkg-deb (and dpkg-shlibdeps for its Depends): Debian only. cpack
-# first brings the build up to date (its preinstall step, as `make package` does): a few
-# seconds of checks after a build, so run it after building, as ctest always is.
+# packs the tree as built (CMAKE_SKIP_INSTALL_ALL_DEPENDENCY, cmake/install.cmake): it never
+# rebuilds an executable another test is running.
 find_program(FORKBENCH_DPKG_DEB dpkg-deb)
 find_program(FORKBENCH_DPKG_SHLIBDEPS dpkg-shlibdeps)
 if(FORKBENCH_DPKG_DEB AND FORKBENCH_DPKG_SHLIBDEPS)
