@@ -11,11 +11,12 @@
 namespace forkbench::app {
 
 namespace {
-/// The default signal channels, by role: "{reference}, {rear}, {chassis}".
+/// The default signal channels, by role: "{reference}, {rear}, {chassis} (FL_az, RL_az,
+/// CH_az for the study's layout)".
 std::string defaultSignalChannels() {
     std::string text;
     for (const char* c : kCalibrationSettings.signalChannels) text += std::string(text.empty() ? "" : ", ") + c;
-    return text;
+    return text + " (roles of the test: FL_az, RL_az, CH_az for the study's layout)";
 }
 
 int runCalibrate(CalibrationRunOptions run) {
@@ -43,7 +44,8 @@ void addCalibrateCommand(CLI::App& root, CommandAction& action) {
     CLI::App* cmd = root.add_subcommand(
         "calibrate",
         "Model updating. Default objective record: least squares (Levenberg-Marquardt, Ceres Solver, parallel "
-        "finite-difference Jacobian) of the FL_az, RL_az and CH_az records low-passed at " +
+        "finite-difference Jacobian) of the reference, first rear hub and chassis vertical records (the test's "
+        "roles; FL_az, RL_az and CH_az for the study's layout) low-passed at " +
             formatNumber(k.recordLowpass_hz) + " Hz and of pk1, pk2 and both body lines (band-pass mode phases, "
             "the damped-sine fit of the hub signals, on measured and simulated records alike), fitted on the odd "
             "runs and judged on the even runs, over the contact and hub terms of the spec and the vehicle file's "
@@ -68,7 +70,7 @@ void addCalibrateCommand(CLI::App& root, CommandAction& action) {
                     "finite-difference Jacobian) for the record objective. Default: lm for record, cobyla otherwise")
         ->check(CLI::IsMember({"lm", "cobyla", "auglag", "isres", "mlsl", "ipopt"}));
     cmd->add_option("--objective", args->objective,
-                    "record (the default: least squares of the FL_az, RL_az and CH_az records low-passed at " +
+                    "record (the default: least squares of the reference, first rear hub and chassis vertical records (FL_az, RL_az, CH_az for the study's layout) low-passed at " +
                         formatNumber(k.recordLowpass_hz) + " Hz and of pk1, pk2 and both body lines, fitted on the "
                         "odd runs and judged on the even runs), published (the study's pk1 objective) or signal (least squares of the spec's channels, " +
                         defaultSignalChannels() + " by default, against average.csv on [t_f - " +
