@@ -60,6 +60,13 @@ std::vector<std::string> resolveChannelRoles(const std::vector<std::string>& cha
     return out;
 }
 
+std::string TestDefinition::rearReferenceChannel() const {
+    if (rear_sensors.empty())
+        throw InputError((folder.empty() ? std::string("test.json") : folder + "/test.json") +
+                         ": rear_sensors: the test has no rear hub sensor (name one, or list RL or RR in \"sensors\")");
+    return rear_sensors.front() + "_az";
+}
+
 bool TestDefinition::isHubVertical(const std::string& channel) const {
     const std::vector<std::string> hubs = verticalChannels(hubSensors());
     return std::find(hubs.begin(), hubs.end(), channel) != hubs.end();
@@ -229,7 +236,7 @@ std::string joined(const std::vector<std::string>& names) {
 
 /// One axle's hub sensors: the field's list, each listed in "sensors", one or two, none
 /// twice; without the field, those of the conventional names (FL, FR or RL, RR) that
-/// "sensors" lists, at least one.
+/// "sensors" lists, possibly none (a test without hub sensors on that axle).
 std::vector<std::string> readHubSensors(const JsonObject& root, const std::string& field,
                                         const std::vector<std::string>& conventional,
                                         const std::vector<std::string>& sensors) {
@@ -238,10 +245,6 @@ std::vector<std::string> readHubSensors(const JsonObject& root, const std::strin
         std::vector<std::string> found;
         for (const auto& c : conventional)
             if (listed(c)) found.push_back(c);
-        if (found.empty())
-            throw InputError(root.where(field) + ": not given, and \"sensors\" " + joined(sensors) +
-                             " holds none of the conventional hub sensors " + joined(conventional) +
-                             " (name the axle's hub sensors, left before right)");
         return found;
     }
     const std::vector<std::string> list = root.getStringArray(field);

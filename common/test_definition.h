@@ -48,6 +48,8 @@ struct TestDefinition {
     /// The hub sensors of each axle, left before right where there are two
     /// ("front_sensors", "rear_sensors"): the body lines are identified on their vertical
     /// channels, a flying axle is found on them, the knocks of an axle are looked for there.
+    /// Empty when test.json names none and lists none of the conventional names (a test
+    /// without hub sensors on that axle): what needs them then says so.
     std::vector<std::string> front_sensors{"FL", "FR"}, rear_sensors{"RL", "RR"};
     /// The chassis sensor ("chassis_sensor": the record objective's body channel, the knocks
     /// of the bodies it carries) and the cabin sensor ("cabin_sensor": the cabin mounts'
@@ -62,7 +64,8 @@ struct TestDefinition {
     /// A hub sensor's vertical channel: the channels whose -1 g plateaus mark a flying axle.
     bool isHubVertical(const std::string& channel) const;
     /// The vertical channel of the first rear hub sensor (the record objective's rear channel).
-    std::string rearReferenceChannel() const { return rear_sensors.front() + "_az"; }
+    /// @throws InputError naming test.json's rear_sensors when the test has no rear hub sensor.
+    std::string rearReferenceChannel() const;
     /// round(record_length_s * sample_rate_hz)
     std::size_t sampleCount() const;
 };

@@ -26,7 +26,9 @@ double bandRms(const std::vector<double>& x, const std::vector<double>& t, doubl
 /// The vertical channels searched for unexplained lines: the first front and the first rear
 /// hub, and every sensor that is not a hub (the chassis, the seat).
 std::vector<std::string> lineChannels(const TestDefinition& test) {
-    std::vector<std::string> names{test.front_sensors.front() + "_az", test.rearReferenceChannel()};
+    std::vector<std::string> names;
+    if (!test.front_sensors.empty()) names.push_back(test.front_sensors.front() + "_az");
+    if (!test.rear_sensors.empty()) names.push_back(test.rear_sensors.front() + "_az");
     const std::vector<std::string> hubs = test.hubSensors();
     for (const auto& s : test.sensors)
         if (std::find(hubs.begin(), hubs.end(), s) == hubs.end()) names.push_back(s + "_az");

@@ -35,7 +35,8 @@ Decimated decimateHubs(const TimeHistory& h, const PitchIdentificationOptions& o
     d.start_s = h.time_s.front();
     if (o.front.empty() || o.rear.empty() || o.front.size() > 2 || o.rear.size() > 2)
         throw InputError("pitch identification: each axle needs one or two hub channels (front " +
-                         std::to_string(o.front.size()) + ", rear " + std::to_string(o.rear.size()) + ")");
+                         std::to_string(o.front.size()) + ", rear " + std::to_string(o.rear.size()) +
+                         "): name them in test.json's front_sensors and rear_sensors");
     d.frontCount = o.front.size();
     std::vector<std::string> names = o.front;
     names.insert(names.end(), o.rear.begin(), o.rear.end());

@@ -240,15 +240,24 @@ TEST(TestDefinitionRoles, MappingsThatNameNoListedSensorAreInputErrors) {
     }
 }
 
-TEST(TestDefinitionRoles, WithoutAnyConventionalHubSensorTheAxleMustBeNamed) {
+TEST(TestDefinitionRoles, AnAxleWithoutHubSensorsIsAnErrorWhereItIsNeeded) {
     std::string text = replaced(kValidJson, R"("sensors": ["FL", "FR", "RL", "RR", "CH", "SE"])",
                                 R"("sensors": ["FL", "FR", "R"])");
     text = replaced(text, R"("channels": ["FL_ax", "FL_az", "FR_ax", "FR_az", "RL_ax", "RL_az", "RR_ax", "RR_az",
                "CH_ax", "CH_az", "SE_ax", "SE_az"],)",
                     "");
-    const std::string msg = readError(writeTestFolder("roles_unnamed", text));
-    EXPECT_NE(msg.find("rear_sensors"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("not given"), std::string::npos) << msg;
+    // A test may have no hub sensor on an axle (a loads-only record); the rear channel of
+    // the record objective then cannot be resolved, and says why.
+    const TestDefinition t = readTestDefinition(writeTestFolder("roles_unnamed", text));
+    EXPECT_TRUE(t.rear_sensors.empty());
+    try {
+        resolveChannelRole("{rear}", t, "spec");
+        FAIL() << "{rear} without a rear hub sensor must throw";
+    } catch (const InputError& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("rear_sensors"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("test.json"), std::string::npos) << msg;
+    }
 }
 
 TEST(TestDefinitionRoles, UnknownOrUnfilledRolesAreInputErrors) {
