@@ -199,7 +199,8 @@ TEST(MeasuredRpc3Runs, AnotherSampleRateIsRefusedNotResampled) {
 TEST(MeasuredRpc3Runs, ChannelNamesAreCheckedAgainstTestJsonNamingTheHeaderEntry) {
     const TinyRpc3Dataset d("names", R"(, "channels": ["FL_ax", "FL_az", "RL_ax", "RL_az"])");
     TimeHistory h = TinyRpc3Dataset::run();
-    h.add("FL_ay", "m/s^2").values = h.channels[0].values;
+    const std::vector<double> values = h.channels[0].values;  // add() may move the channels
+    h.add("FL_ay", "m/s^2").values = values;
     const std::string file = d.write(h);
     const std::string msg = d.error();
     EXPECT_NE(msg.find(file + ": DESC.CHAN_5 (\"FL_ay\"): channel is not among the \"channels\" declared in "
