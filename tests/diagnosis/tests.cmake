@@ -25,6 +25,7 @@ forkbench_add_test_executable(diagnosis_long_tests
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_hidden_effect_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnose_resume_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/refbench_dev_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/diagnose_rpc3_roundtrip_test.cpp
   LIBRARIES forkbench_diagnosis forkbench_test_support)
 add_dependencies(diagnosis_tests forkbench)
 add_dependencies(diagnosis_long_tests forkbench)
