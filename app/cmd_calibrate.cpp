@@ -2,11 +2,15 @@
 #include "app/commands.h"
 #include "calibration/calibration_run.h"
 #include "calibration/calibration_settings.h"
+#include "common/message_text.h"
 #include "common/number_format.h"
 
 #include <cmath>
 #include <iostream>
+#include <iterator>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace forkbench::app {
 
@@ -14,9 +18,9 @@ namespace {
 /// The default signal channels, by role: "{reference}, {rear}, {chassis} (FL_az, RL_az,
 /// CH_az for the study's layout)".
 std::string defaultSignalChannels() {
-    std::string text;
-    for (const char* c : kCalibrationSettings.signalChannels) text += std::string(text.empty() ? "" : ", ") + c;
-    return text + " (roles of the test: FL_az, RL_az, CH_az for the study's layout)";
+    const std::vector<std::string> roles(std::begin(kCalibrationSettings.signalChannels),
+                                         std::end(kCalibrationSettings.signalChannels));
+    return joinForMessage(roles) + " (roles of the test: FL_az, RL_az, CH_az for the study's layout)";
 }
 
 int runCalibrate(CalibrationRunOptions run) {

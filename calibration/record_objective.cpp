@@ -38,11 +38,10 @@ double rmsOf(const std::vector<double>& v) {
 RecordFeatures calcRecordFeatures(const TimeHistory& record, const TestDefinition& test, double wheelbase_m) {
     RecordFeatures f;
     const FeatureDefinition definition = featureDefinitionFor(test);
-    const FeatureWindows w =
-        calcFeatureWindows(test, wheelbase_m, record.time_s.back() + record.sampleStep(), definition);
-    const auto& fl = record.get(definition.peakChannel).values;
-    f.pk1_mps2 = findMaximum(record.time_s, fl, w.pk1Begin_s, w.pk1End_s, false).value_mps2;
-    f.pk2_mps2 = findMaximum(record.time_s, fl, w.pk2Begin_s, w.pk2End_s, true).value_mps2;
+    const PeakFeatures peaks = extractPeakFeatures(record, test, wheelbase_m, definition);
+    const FeatureWindows& w = peaks.windows;
+    f.pk1_mps2 = peaks.pk1.value_mps2;
+    f.pk2_mps2 = peaks.pk2.value_mps2;
     try {
         std::vector<double> onsets{w.frontImpact_s};
         if (w.rearImpact_s < w.recordEnd_s) onsets.push_back(w.rearImpact_s);

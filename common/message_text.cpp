@@ -13,4 +13,10 @@ std::string clipForMessage(const std::string& text) {
 
 std::string quoteForMessage(const std::string& text) { return "\"" + clipForMessage(text) + "\""; }
 
+std::string joinForMessage(const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
 }  // namespace forkbench

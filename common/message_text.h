@@ -4,6 +4,7 @@
 /// recognise it, and stays one readable line.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace forkbench {
 
@@ -16,5 +17,8 @@ std::string clipForMessage(const std::string& text);
 
 /// The clipped text in double quotes: "value".
 std::string quoteForMessage(const std::string& text);
+
+/// The names separated by ", " (a list in a message: "FL_ax, FL_az, RL_az").
+std::string joinForMessage(const std::vector<std::string>& names);
 
 }  // namespace forkbench

@@ -228,10 +228,15 @@ std::string testFile(const std::string& folder) {
     return (std::filesystem::path(folder) / "test.json").string();
 }
 
+/// The sensors as a message quotes a JSON list: ["FL", "FR"].
 std::string joined(const std::vector<std::string>& names) {
-    std::string out;
-    for (const auto& n : names) out += (out.empty() ? "" : ", ") + quoteForMessage(n);
-    return "[" + out + "]";
+    std::vector<std::string> quoted;
+    for (const auto& n : names) quoted.push_back(quoteForMessage(n));
+    return "[" + joinForMessage(quoted) + "]";
+}
+
+bool isListed(const std::vector<std::string>& sensors, const std::string& name) {
+    return std::find(sensors.begin(), sensors.end(), name) != sensors.end();
 }
 
 /// One axle's hub sensors: the field's list, each listed in "sensors", one or two, none
@@ -240,7 +245,7 @@ std::string joined(const std::vector<std::string>& names) {
 std::vector<std::string> readHubSensors(const JsonObject& root, const std::string& field,
                                         const std::vector<std::string>& conventional,
                                         const std::vector<std::string>& sensors) {
-    auto listed = [&](const std::string& s) { return std::find(sensors.begin(), sensors.end(), s) != sensors.end(); };
+    auto listed = [&](const std::string& s) { return isListed(sensors, s); };
     if (!root.has(field)) {
         std::vector<std::string> found;
         for (const auto& c : conventional)
@@ -265,11 +270,11 @@ std::vector<std::string> readHubSensors(const JsonObject& root, const std::strin
 /// the body-line identification, the record objective and the diagnosis read by role.
 void readChannelRoles(const JsonObject& root, TestDefinition& test) {
     const std::vector<std::string>& sensors = test.sensors;
-    auto listed = [&](const std::string& s) { return std::find(sensors.begin(), sensors.end(), s) != sensors.end(); };
+    auto listed = [&](const std::string& s) { return isListed(sensors, s); };
     test.front_sensors = readHubSensors(root, "front_sensors", {"FL", "FR"}, sensors);
     test.rear_sensors = readHubSensors(root, "rear_sensors", {"RL", "RR"}, sensors);
     for (const auto& f : test.front_sensors)
-        if (std::find(test.rear_sensors.begin(), test.rear_sensors.end(), f) != test.rear_sensors.end())
+        if (isListed(test.rear_sensors, f))
             throw InputError(root.where("rear_sensors") + ": sensor " + quoteForMessage(f) + " is also a front sensor");
     const bool given = root.has("reference_channel");
     test.reference_channel = given ? root.getString("reference_channel") : std::string("FL_az");

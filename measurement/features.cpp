@@ -67,15 +67,22 @@ SignalPeak findMaximum(const std::vector<double>& time_s, const std::vector<doub
     return peak;
 }
 
-SignalFeatures extractFeatures(const TimeHistory& history, const TestDefinition& test, double wheelbase_m,
-                               const FeatureDefinition& definition) {
+PeakFeatures extractPeakFeatures(const TimeHistory& history, const TestDefinition& test, double wheelbase_m,
+                                 const FeatureDefinition& definition) {
     if (history.sampleCount() < 2) throw InputError("features: the time history has fewer than two samples");
-    SignalFeatures f;
+    PeakFeatures f;
     f.windows = calcFeatureWindows(test, wheelbase_m, history.time_s.back() + history.sampleStep(), definition);
     const Channel& reference = history.get(definition.peakChannel);
     f.pk1 = findMaximum(history.time_s, reference.values, f.windows.pk1Begin_s, f.windows.pk1End_s, false);
     f.pk2 = findMaximum(history.time_s, reference.values, f.windows.pk2Begin_s, f.windows.pk2End_s, true);
     f.freeFall = findFreeFallPlateaus(history.time_s, reference.values, definition.freeFall);
+    return f;
+}
+
+SignalFeatures extractFeatures(const TimeHistory& history, const TestDefinition& test, double wheelbase_m,
+                               const FeatureDefinition& definition) {
+    SignalFeatures f;
+    static_cast<PeakFeatures&>(f) = extractPeakFeatures(history, test, wheelbase_m, definition);
     f.pitch = identifyPitchAndBounce(history, f.windows.frontImpact_s,
                                      {f.windows.frontImpact_s, f.windows.rearImpact_s}, definition.pitch);
     return f;

@@ -53,12 +53,22 @@ struct SignalPeak {
 SignalPeak findMaximum(const std::vector<double>& time_s, const std::vector<double>& values,
                        double begin_s, double end_s, bool includeEnd);
 
-struct SignalFeatures {
+/// The features of the peak channel alone: what stands when the body lines cannot be
+/// identified.
+struct PeakFeatures {
     FeatureWindows windows;
     SignalPeak pk1, pk2;
     std::vector<FreeFallPlateau> freeFall;  ///< of the peak channel
+};
+
+struct SignalFeatures : PeakFeatures {
     PitchIdentification pitch;
 };
+
+/// The windows, pk1, pk2 and free-fall plateaus of `history` on definition.peakChannel.
+/// @throws InputError for a missing channel or windows outside the record.
+PeakFeatures extractPeakFeatures(const TimeHistory& history, const TestDefinition& test, double wheelbase_m,
+                                 const FeatureDefinition& definition);
 
 /// All features of `history` (measured or simulated, the measured column layout).
 /// @throws InputError for missing channels or windows outside the record; ComputationError

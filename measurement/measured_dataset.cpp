@@ -1,6 +1,7 @@
 #include "measurement/measured_dataset.h"
 
 #include "common/errors.h"
+#include "common/message_text.h"
 #include "measurement/measured_rpc3.h"
 
 #include <algorithm>
@@ -34,12 +35,6 @@ struct ChannelSource {
     }
     const char* noun() const { return rpc3 ? "channel" : "column"; }
 };
-
-std::string joined(const std::vector<std::string>& names) {
-    std::string out;
-    for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-    return out;
-}
 
 /// The header: every column a listed sensor's _ax/_ay/_az in m/s^2; every sensor with x and z.
 void checkColumns(const ChannelSource& source, const TimeHistory& h, const TestDefinition& test) {
@@ -75,7 +70,7 @@ void checkColumns(const ChannelSource& source, const TimeHistory& h, const TestD
             if (!declared.count(h.channels[i].name))
                 throw InputError(source.channel(i, h.channels[i].name) + ": " + source.noun() +
                                  " is not among the \"channels\" declared in test.json (" +
-                                 joined(test.channels) + ")");
+                                 joinForMessage(test.channels) + ")");
         for (const auto& d : test.channels)
             if (!names.count(d))
                 throw InputError(source.header() + ": " + source.noun() + " \"" + d +

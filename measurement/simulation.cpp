@@ -34,11 +34,11 @@ SimulationOutcome simulateBumpTest(const VehicleSpec& vehicle, const TestDefinit
     }
     const TimeHistory& ch = out.run.channels;
     const FeatureDefinition definition = featureDefinitionFor(test);
-    out.windows = calcFeatureWindows(test, vehicle.wheelbase_m(), ch.time_s.back() + ch.sampleStep(), definition);
-    const auto& fl = ch.get(definition.peakChannel).values;
-    out.pk1 = findMaximum(ch.time_s, fl, out.windows.pk1Begin_s, out.windows.pk1End_s, false);
-    out.pk2 = findMaximum(ch.time_s, fl, out.windows.pk2Begin_s, out.windows.pk2End_s, true);
-    out.freeFall = findFreeFallPlateaus(ch.time_s, fl, definition.freeFall);
+    PeakFeatures peaks = extractPeakFeatures(ch, test, vehicle.wheelbase_m(), definition);
+    out.windows = peaks.windows;
+    out.pk1 = peaks.pk1;
+    out.pk2 = peaks.pk2;
+    out.freeFall = std::move(peaks.freeFall);
     if (options.identifyPitchSignal) {
         try {
             std::vector<double> onsets{out.windows.frontImpact_s};

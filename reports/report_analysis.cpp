@@ -148,12 +148,11 @@ ReportFeatures calcReportFeatures(const TimeHistory& history, const TestDefiniti
         f.pitch = s.pitch;
     } catch (const ComputationError& e) {
         // Only the pitch identification throws ComputationError; the other features stand.
-        const FeatureDefinition definition = featureDefinitionFor(test);
-        f.windows = calcFeatureWindows(test, wheelbase_m, history.time_s.back() + history.sampleStep(), definition);
-        const Channel& reference = history.get(definition.peakChannel);
-        f.pk1 = findMaximum(history.time_s, reference.values, f.windows.pk1Begin_s, f.windows.pk1End_s, false);
-        f.pk2 = findMaximum(history.time_s, reference.values, f.windows.pk2Begin_s, f.windows.pk2End_s, true);
-        f.freeFall = findFreeFallPlateaus(history.time_s, reference.values, definition.freeFall);
+        const PeakFeatures p = extractPeakFeatures(history, test, wheelbase_m, featureDefinitionFor(test));
+        f.windows = p.windows;
+        f.pk1 = p.pk1;
+        f.pk2 = p.pk2;
+        f.freeFall = p.freeFall;
         f.pitchError = e.what();
     }
     return f;
