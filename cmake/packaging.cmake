@@ -2,7 +2,8 @@
 # cmake/install.cmake installs, under /usr. Its Depends field is what dpkg-shlibdeps finds the
 # executable linked against (Simbody, Ipopt, NLopt, Ceres, assimp, FFTW, PLplot, OpenSSL, ...),
 # plus the PLplot cairo driver: the report opens it by name at run time (plsdev "pdfcairo"),
-# so no linked library reveals it.
+# so no linked library reveals it. And the reference BLAS and LAPACK, which the executable
+# loads from their own folders (cmake/reference_lapack.cmake) whatever the system's alternative.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME forkbench)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
@@ -17,5 +18,5 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS plplot-driver-cairo)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "plplot-driver-cairo, libblas3, liblapack3")
 include(CPack)

@@ -8,6 +8,7 @@ packages=(
   libfftw3-dev nlohmann-json3-dev libcli11-dev libboost-dev
   libplplot-dev plplot-driver-cairo libcairo2-dev libssl-dev
   libgtest-dev libbenchmark-dev poppler-utils libceres-dev libvalijson-dev
+  libblas3 liblapack3
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -7,6 +7,7 @@ forkbench_add_test_executable(calibration_tests
     ${CMAKE_CURRENT_LIST_DIR}/identifiability_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/least_squares_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/record_objective_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/evaluation_determinism_test.cpp
   LIBRARIES forkbench_calibration)
 forkbench_add_test_executable(calibration_command_tests
   SOURCES
