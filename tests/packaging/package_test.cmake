@@ -36,7 +36,9 @@ execute_process(COMMAND ${DPKG_DEB} -I ${debs} RESULT_VARIABLE rc OUTPUT_VARIABL
 if(NOT rc EQUAL 0)
   forkbench_fail("dpkg-deb -I failed (${rc})" "${info}" "${err}")
 endif()
-foreach(pattern "\n Package: forkbench\n" "\n Depends: [^\n]*libsimbody" "\n Depends: [^\n]*plplot-driver-cairo")
+foreach(pattern "\n Package: forkbench\n" "\n Depends: [^\n]*libsimbody" "\n Depends: [^\n]*plplot-driver-cairo"
+        # the reference BLAS / LAPACK the executable loads from their own folders
+        "\n Depends: [^\n]*libblas3" "\n Depends: [^\n]*liblapack3")
   if(NOT info MATCHES "${pattern}")
     forkbench_fail("dpkg-deb -I: no match for \"${pattern}\"" "${info}" "")
   endif()
