@@ -150,6 +150,12 @@ LeastSquaresOutcome solveLeastSquares(const LeastSquaresProblem& problem, const 
     options.parameter_tolerance = settings.parameterTolerance;
     options.gradient_tolerance = settings.gradientTolerance;
     options.num_threads = 1;  // the parallelism is in the Jacobian's simulations
+    // No projected line search on the bounded problem: it asks for the gradient at every
+    // trial point, i.e. a whole finite-difference Jacobian (a simulation per unknown) at
+    // points it then leaves. On the bundled record calibration 22 of 50 Jacobians went to such
+    // points, for little progress. Without it a step is clipped to the bounds
+    // (ceres::ParameterBlock::Plus) and judged by the trust region as any other.
+    options.max_num_line_search_step_size_iterations = 0;
     options.logging_type = ceres::SILENT;
     options.minimizer_progress_to_stdout = false;
     ProgressCallback progress(settings);
