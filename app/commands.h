@@ -19,5 +19,6 @@ void addRunCommand(CLI::App& root, CommandAction& action);
 void addCalibrateCommand(CLI::App& root, CommandAction& action);
 void addDiagnoseCommand(CLI::App& root, CommandAction& action);
 void addMassPropsCommand(CLI::App& root, CommandAction& action);
+void addCampaignCommand(CLI::App& root, CommandAction& action);
 
 }  // namespace forkbench::app

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     app::addCalibrateCommand(root, action);
     app::addDiagnoseCommand(root, action);
     app::addMassPropsCommand(root, action);
+    app::addCampaignCommand(root, action);
     try {
         root.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

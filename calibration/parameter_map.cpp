@@ -3,6 +3,7 @@
 #include "bench/mass_balance.h"
 #include "common/errors.h"
 #include "common/json_input.h"
+#include "common/number_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -293,14 +294,16 @@ std::vector<double> ParameterMap::toPhysical(const std::vector<double>& z) const
 std::vector<double> ParameterMap::lowerZ() const { return forkbench::lowerZ(coordinates_); }
 std::vector<double> ParameterMap::upperZ() const { return forkbench::upperZ(coordinates_); }
 
-VehicleSpec ParameterMap::apply(const VehicleSpec& base, const std::vector<double>& physical) const {
-    if (physical.size() != parameters_.size())
-        throw InputError("ParameterMap::apply: " + std::to_string(physical.size()) + " values for " +
-                         std::to_string(parameters_.size()) + " parameters");
+namespace {
+
+/// `base` with the values of `parameters` written in, the mass balance solved again if a mass
+/// term is among them, and re-validated (ParameterMap::apply, applyParameterValues).
+VehicleSpec writeValues(const std::vector<BoundParameter>& parameters, const VehicleSpec& base,
+                        const std::vector<double>& physical) {
     VehicleSpec v = base;
     std::ostringstream massValues;  // for messages: "mass.chassis.counterweight.x = -2.7, ..."
-    for (std::size_t i = 0; i < parameters_.size(); ++i) {
-        const BoundParameter& p = parameters_[i];
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+        const BoundParameter& p = parameters[i];
         if (p.contact) {
             contactValue(v.contacts.at(p.parts.axle), p) = physical[i];
         } else if (p.mass) {
@@ -323,6 +326,41 @@ VehicleSpec ParameterMap::apply(const VehicleSpec& base, const std::vector<doubl
     }
     validateVehicleSpec(v);
     return v;
+}
+
+}  // namespace
+
+VehicleSpec ParameterMap::apply(const VehicleSpec& base, const std::vector<double>& physical) const {
+    if (physical.size() != parameters_.size())
+        throw InputError("ParameterMap::apply: " + std::to_string(physical.size()) + " values for " +
+                         std::to_string(parameters_.size()) + " parameters");
+    return writeValues(parameters_, base, physical);
+}
+
+VehicleSpec applyParameterValues(const VehicleSpec& base, const std::vector<NamedValue>& values,
+                                 const std::string& where) {
+    std::vector<BoundParameter> parameters;
+    std::vector<double> physical;
+    for (const NamedValue& value : values) {
+        const std::string field = where + "." + value.name;
+        BoundParameter b;
+        b.name = value.name;
+        b.parts = parseParameterName(value.name, field);
+        resolveTerm(b, base, field);
+        readValue(base, b, field);  // the vehicle has the term (and one value per axle)
+        if (!std::isfinite(value.value)) throw InputError(field + ": " + formatNumber(value.value) + " is not a finite number");
+        if (!b.parts.isPosition() && !b.mass && value.value < 0)
+            throw InputError(field + ": " + formatNumber(value.value) + " must not be negative (" + b.unit + ")");
+        if (b.mass && !b.mass->partTerm && !(value.value > 0))
+            throw InputError(field + ": " + formatNumber(value.value) + " must be a positive inertia factor");
+        parameters.push_back(b);
+        physical.push_back(value.value);
+    }
+    try {
+        return writeValues(parameters, base, physical);
+    } catch (const InputError& e) {
+        throw InputError(where + ": " + e.what());
+    }
 }
 
 void ParameterMap::applyToJson(nlohmann::json& vehicle, const std::vector<double>& physical) const {

@@ -70,6 +70,20 @@ std::vector<double> toPhysical(const std::vector<ParameterCoordinate>& c, const 
 std::vector<double> lowerZ(const std::vector<ParameterCoordinate>& c);
 std::vector<double> upperZ(const std::vector<ParameterCoordinate>& c);
 
+/// A parameter (a calibration spec's name, calibration_spec.h) and the value to give it.
+struct NamedValue {
+    std::string name;
+    double value = 0;
+};
+
+/// A copy of `base` with these values written in by the rules of ParameterMap::apply (the
+/// homologous hub rule, the mass balance solved again), without bounds: a campaign's
+/// overrides. @throws InputError quoting `where` and the parameter's name: a name the
+/// vehicle does not have, a value that is not finite, a negative stiffness or damping, a
+/// non-positive inertia factor, a mass set the balance cannot hold.
+VehicleSpec applyParameterValues(const VehicleSpec& base, const std::vector<NamedValue>& values,
+                                 const std::string& where);
+
 class ParameterMap {
 public:
     /// @throws InputError naming the spec file and field: a parameter the vehicle does not

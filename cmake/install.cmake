@@ -18,7 +18,7 @@ install(TARGETS forkbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # is left out: it is development data for the long tests (about 50 MB), not an input a
 # command defaults to.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/vehicles ${PROJECT_SOURCE_DIR}/data/calibration
-                  ${PROJECT_SOURCE_DIR}/data/diagnosis
+                  ${PROJECT_SOURCE_DIR}/data/diagnosis ${PROJECT_SOURCE_DIR}/data/campaigns
         DESTINATION ${FORKBENCH_INSTALL_DATADIR}/data)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/tests
         DESTINATION ${FORKBENCH_INSTALL_DATADIR}/data

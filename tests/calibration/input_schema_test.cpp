@@ -249,4 +249,17 @@ TEST(InputSchemas, CampaignPlanSchemaTakesCasesOrADesign) {
     nlohmann::json badName = cases;
     badName["cases"][0]["overrides"]["contact.front.ground.Q"] = 1;
     EXPECT_NE(plan.errors(badName), "");
+    nlohmann::json testField = cases;
+    testField["cases"][0]["overrides"]["speed_kmh"] = 8;
+    testField["cases"][0]["sections"] = {{"tyre_contacts", "tyre-contacts-lugre.json"}};
+    EXPECT_EQ(plan.errors(testField), "");
+    nlohmann::json bodies = testField;
+    bodies["cases"][0]["sections"] = {{"bodies", "other-bodies.json"}};
+    EXPECT_NE(plan.errors(bodies), "") << "the bodies section is not replaceable";
+}
+
+TEST(InputSchemas, EveryBundledCampaignPlanValidates) {
+    const auto files = filesNamed(kData / "campaigns", [](const fs::path& p) { return p.extension() == ".json"; });
+    ASSERT_FALSE(files.empty());
+    for (const fs::path& file : files) EXPECT_EQ(schema("campaign-plan.schema.json").errors(readJson(file)), "") << file;
 }

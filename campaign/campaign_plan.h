@@ -1,0 +1,46 @@
+#pragma once
+/// A campaign plan (docs/interface.md, "campaign"; docs/schema/campaign-plan.schema.json):
+/// a list of cases, or a design of experiments that makes them. Every case is one bump
+/// run: a vehicle file, a test (its test.json), the vehicle's subsystem sections swapped
+/// for other files, overrides of calibration parameters (calibration_spec.h names) and of
+/// test fields. Paths are relative to the plan's folder.
+#include "calibration/parameter_map.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace forkbench {
+
+/// The test fields a case may override: "speed_kmh" (the obstacle's x_position_m scales
+/// with it, so the front impact stays at front_impact_time_s) and "obstacle.height_m"
+/// (trapezoid obstacles).
+inline const std::vector<std::string> kCampaignTestFields{"speed_kmh", "obstacle.height_m"};
+bool isCampaignTestField(const std::string& name);
+
+struct CampaignCase {
+    std::string id;           ///< the folder name under cases/ and the table's first column
+    std::string field;        ///< "cases[2]" or "design" (point 7), for messages
+    std::string vehicleFile;  ///< resolved against the plan's folder
+    std::string testFolder;
+    std::map<std::string, std::string> sections;  ///< section -> file, relative to the vehicle file
+    std::vector<NamedValue> overrides;            ///< calibration parameters
+    std::vector<NamedValue> testOverrides;        ///< kCampaignTestFields
+};
+
+struct CampaignPlan {
+    std::string file;
+    std::string description;
+    std::string method;                  ///< "cases", "grid", "lhs" or "sobol"
+    std::vector<CampaignCase> cases;
+    std::vector<std::string> inputNames; ///< every override and test field some case sets, in plan order
+};
+
+/// Reads and checks the plan: the keys (unknown ones are typos), the cases' names (unique,
+/// letters, digits, '-', '_', '.'), the vehicle files and test folders (they exist), the
+/// design's method, samples (grid: 1..1000 levels, at most 100000 points in all) and
+/// parameters (lower < upper, no name twice).
+/// @throws InputError naming the file, the field and the value.
+CampaignPlan readCampaignPlan(const std::string& path);
+
+}  // namespace forkbench

@@ -1,0 +1,181 @@
+#include "campaign/campaign_run.h"
+
+#include "campaign/campaign_case.h"
+#include "campaign/campaign_plan.h"
+#include "campaign/case_results.h"
+#include "common/errors.h"
+#include "common/file_output.h"
+#include "common/json_input.h"
+#include "common/number_format.h"
+#include "common/output_folder.h"
+#include "common/parallel_for.h"
+#include "common/stopwatch.h"
+#include "reports/simulation_outputs.h"
+
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <sstream>
+
+namespace forkbench {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string hex(std::uint64_t x) {
+    std::ostringstream out;
+    out << std::hex << x;
+    return out.str();
+}
+
+/// One row of the table, as result.json keeps it.
+struct CaseRow {
+    std::string status = "failed";
+    std::vector<std::string> results;  ///< caseResultColumns(), empty for a failed case
+    std::string message;
+    double wall_s = 0;
+};
+
+nlohmann::json rowJson(const CampaignCase& c, const PreparedCase& p, const CaseRow& row) {
+    nlohmann::json results = nlohmann::json::object();
+    for (std::size_t k = 0; k < row.results.size(); ++k) results[caseResultColumns()[k]] = row.results[k];
+    return {{"case", c.id},
+            {"status", row.status},
+            {"input_fingerprint", hex(p.inputFingerprint)},
+            {"results", results},
+            {"message", row.message}};
+}
+
+/// A finished row of an earlier run with the same inputs, if result.json holds one.
+std::optional<CaseRow> finishedRow(const std::string& folder, const PreparedCase& p) {
+    const fs::path file = fs::path(folder) / "result.json";
+    if (!fs::is_regular_file(file)) return std::nullopt;
+    try {
+        const nlohmann::json j = readJsonFile(file.string());
+        if (j.at("input_fingerprint").get<std::string>() != hex(p.inputFingerprint)) return std::nullopt;
+        CaseRow row;
+        row.status = j.at("status").get<std::string>();
+        row.message = j.at("message").get<std::string>();
+        if (row.status == "ok")
+            for (const std::string& column : caseResultColumns()) row.results.push_back(j.at("results").at(column).get<std::string>());
+        const fs::path timing = fs::path(folder) / "timing.json";
+        if (fs::is_regular_file(timing)) row.wall_s = readJsonFile(timing.string()).value("wall_time_s", 0.0);
+        return row;
+    } catch (const std::exception&) {
+        return std::nullopt;  // a damaged record: simulate the case again
+    }
+}
+
+CaseRow runCase(const CampaignCase& c, const PreparedCase& p, const std::string& folder) {
+    const Stopwatch clock;
+    CaseRow row;
+    fs::create_directories(folder);
+    removeEarlierResults(folder, {"result.json"});
+    removeSimulationOutputs(folder);
+    writeJsonFile((fs::path(folder) / "case.json").string(), caseJson(c, p));
+    try {
+        const SimulationOutcome o = simulateBumpTest(p.vehicle, p.test);
+        writeSimulationOutputs(folder, p.vehicle, p.test, o);
+        row.results = caseResultCells(extractCaseResults(p.vehicle, o));
+        row.status = "ok";
+    } catch (const std::exception& e) {  // a failed case is a row, not a lost campaign
+        row.message = e.what();
+        writeJsonFile((fs::path(folder) / "timing.json").string(), nlohmann::json{{"wall_time_s", clock.elapsed_s()}});
+    }
+    row.wall_s = clock.elapsed_s();
+    writeJsonFile((fs::path(folder) / "result.json").string(), rowJson(c, p, row));  // last: the case is finished
+    return row;
+}
+
+std::string csvCell(std::string text) {
+    for (char& ch : text)
+        if (ch == ',' || ch == '\n' || ch == '\r') ch = ';';
+    return text;
+}
+
+/// A test field's value in the case's test (the file's where the case does not override it).
+std::string testFieldCell(const std::string& name, const TestDefinition& test) {
+    return formatNumber(name == "speed_kmh" ? test.speed_kmh : test.obstacle.height_m);
+}
+
+std::string tableText(const CampaignPlan& plan, const std::vector<PreparedCase>& prepared, const std::vector<CaseRow>& rows) {
+    std::string text = "case,status";
+    for (const std::string& name : plan.inputNames) text += "," + name;
+    for (const std::string& column : caseResultColumns()) text += "," + column;
+    text += ",message\n";
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const CampaignCase& c = plan.cases[i];
+        text += c.id + "," + rows[i].status;
+        for (const std::string& name : plan.inputNames) {
+            std::string cell = isCampaignTestField(name) ? testFieldCell(name, prepared[i].test) : "";
+            for (const auto* list : {&c.overrides, &c.testOverrides})
+                for (const NamedValue& v : *list)
+                    if (v.name == name) cell = formatNumber(v.value);
+            text += "," + cell;
+        }
+        for (std::size_t k = 0; k < caseResultColumns().size(); ++k)
+            text += "," + (k < rows[i].results.size() ? rows[i].results[k] : std::string());
+        text += "," + csvCell(rows[i].message) + "\n";
+    }
+    return text;
+}
+
+}  // namespace
+
+CampaignSummary runCampaign(const CampaignOptions& o) {
+    const Stopwatch clock;
+    auto say = [&](const std::string& m) {
+        if (o.progress) o.progress(m);
+    };
+    if (o.jobs < 1) throw InputError("--jobs: " + std::to_string(o.jobs) + " must be at least 1");
+    const CampaignPlan plan = readCampaignPlan(o.planFile);
+    // Every case is built before anything runs: a bad override is a bad plan, found now.
+    std::vector<PreparedCase> prepared;
+    for (const CampaignCase& c : plan.cases) prepared.push_back(prepareCase(c, plan.file));
+
+    const OutputFolderLock lock(o.outFolder, "campaign");
+    if (!o.resume) removeEarlierResults(o.outFolder, {"campaign.csv", "timing.json", "cases"});
+    else removeEarlierResults(o.outFolder, {"campaign.csv", "timing.json"});
+
+    CampaignSummary summary;
+    summary.cases = plan.cases.size();
+    std::vector<CaseRow> rows(plan.cases.size());
+    std::vector<std::size_t> toRun;
+    for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+        const std::string folder = (fs::path(o.outFolder) / "cases" / plan.cases[i].id).string();
+        if (o.resume)
+            if (auto row = finishedRow(folder, prepared[i])) {
+                rows[i] = *row;
+                ++summary.resumed;
+                continue;
+            }
+        toRun.push_back(i);
+    }
+    say(o.planFile + " (" + (plan.method == "cases" ? std::string("a list of cases") : plan.method + " design") + "): " +
+        std::to_string(plan.cases.size()) + " cases" +
+        (summary.resumed ? ", " + std::to_string(summary.resumed) + " finished earlier" : "") + ", " +
+        std::to_string(toRun.size()) + " to simulate on " + std::to_string(o.jobs) + " jobs");
+    std::mutex mutex;
+    std::size_t done = 0;
+    parallelFor(toRun.size(), o.jobs, [&](std::size_t k) {
+        const std::size_t i = toRun[k];
+        const CampaignCase& c = plan.cases[i];
+        rows[i] = runCase(c, prepared[i], (fs::path(o.outFolder) / "cases" / c.id).string());
+        std::lock_guard<std::mutex> guard(mutex);
+        ++done;
+        say("case " + c.id + " (" + std::to_string(done) + "/" + std::to_string(toRun.size()) + "): " + rows[i].status +
+            (rows[i].status == "ok" ? ", pk1 " + rows[i].results[0] + " m/s^2" : ": " + rows[i].message) + ", " +
+            formatFixed(rows[i].wall_s, 1) + " s");
+    });
+    for (const CaseRow& r : rows) summary.failed += r.status != "ok";
+    writeFileAtomically((fs::path(o.outFolder) / "campaign.csv").string(), tableText(plan, prepared, rows));
+    summary.wallTime_s = clock.elapsed_s();
+    nlohmann::json cases = nlohmann::json::object();
+    for (std::size_t i = 0; i < rows.size(); ++i) cases[plan.cases[i].id] = rows[i].wall_s;
+    writeJsonFile((fs::path(o.outFolder) / "timing.json").string(),
+                  {{"wall_time_s", summary.wallTime_s}, {"cases_wall_time_s", cases}, {"jobs", o.jobs}});
+    return summary;
+}
+
+}  // namespace forkbench

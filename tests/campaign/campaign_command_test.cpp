@@ -1,0 +1,111 @@
+// `forkbench campaign` end to end on short records: one folder and one table row per case,
+// a failed case as a row (exit 1), the same table with one job or two and after a resume,
+// a bad plan refused before anything is written (exit 2), and the speed override's physics:
+// the rear axle meets the obstacle a wheelbase after the front at the case's speed.
+#include "common/file_output.h"
+#include "common/json_input.h"
+#include "tests/scratch_dir.h"
+#include "tests/support/model_dataset.h"
+#include "tests/support/process.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace forkbench;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct CampaignCommand : testing::Test {
+    fs::path dir = testing_scratch::freshScratchDir("campaign_command", true);
+    void TearDown() override {
+        if (!HasFailure()) fs::remove_all(dir);
+    }
+    /// The bundled test.json with a 2.6 s record (both impacts and the pk windows).
+    std::string shortTest() {
+        const fs::path test = dir / "test";
+        fs::create_directories(test);
+        nlohmann::json t = readJsonFile(synthetic::kBundledDataset + "/test.json");
+        t["record_length_s"] = 2.6;
+        t.erase("runs");
+        writeJsonFile((test / "test.json").string(), t);
+        return test.string();
+    }
+    std::string plan(const std::string& cases) {
+        const std::string file = (dir / "plan.json").string();
+        writeFileAtomically(file, "{\"cases\": [" + cases + "]}");
+        return file;
+    }
+    std::string aCase(const std::string& name, const std::string& fields, const std::string& test) {
+        return R"({"name": ")" + name + R"(", "vehicle": ")" + synthetic::kBundledVehicle + R"(", "test": ")" + test +
+               "\"" + fields + "}";
+    }
+    testing_process::Result run(const std::vector<std::string>& args, const std::string& name) {
+        return testing_process::runForkbench(args, (dir / name).string());
+    }
+};
+
+}  // namespace
+
+TEST_F(CampaignCommand, CasesRunIntoFoldersAndOneTableWhateverTheJobsAndAResume) {
+    const std::string test = shortTest();
+    const std::string p = plan(aCase("slow", R"(, "overrides": {"speed_kmh": 8})", test) + "," + aCase("nominal", "", test) + "," +
+                               aCase("sinks", R"(, "overrides": {"contact.front.ground.stiffness": 1000})", test));
+    const auto one = run({"campaign", "--plan", p, "--out", (dir / "one").string(), "--jobs", "1"}, "one");
+    EXPECT_EQ(one.code, 1) << one.err;  // a case failed; the table is complete
+    const auto two = run({"campaign", "--plan", p, "--out", (dir / "two").string(), "--jobs", "2"}, "two");
+    EXPECT_EQ(two.code, 1) << two.err;
+    const std::string table = readText(dir / "one" / "campaign.csv");
+    EXPECT_EQ(table, readText(dir / "two" / "campaign.csv"));
+
+    std::istringstream lines(table);
+    std::string header, slow, nominal, sinks;
+    std::getline(lines, header);
+    std::getline(lines, slow);
+    std::getline(lines, nominal);
+    std::getline(lines, sinks);
+    EXPECT_EQ(header.rfind("case,status,speed_kmh,contact.front.ground.stiffness,pk1_mps2,", 0), 0u) << header;
+    EXPECT_EQ(slow.rfind("slow,ok,8,,", 0), 0u) << slow;
+    EXPECT_EQ(nominal.rfind("nominal,ok,11,,", 0), 0u) << nominal;  // a test field shows the file's value
+    EXPECT_EQ(sinks.rfind("sinks,failed,11,1000,,", 0), 0u) << sinks;
+    EXPECT_NE(sinks.find("did not touch the obstacle"), std::string::npos) << sinks;
+    for (const char* c : {"slow", "nominal", "sinks"}) {
+        EXPECT_TRUE(fs::exists(dir / "one" / "cases" / c / "case.json")) << c;
+        EXPECT_TRUE(fs::exists(dir / "one" / "cases" / c / "result.json")) << c;
+    }
+    EXPECT_TRUE(fs::exists(dir / "one" / "cases" / "slow" / "channels.csv"));
+
+    // The speed override: the front impact stays where the record puts it, and the rear
+    // axle meets the obstacle a wheelbase later at 8 km/h (not 11).
+    const nlohmann::json s = readJsonFile((dir / "one" / "cases" / "slow" / "summary.json").string());
+    const double wheelbase = readVehicleSpec(synthetic::kBundledVehicle).wheelbase_m();
+    EXPECT_NEAR(s["features"]["front_impact_s"].get<double>(), 0.75, 0.002);
+    EXPECT_NEAR(s["features"]["rear_impact_s"].get<double>() - s["features"]["front_impact_s"].get<double>(),
+                wheelbase / (8.0 / 3.6), 0.01);
+
+    // Resume: a case without its result.json is simulated again, the others are kept.
+    fs::remove(dir / "one" / "cases" / "nominal" / "result.json");
+    const auto resumed = run({"campaign", "--plan", p, "--out", (dir / "one").string(), "--resume"}, "resumed");
+    EXPECT_EQ(resumed.code, 1) << resumed.err;
+    EXPECT_NE(resumed.err.find("2 finished earlier, 1 to simulate"), std::string::npos) << resumed.err;
+    EXPECT_EQ(readText(dir / "one" / "campaign.csv"), table);
+}
+
+TEST_F(CampaignCommand, ABadOverrideIsABadPlanAndWritesNothing) {
+    const std::string test = shortTest();
+    const std::string p = plan(aCase("ok", "", test) + "," + aCase("bad", R"(, "overrides": {"hub.front.Ktz": -5})", test));
+    const auto r = run({"campaign", "--plan", p, "--out", (dir / "out").string()}, "bad");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("plan.json: cases[1].overrides.hub.front.Ktz: -5 must not be negative"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+}
