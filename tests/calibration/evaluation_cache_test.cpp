@@ -1,5 +1,6 @@
 #include "calibration/evaluation_cache.h"
 #include "common/errors.h"
+#include "tests/support/file_text.h"
 #include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -23,13 +24,6 @@ HistoryRow makeRow(int stream, long step, double x0, double x1) {
     r.evaluation.values = {19.86 + x0, 7.81, 3.785, 0.42};
     r.evaluation.steps = 1234;
     return r;
-}
-
-std::string readAll(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 struct HistoryFile : testing::Test {
@@ -74,7 +68,7 @@ TEST_F(HistoryFile, TornLastLineIsDroppedOnResume) {
     }
     EvaluationHistory h(path, names, true);
     EXPECT_EQ(h.resumedRows(), 1u);
-    const std::string text = readAll(path);
+    const std::string text = testing_files::readFileText(path);
     EXPECT_EQ(text.back(), '\n');
     EXPECT_EQ(text.find("0,1,ok,0.5,1,-1"), std::string::npos);
 }
@@ -114,17 +108,17 @@ TEST_F(HistoryFile, RewriteOrdersByStreamAndStepAndStartsAnewWithoutResume) {
         failed.evaluation.failure = "integration failed at t = 1.2 s, step size collapsed";
         h.append(failed);
         h.rewriteSorted();
-        std::istringstream lines(readAll(path));
+        std::istringstream lines(testing_files::readFileText(path));
         std::string line;
         std::getline(lines, line);
         EXPECT_EQ(line, h.header());
         std::vector<std::string> keys;
         while (std::getline(lines, line)) keys.push_back(line.substr(0, line.find(',', line.find(',') + 1)));
         EXPECT_EQ(keys, (std::vector<std::string>{"0,0", "0,1", "1,0", "2,0"}));
-        EXPECT_NE(readAll(path).find("failed,"), std::string::npos);
-        EXPECT_NE(readAll(path).find("step size collapsed"), std::string::npos);
+        EXPECT_NE(testing_files::readFileText(path).find("failed,"), std::string::npos);
+        EXPECT_NE(testing_files::readFileText(path).find("step size collapsed"), std::string::npos);
     }
     EvaluationHistory fresh(path, names, false);
     EXPECT_EQ(fresh.size(), 0u);
-    EXPECT_EQ(readAll(path), fresh.header() + "\n");
+    EXPECT_EQ(testing_files::readFileText(path), fresh.header() + "\n");
 }

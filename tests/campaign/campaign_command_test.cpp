@@ -4,6 +4,7 @@
 // the rear axle meets the obstacle a wheelbase after the front at the case's speed.
 #include "common/file_output.h"
 #include "common/json_input.h"
+#include "tests/support/file_text.h"
 #include "tests/scratch_dir.h"
 #include "tests/support/model_dataset.h"
 #include "tests/support/process.h"
@@ -18,13 +19,6 @@ using namespace forkbench;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string readText(const fs::path& file) {
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 struct CampaignCommand : testing::Test {
     fs::path dir = testing_scratch::freshScratchDir("campaign_command", true);
@@ -65,8 +59,8 @@ TEST_F(CampaignCommand, CasesRunIntoFoldersAndOneTableWhateverTheJobsAndAResume)
     EXPECT_EQ(one.code, 1) << one.err;  // a case failed; the table is complete
     const auto two = run({"campaign", "--plan", p, "--out", (dir / "two").string(), "--jobs", "2"}, "two");
     EXPECT_EQ(two.code, 1) << two.err;
-    const std::string table = readText(dir / "one" / "campaign.csv");
-    EXPECT_EQ(table, readText(dir / "two" / "campaign.csv"));
+    const std::string table = testing_files::readFileText(dir / "one" / "campaign.csv");
+    EXPECT_EQ(table, testing_files::readFileText(dir / "two" / "campaign.csv"));
 
     std::istringstream lines(table);
     std::string header, slow, nominal, sinks;
@@ -98,7 +92,7 @@ TEST_F(CampaignCommand, CasesRunIntoFoldersAndOneTableWhateverTheJobsAndAResume)
     const auto resumed = run({"campaign", "--plan", p, "--out", (dir / "one").string(), "--resume"}, "resumed");
     EXPECT_EQ(resumed.code, 1) << resumed.err;
     EXPECT_NE(resumed.err.find("2 finished earlier, 1 to simulate"), std::string::npos) << resumed.err;
-    EXPECT_EQ(readText(dir / "one" / "campaign.csv"), table);
+    EXPECT_EQ(testing_files::readFileText(dir / "one" / "campaign.csv"), table);
 }
 
 TEST_F(CampaignCommand, ABadOverrideIsABadPlanAndWritesNothing) {

@@ -1,6 +1,7 @@
 // The synthetic dataset generator writes a valid dataset in the data layout that reveals
 // nothing of its truth, deterministically for a seed.
 #include "measurement/measured_dataset.h"
+#include "tests/support/file_text.h"
 #include "tests/support/synthetic_dataset.h"
 #include "tests/scratch_dir.h"
 
@@ -13,12 +14,6 @@
 using namespace forkbench;
 
 namespace {
-std::string slurp(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 }  // namespace
 
 TEST(SyntheticDataset, ValidLayoutNoHintDeterministic) {
@@ -37,13 +32,13 @@ TEST(SyntheticDataset, ValidLayoutNoHintDeterministic) {
     const MeasuredDataset d = readMeasuredDataset(a.folder);
     EXPECT_EQ(d.runs.size(), 3u);
     EXPECT_EQ(d.average.sampleCount(), 5200u);
-    const std::string everything = slurp(a.folder + "/test.json") + a.folder;
+    const std::string everything = testing_files::readFileText(a.folder + "/test.json") + a.folder;
     EXPECT_EQ(everything.find("battery"), std::string::npos);
     EXPECT_EQ(everything.find("rattle"), std::string::npos);
     // Same seed, same bytes; the runs differ from each other (speed, noise).
-    const std::string first = slurp(a.folder + "/average.csv");
+    const std::string first = testing_files::readFileText(a.folder + "/average.csv");
     std::filesystem::remove_all(a.folder);
     const SyntheticDataset b = makeSyntheticDataset(base, tmpl, parent, o);
-    EXPECT_EQ(slurp(b.folder + "/average.csv"), first);
-    EXPECT_NE(slurp(b.folder + "/runs/run_01.csv"), slurp(b.folder + "/runs/run_02.csv"));
+    EXPECT_EQ(testing_files::readFileText(b.folder + "/average.csv"), first);
+    EXPECT_NE(testing_files::readFileText(b.folder + "/runs/run_01.csv"), testing_files::readFileText(b.folder + "/runs/run_02.csv"));
 }

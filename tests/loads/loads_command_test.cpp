@@ -2,6 +2,7 @@
 #include "loads/loads_command.h"
 #include "loads/rpc3.h"
 #include "loads/time_history.h"
+#include "tests/support/file_text.h"
 #include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -21,13 +22,6 @@ fs::path scratch(const std::string& name) {
     const fs::path p = fs::path(testing_scratch::scratchDir("loads_cmd_" + name));
     fs::remove_all(p);
     return p;
-}
-
-std::string readText(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 std::string firstLine(const fs::path& p) {
@@ -67,8 +61,8 @@ CommandRun runForkbench(const std::string& arguments, const fs::path& folder) {
     const int status = std::system(command.c_str());
     CommandRun r;
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readText(out);
-    r.err = readText(err);
+    r.out = testing_files::readFileText(out);
+    r.err = testing_files::readFileText(err);
     return r;
 }
 }  // namespace
@@ -86,14 +80,14 @@ TEST(LoadsCommand, WritesTheContractFilesWithTheirHeaders) {
     EXPECT_EQ(firstLine(out / "damage.csv"), "channel,damage");
     EXPECT_EQ(firstLine(out / "range_mean.csv"), "channel,unit,range_low,range_high,mean_low,mean_high,count");
     EXPECT_EQ(firstLine(out / "level_crossings.csv"), "channel,unit,level,up_crossings");
-    const std::string rainflow = readText(out / "rainflow.csv");
+    const std::string rainflow = testing_files::readFileText(out / "rainflow.csv");
     // ASTM E1049 example: range 8 counted as two half cycles of different means.
     EXPECT_NE(rainflow.find("mast_Fx,9,0.5,0.5\n"), std::string::npos) << rainflow;
     EXPECT_NE(rainflow.find("mast_Fx,4,1,1\n"), std::string::npos) << rainflow;
-    const std::string peaks = readText(out / "peaks.csv");
+    const std::string peaks = testing_files::readFileText(out / "peaks.csv");
     EXPECT_NE(peaks.find("mast_Fx,1.5,5,max\n"), std::string::npos) << peaks;
     EXPECT_NE(peaks.find("mast_Fx,3,-4,min\n"), std::string::npos) << peaks;
-    const std::string del = readText(out / "del.csv");
+    const std::string del = testing_files::readFileText(out / "del.csv");
     EXPECT_NE(del.find("hub_FL_Mz,3,1e+06,"), std::string::npos) << del;
     const TimeHistory rsp = readRpc3File((out / "loads.rsp").string());
     ASSERT_EQ(rsp.channels.size(), 2u);
@@ -111,7 +105,7 @@ TEST(LoadsCommand, ChannelSelectionAndDefaults) {
     a.channelsGiven = true;
     const std::string summary = runLoadsCommand(a);
     EXPECT_NE(summary.find("1 channel(s)"), std::string::npos) << summary;
-    const std::string del = readText(dir / "out" / "del.csv");
+    const std::string del = testing_files::readFileText(dir / "out" / "del.csv");
     EXPECT_EQ(del.find("mast_Fx"), std::string::npos);
     // Defaults of the contract: exponents 3, 5, 10 at n_eq 1e6.
     EXPECT_NE(del.find("hub_FL_Mz,3,1e+06,"), std::string::npos) << del;
@@ -129,7 +123,7 @@ TEST(LoadsCommand, MeasuredRunInTheDataLayout) {
     a.hysteresis = "2%";
     const std::string summary = runLoadsCommand(a);
     EXPECT_NE(summary.find("12 channel(s) x 10000 samples"), std::string::npos) << summary;
-    const std::string levels = readText(dir / "out" / "level_crossings.csv");
+    const std::string levels = testing_files::readFileText(dir / "out" / "level_crossings.csv");
     EXPECT_NE(levels.find("FL_az,m/s^2,"), std::string::npos) << "bare columns are m/s^2 (docs/data-format.md)";
 }
 

@@ -2,6 +2,7 @@
 // command holds is refused (common/output_folder.h).
 #include "common/output_folder.h"
 #include "loads/loads_command.h"
+#include "tests/support/file_text.h"
 #include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -25,12 +26,6 @@ std::string writeInput(const fs::path& dir) {
     return input.string();
 }
 
-std::string readText(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 }  // namespace
 
 TEST(LoadsOutputFolder, ARerunRemovesTheEarlierRunsOptionalResults) {
@@ -70,7 +65,7 @@ TEST(LoadsOutputFolder, AFolderInUseIsRefusedWithExitCodeTwo) {
         const int status = std::system(command.c_str());
         ASSERT_TRUE(WIFEXITED(status));
         EXPECT_EQ(WEXITSTATUS(status), 2);
-        const std::string err = readText(dir / "stderr.txt");
+        const std::string err = testing_files::readFileText(dir / "stderr.txt");
         EXPECT_NE(err.find("forkbench: error: --out " + out.string() + ": the folder is in use by pid"),
                   std::string::npos) << err;
         EXPECT_NE(err.find("forkbench calibrate"), std::string::npos) << err;
@@ -78,6 +73,6 @@ TEST(LoadsOutputFolder, AFolderInUseIsRefusedWithExitCodeTwo) {
     }
     const int status = std::system(command.c_str());
     ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 0) << readText(dir / "stderr.txt");
+    EXPECT_EQ(WEXITSTATUS(status), 0) << testing_files::readFileText(dir / "stderr.txt");
     EXPECT_TRUE(fs::exists(out / "rainflow.csv"));
 }
