@@ -71,16 +71,16 @@ TEST(CalibrateResume, KilledRunResumesWithoutRepeatingAnEvaluationAndMatchesAnUn
     const pid_t pid = spawnForkbench(args("killed", "1"), dir + "/killed.out", dir + "/killed.err");
     const std::string history = dir + "/killed/history.csv";
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(4);
-    while (lines(readFile(history)).size() < 4 && std::chrono::steady_clock::now() < deadline)
+    while (lines(testing_files::readFileText(history)).size() < 4 && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     kill(pid, SIGKILL);
     EXPECT_EQ(waitExitCode(pid), 128 + SIGKILL);
     EXPECT_FALSE(std::filesystem::exists(dir + "/killed/calibration.json"));
-    const std::string beforeText = readFile(history);
+    const std::string beforeText = testing_files::readFileText(history);
     std::size_t finished = 0;
     for (char c : beforeText) finished += c == '\n';
     finished -= 1;  // the header
-    ASSERT_GE(finished, 3u) << readFile(dir + "/killed.err");
+    ASSERT_GE(finished, 3u) << testing_files::readFileText(dir + "/killed.err");
 
     std::vector<std::string> resumeArgs = args("killed", "2");
     resumeArgs.push_back("--resume");
@@ -89,15 +89,15 @@ TEST(CalibrateResume, KilledRunResumesWithoutRepeatingAnEvaluationAndMatchesAnUn
     const nlohmann::json timing = readJsonFile(dir + "/killed/timing.json");
     EXPECT_EQ(timing["reused_from_history"].get<std::size_t>(), finished);
     EXPECT_EQ(timing["simulated"].get<int>(), timing["evaluations"].get<int>() - static_cast<int>(finished));
-    const std::vector<std::string> keys = parameterKeys(readFile(history));
+    const std::vector<std::string> keys = parameterKeys(testing_files::readFileText(history));
     EXPECT_EQ(std::set<std::string>(keys.begin(), keys.end()).size(), keys.size()) << "an evaluation was repeated";
     EXPECT_EQ(static_cast<int>(keys.size()), timing["evaluations"].get<int>());
 
     // The same files as a run that was never interrupted, on one thread.
     const Result straight = runForkbench(args("straight", "1"), dir + "/straight");
     ASSERT_EQ(straight.code, 0) << straight.err;
-    EXPECT_EQ(readFile(dir + "/straight/calibration.json"), readFile(dir + "/killed/calibration.json"));
-    EXPECT_EQ(readFile(dir + "/straight/history.csv"), readFile(history));
-    EXPECT_EQ(readFile(dir + "/straight/vehicle.calibrated.json"), readFile(dir + "/killed/vehicle.calibrated.json"));
+    EXPECT_EQ(testing_files::readFileText(dir + "/straight/calibration.json"), testing_files::readFileText(dir + "/killed/calibration.json"));
+    EXPECT_EQ(testing_files::readFileText(dir + "/straight/history.csv"), testing_files::readFileText(history));
+    EXPECT_EQ(testing_files::readFileText(dir + "/straight/vehicle.calibrated.json"), testing_files::readFileText(dir + "/killed/vehicle.calibrated.json"));
     std::filesystem::remove_all(dir);
 }

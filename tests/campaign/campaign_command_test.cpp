@@ -11,7 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <sstream>
 
@@ -102,4 +105,42 @@ TEST_F(CampaignCommand, ABadOverrideIsABadPlanAndWritesNothing) {
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("plan.json: cases[1].overrides.hub.front.Ktz: -5 must not be negative"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_F(CampaignCommand, AKilledCampaignResumesToTheSameTableWithEveryCaseOnce) {
+    const std::string test = shortTest();
+    std::string cases;
+    for (int kmh : {9, 10, 11, 12}) {  // slower would end the pk2 window after the 2.6 s record
+        const std::string name = "v" + std::to_string(kmh);
+        cases += (cases.empty() ? "" : ",") + aCase(name, R"(, "overrides": {"speed_kmh": )" + std::to_string(kmh) + "}", test);
+    }
+    const std::string p = plan(cases);
+    const auto straight = run({"campaign", "--plan", p, "--out", (dir / "straight").string()}, "straight");
+    ASSERT_EQ(straight.code, 0) << straight.err;
+
+    // Killed (SIGKILL: no clean-up of any kind) once two cases have finished.
+    const fs::path killed = dir / "killed";
+    const pid_t pid = testing_process::spawnForkbench({"campaign", "--plan", p, "--out", killed.string()},
+                                                      (dir / "killed.out").string(), (dir / "killed.err").string());
+    auto finished = [&] {
+        int n = 0;
+        for (const char* c : {"v9", "v10", "v11", "v12"}) n += fs::exists(killed / "cases" / c / "result.json");
+        return n;
+    };
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (finished() < 2 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    kill(pid, SIGKILL);
+    EXPECT_EQ(testing_process::waitExitCode(pid), 128 + SIGKILL);
+    const int before = finished();
+    ASSERT_GE(before, 2) << testing_files::readFileText(dir / "killed.err");
+    ASSERT_LT(before, 4) << "the campaign finished before it was killed: nothing was resumed";
+    EXPECT_FALSE(fs::exists(killed / "campaign.csv"));  // the table is written at the end only
+
+    const auto resumed = run({"campaign", "--plan", p, "--out", killed.string(), "--resume"}, "resumed");
+    ASSERT_EQ(resumed.code, 0) << resumed.err;
+    EXPECT_NE(resumed.err.find(std::to_string(before) + " finished earlier, " + std::to_string(4 - before) + " to simulate"),
+              std::string::npos)
+        << resumed.err;
+    EXPECT_EQ(testing_files::readFileText(killed / "campaign.csv"), testing_files::readFileText(dir / "straight" / "campaign.csv"));
 }

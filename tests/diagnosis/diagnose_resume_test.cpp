@@ -61,7 +61,7 @@ void expectKilledDiagnosisResumesLosingNothing(const std::string& dir, int maxEv
     EXPECT_FALSE(fs::exists(dir + "/killed/diagnosis.json"));
     const auto before = histories(dir + "/killed");
     const std::size_t finished = rowCount(before);
-    ASSERT_GE(finished, killAfterRows) << readFile(dir + "/killed.err");
+    ASSERT_GE(finished, killAfterRows) << testing_files::readFileText(dir + "/killed.err");
     for (const auto& [file, text] : before)
         EXPECT_EQ(text.back(), '\n') << file << " ends in a torn row";
 

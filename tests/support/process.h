@@ -5,8 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <fstream>
-#include <sstream>
+#include "tests/support/file_text.h"
+
 #include <string>
 #include <vector>
 
@@ -41,13 +41,6 @@ inline int waitExitCode(pid_t pid) {
     return 128 + WTERMSIG(status);
 }
 
-inline std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 struct Result {
     int code = -1;
     std::string out, err;
@@ -57,8 +50,8 @@ inline Result runForkbench(const std::vector<std::string>& args, const std::stri
     const pid_t pid = spawnForkbench(args, scratch + ".out", scratch + ".err");
     Result r;
     r.code = waitExitCode(pid);
-    r.out = readFile(scratch + ".out");
-    r.err = readFile(scratch + ".err");
+    r.out = testing_files::readFileText(scratch + ".out");
+    r.err = testing_files::readFileText(scratch + ".err");
     return r;
 }
 

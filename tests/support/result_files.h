@@ -18,7 +18,7 @@ std::map<std::string, std::string> filesBelow(const std::string& folder, Keep ke
     if (!fs::is_directory(folder)) return files;
     for (const auto& entry : fs::recursive_directory_iterator(folder))
         if (entry.is_regular_file() && keep(entry.path().filename().string()))
-            files[fs::relative(entry.path(), folder).string()] = readFile(entry.path().string());
+            files[fs::relative(entry.path(), folder).string()] = testing_files::readFileText(entry.path().string());
     return files;
 }
 
