@@ -8,7 +8,6 @@
 #include "common/output_folder.h"
 
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,15 +15,6 @@
 namespace forkbench {
 
 namespace fs = std::filesystem;
-
-namespace {
-std::string hex(std::uint64_t v) {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
-    return text;
-}
-
-}  // namespace
 
 std::string readCalibrationInput(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -43,7 +33,7 @@ OutputFolderLock prepareCalibrationOutput(const CalibrationRunOptions& o, const 
                                readCalibrationInput((fs::path(o.testFolder) / "test.json").string()) + "\n" +
                                readCalibrationInput((fs::path(o.testFolder) / "average.csv").string()) + "\n" + o.algorithm +
                                "\n" + o.objective;
-    const std::string print = hex(fingerprint(inputs));
+    const std::string print = fingerprintText(inputs);
     const fs::path resumeFile = out / "resume.json";
     if (o.resume && fs::exists(resumeFile)) {
         const nlohmann::json r = readJsonFile(resumeFile.string());

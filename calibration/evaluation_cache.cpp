@@ -2,10 +2,12 @@
 
 #include "common/errors.h"
 #include "common/file_output.h"
+#include "common/message_text.h"
 #include "common/number_format.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +55,12 @@ std::uint64_t fingerprint(const std::string& text) {
         h *= 1099511628211ull;
     }
     return h;
+}
+
+std::string fingerprintText(const std::string& text) {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fingerprint(text)));
+    return hex;
 }
 
 EvaluationHistory::EvaluationHistory(std::string path, std::vector<std::string> parameterNames, bool resume,
@@ -115,10 +123,7 @@ std::string EvaluationHistory::formatRow(const HistoryRow& r) const {
     out << "," << formatNumber(e.values.pk1_mps2) << "," << formatNumber(e.values.pk2_mps2) << ","
         << formatNumber(e.values.pitch_hz) << "," << formatNumber(e.values.signalResidual) << "," << e.steps;
     for (double x : r.physical) out << "," << formatNumber(x);
-    std::string message = e.failure;
-    for (char& c : message)
-        if (c == ',' || c == '\n' || c == '\r') c = ';';
-    out << "," << message;
+    out << "," << asCsvCell(e.failure);
     return out.str();
 }
 

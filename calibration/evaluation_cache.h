@@ -70,5 +70,7 @@ private:
 
 /// 64-bit FNV-1a of a text (the resume fingerprint of a run's inputs).
 std::uint64_t fingerprint(const std::string& text);
+/// The same as 16 hexadecimal digits, as resume.json and a campaign's result.json keep it.
+std::string fingerprintText(const std::string& text);
 
 }  // namespace forkbench

@@ -56,7 +56,7 @@ PreparedCase prepareCase(const CampaignCase& c, const std::string& planFile) {
         const std::string message = e.what();
         throw InputError(message.rfind(planFile, 0) == 0 ? message : where + ": " + message);
     }
-    p.inputFingerprint = fingerprint(caseJson(c, p).dump());
+    p.inputFingerprint = fingerprintText(caseJson(c, p).dump());
     return p;
 }
 

@@ -18,9 +18,9 @@ struct PreparedCase {
     /// The vehicle file as one document (subsystem sections inlined), after the swaps, and the
     /// overridden test.json: case.json records them with the overrides.
     nlohmann::json vehicleJson, testJson;
-    /// FNV-1a of the case's whole input (its case.json): a resumed campaign reuses a finished
-    /// case only if this matches.
-    std::uint64_t inputFingerprint = 0;
+    /// FNV-1a of the case's whole input (its case.json), as text: a resumed campaign reuses a
+    /// finished case only if this matches.
+    std::string inputFingerprint;
 };
 
 /// @throws InputError naming the plan file, the case's field and the value (an override the

@@ -49,12 +49,15 @@ void readOverrides(const JsonObject& o, const std::string& key, CampaignCase& c)
     }
 }
 
+/// case_<index + 1>, zero-padded to the width of `count`: the folders sort in plan order.
+std::string numberedCaseId(std::size_t index, std::size_t count) {
+    const std::string number = std::to_string(index + 1);
+    const std::size_t width = std::to_string(count).size();
+    return "case_" + std::string(width - number.size(), '0') + number;
+}
+
 std::string caseName(const JsonObject& o, std::size_t index, std::size_t count) {
-    if (!o.has("name")) {
-        const std::string number = std::to_string(index + 1);
-        const std::size_t width = std::to_string(count).size();
-        return "case_" + std::string(width > number.size() ? width - number.size() : 0, '0') + number;
-    }
+    if (!o.has("name")) return numberedCaseId(index, count);
     const std::string name = o.getString("name");
     const bool ok = !name.empty() && name != "." && name != ".." && std::all_of(name.begin(), name.end(), [](char ch) {
         return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.';
@@ -141,9 +144,7 @@ std::vector<CampaignCase> readDesign(const JsonObject& plan, std::string& method
     std::vector<CampaignCase> out;
     for (std::size_t i = 0; i < unit.size(); ++i) {
         CampaignCase c;
-        const std::string number = std::to_string(i + 1);
-        const std::size_t width = std::to_string(unit.size()).size();
-        c.id = "case_" + std::string(width - number.size(), '0') + number;
+        c.id = numberedCaseId(i, unit.size());
         c.field = "design (point " + std::to_string(i + 1) + ")";
         c.vehicleFile = vehicle;
         c.testFolder = test;

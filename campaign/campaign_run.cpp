@@ -6,6 +6,7 @@
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "common/json_input.h"
+#include "common/message_text.h"
 #include "common/number_format.h"
 #include "common/output_folder.h"
 #include "common/parallel_for.h"
@@ -15,19 +16,12 @@
 #include <filesystem>
 #include <mutex>
 #include <optional>
-#include <sstream>
 
 namespace forkbench {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string hex(std::uint64_t x) {
-    std::ostringstream out;
-    out << std::hex << x;
-    return out.str();
-}
 
 /// One row of the table, as result.json keeps it.
 struct CaseRow {
@@ -42,7 +36,7 @@ nlohmann::json rowJson(const CampaignCase& c, const PreparedCase& p, const CaseR
     for (std::size_t k = 0; k < row.results.size(); ++k) results[caseResultColumns()[k]] = row.results[k];
     return {{"case", c.id},
             {"status", row.status},
-            {"input_fingerprint", hex(p.inputFingerprint)},
+            {"input_fingerprint", p.inputFingerprint},
             {"results", results},
             {"message", row.message}};
 }
@@ -53,7 +47,7 @@ std::optional<CaseRow> finishedRow(const std::string& folder, const PreparedCase
     if (!fs::is_regular_file(file)) return std::nullopt;
     try {
         const nlohmann::json j = readJsonFile(file.string());
-        if (j.at("input_fingerprint").get<std::string>() != hex(p.inputFingerprint)) return std::nullopt;
+        if (j.at("input_fingerprint").get<std::string>() != p.inputFingerprint) return std::nullopt;
         CaseRow row;
         row.status = j.at("status").get<std::string>();
         row.message = j.at("message").get<std::string>();
@@ -88,12 +82,6 @@ CaseRow runCase(const CampaignCase& c, const PreparedCase& p, const std::string&
     return row;
 }
 
-std::string csvCell(std::string text) {
-    for (char& ch : text)
-        if (ch == ',' || ch == '\n' || ch == '\r') ch = ';';
-    return text;
-}
-
 /// A test field's value in the case's test (the file's where the case does not override it).
 std::string testFieldCell(const std::string& name, const TestDefinition& test) {
     return formatNumber(name == "speed_kmh" ? test.speed_kmh : test.obstacle.height_m);
@@ -116,7 +104,7 @@ std::string tableText(const CampaignPlan& plan, const std::vector<PreparedCase>&
         }
         for (std::size_t k = 0; k < caseResultColumns().size(); ++k)
             text += "," + (k < rows[i].results.size() ? rows[i].results[k] : std::string());
-        text += "," + csvCell(rows[i].message) + "\n";
+        text += "," + asCsvCell(rows[i].message) + "\n";
     }
     return text;
 }
@@ -135,8 +123,9 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
     for (const CampaignCase& c : plan.cases) prepared.push_back(prepareCase(c, plan.file));
 
     const OutputFolderLock lock(o.outFolder, "campaign");
-    if (!o.resume) removeEarlierResults(o.outFolder, {"campaign.csv", "timing.json", "cases"});
-    else removeEarlierResults(o.outFolder, {"campaign.csv", "timing.json"});
+    // A resume keeps the case folders; the table and the timing are always made anew.
+    removeEarlierResults(o.outFolder, {"campaign.csv", "timing.json"});
+    if (!o.resume) removeEarlierResults(o.outFolder, {"cases"});
 
     CampaignSummary summary;
     summary.cases = plan.cases.size();

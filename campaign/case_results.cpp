@@ -30,7 +30,7 @@ CaseResults extractCaseResults(const VehicleSpec& vehicle, const SimulationOutco
         const double del = calcDamageEquivalentLoad(findRainflowCycles(loads.get(hub + "_Fz").values),
                                                     kCampaignDelExponent, kCampaignDelCycles);
         r.hubDel_N = std::max(r.hubDel_N, del);
-        if (vehicle.contacts.count(st.axle) && st.axle == "front")
+        if (st.axle == "front")
             for (const auto& [begin, end] : findLiftoffIntervals(loads, st))
                 if (!r.frontLiftoff_s || begin < *r.frontLiftoff_s) r.frontLiftoff_s = begin;
     }

@@ -13,6 +13,12 @@ std::string clipForMessage(const std::string& text) {
 
 std::string quoteForMessage(const std::string& text) { return "\"" + clipForMessage(text) + "\""; }
 
+std::string asCsvCell(std::string text) {
+    for (char& c : text)
+        if (c == ',' || c == '\n' || c == '\r') c = ';';
+    return text;
+}
+
 std::string joinForMessage(const std::vector<std::string>& names) {
     std::string out;
     for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;

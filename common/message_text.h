@@ -18,6 +18,9 @@ std::string clipForMessage(const std::string& text);
 /// The clipped text in double quotes: "value".
 std::string quoteForMessage(const std::string& text);
 
+/// A message as one CSV cell: its commas and line breaks become ';'.
+std::string asCsvCell(std::string text);
+
 /// The names separated by ", " (a list in a message: "FL_ax, FL_az, RL_az").
 std::string joinForMessage(const std::vector<std::string>& names);
 

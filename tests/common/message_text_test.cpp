@@ -54,3 +54,8 @@ TEST(MessageText, JsonReadersQuoteClippedValues) {
     EXPECT_NE(unknown.find("unknown field"), std::string::npos) << unknown;
     EXPECT_LT(unknown.size(), 200u) << unknown;
 }
+
+TEST(MessageText, AMessageBecomesOneCsvCell) {
+    EXPECT_EQ(asCsvCell("diverged at t = 4.6 s, tyre RL\npenetrates\r\n137 mm"), "diverged at t = 4.6 s; tyre RL;penetrates;;137 mm");
+    EXPECT_EQ(asCsvCell(""), "");
+}
