@@ -39,7 +39,7 @@ std::string checkedTest(const JsonObject& o, const std::string& planFile) {
     return folder;
 }
 
-/// A name -> number object: calibration parameters go to `overrides`, test fields to `tests`.
+/// A name -> number object: calibration parameters go to `overrides`, test fields to `testOverrides`.
 void readOverrides(const JsonObject& o, const std::string& key, CampaignCase& c) {
     if (!o.has(key)) return;
     const JsonObject values = o.getObject(key);

@@ -23,6 +23,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// What the campaign keeps of a case between its check and its run: a case is built again
+/// where it runs, so a design of many cases never holds every vehicle in memory at once.
+struct CheckedCase {
+    std::string inputFingerprint;
+    double speed_kmh = 0, obstacleHeight_m = 0;  ///< the test fields' values (the table's inputs)
+};
+
+CheckedCase checkCase(const CampaignCase& c, const std::string& planFile) {
+    const PreparedCase p = prepareCase(c, planFile);
+    return {p.inputFingerprint, p.test.speed_kmh, p.test.obstacle.height_m};
+}
+
 /// One row of the table, as result.json keeps it.
 struct CaseRow {
     std::string status = "failed";
@@ -42,7 +54,7 @@ nlohmann::json rowJson(const CampaignCase& c, const PreparedCase& p, const CaseR
 }
 
 /// A finished row of an earlier run with the same inputs, if result.json holds one.
-std::optional<CaseRow> finishedRow(const std::string& folder, const PreparedCase& p) {
+std::optional<CaseRow> finishedRow(const std::string& folder, const CheckedCase& p) {
     const fs::path file = fs::path(folder) / "result.json";
     if (!fs::is_regular_file(file)) return std::nullopt;
     try {
@@ -61,8 +73,9 @@ std::optional<CaseRow> finishedRow(const std::string& folder, const PreparedCase
     }
 }
 
-CaseRow runCase(const CampaignCase& c, const PreparedCase& p, const std::string& folder) {
+CaseRow runCase(const CampaignCase& c, const std::string& planFile, const std::string& folder) {
     const Stopwatch clock;
+    const PreparedCase p = prepareCase(c, planFile);  // checked before the campaign started
     CaseRow row;
     fs::create_directories(folder);
     removeEarlierResults(folder, {"result.json"});
@@ -83,11 +96,11 @@ CaseRow runCase(const CampaignCase& c, const PreparedCase& p, const std::string&
 }
 
 /// A test field's value in the case's test (the file's where the case does not override it).
-std::string testFieldCell(const std::string& name, const TestDefinition& test) {
-    return formatNumber(name == "speed_kmh" ? test.speed_kmh : test.obstacle.height_m);
+std::string testFieldCell(const std::string& name, const CheckedCase& c) {
+    return formatNumber(name == "speed_kmh" ? c.speed_kmh : c.obstacleHeight_m);
 }
 
-std::string tableText(const CampaignPlan& plan, const std::vector<PreparedCase>& prepared, const std::vector<CaseRow>& rows) {
+std::string tableText(const CampaignPlan& plan, const std::vector<CheckedCase>& checked, const std::vector<CaseRow>& rows) {
     std::string text = "case,status";
     for (const std::string& name : plan.inputNames) text += "," + name;
     for (const std::string& column : caseResultColumns()) text += "," + column;
@@ -96,7 +109,7 @@ std::string tableText(const CampaignPlan& plan, const std::vector<PreparedCase>&
         const CampaignCase& c = plan.cases[i];
         text += c.id + "," + rows[i].status;
         for (const std::string& name : plan.inputNames) {
-            std::string cell = isCampaignTestField(name) ? testFieldCell(name, prepared[i].test) : "";
+            std::string cell = isCampaignTestField(name) ? testFieldCell(name, checked[i]) : "";
             for (const auto* list : {&c.overrides, &c.testOverrides})
                 for (const NamedValue& v : *list)
                     if (v.name == name) cell = formatNumber(v.value);
@@ -119,8 +132,8 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
     if (o.jobs < 1) throw InputError("--jobs: " + std::to_string(o.jobs) + " must be at least 1");
     const CampaignPlan plan = readCampaignPlan(o.planFile);
     // Every case is built before anything runs: a bad override is a bad plan, found now.
-    std::vector<PreparedCase> prepared;
-    for (const CampaignCase& c : plan.cases) prepared.push_back(prepareCase(c, plan.file));
+    std::vector<CheckedCase> checked;
+    for (const CampaignCase& c : plan.cases) checked.push_back(checkCase(c, plan.file));
 
     const OutputFolderLock lock(o.outFolder, "campaign");
     // A resume keeps the case folders; the table and the timing are always made anew.
@@ -134,7 +147,7 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
     for (std::size_t i = 0; i < plan.cases.size(); ++i) {
         const std::string folder = (fs::path(o.outFolder) / "cases" / plan.cases[i].id).string();
         if (o.resume)
-            if (auto row = finishedRow(folder, prepared[i])) {
+            if (auto row = finishedRow(folder, checked[i])) {
                 rows[i] = *row;
                 ++summary.resumed;
                 continue;
@@ -150,7 +163,7 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
     parallelFor(toRun.size(), o.jobs, [&](std::size_t k) {
         const std::size_t i = toRun[k];
         const CampaignCase& c = plan.cases[i];
-        rows[i] = runCase(c, prepared[i], (fs::path(o.outFolder) / "cases" / c.id).string());
+        rows[i] = runCase(c, plan.file, (fs::path(o.outFolder) / "cases" / c.id).string());
         std::lock_guard<std::mutex> guard(mutex);
         ++done;
         say("case " + c.id + " (" + std::to_string(done) + "/" + std::to_string(toRun.size()) + "): " + rows[i].status +
@@ -158,7 +171,7 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
             formatFixed(rows[i].wall_s, 1) + " s");
     });
     for (const CaseRow& r : rows) summary.failed += r.status != "ok";
-    writeFileAtomically((fs::path(o.outFolder) / "campaign.csv").string(), tableText(plan, prepared, rows));
+    writeFileAtomically((fs::path(o.outFolder) / "campaign.csv").string(), tableText(plan, checked, rows));
     summary.wallTime_s = clock.elapsed_s();
     nlohmann::json cases = nlohmann::json::object();
     for (std::size_t i = 0; i < rows.size(); ++i) cases[plan.cases[i].id] = rows[i].wall_s;
