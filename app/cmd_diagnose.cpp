@@ -1,6 +1,6 @@
 #include "app/cli_options.h"
 #include "app/commands.h"
-#include "diagnosis/band_split_residual.h"
+#include "measurement/band_split_residual.h"
 #include "diagnosis/diagnosis_candidate.h"
 #include "diagnosis/diagnosis_run.h"
 #include "diagnosis/diagnosis_settings.h"

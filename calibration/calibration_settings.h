@@ -102,13 +102,32 @@ struct CalibrationSettings {
     /// of them.
     double recordWeight = 1.0;
     double featureWeight = 0.0;
+    /// The high band of the same channels (record_objective.h): their envelopes above 40 Hz
+    /// in octaves up to the rig's low-pass (measurement/band_split_residual.h), every 10 ms
+    /// (the envelopes are smoothed over 20 ms, so finer samples add nothing independent).
+    /// The block weighs 1 and is scaled by each channel's record RMS like the record block,
+    /// so an error of 1 m/s^2 costs the same in the high band as in the record (the
+    /// diagnosis's band-split residual measures alike). Why at all: below 12 Hz the record
+    /// does not see the damping of the hub bushings and of the contacts, which sets how the
+    /// impacts ring from 40 to 400 Hz, and the unfiltered peaks (pk1, pk2) and the hub loads'
+    /// high-cycle content with it; left to itself the fit puts those terms anywhere along the
+    /// flat directions, and the diagnosis's knock signatures then read the base's wrong
+    /// ringing. Why not heavier (each band by its own energy): the ringing is a small part of
+    /// a channel's signal, and a model that cannot ring like the truck would then trade the
+    /// record, which the loads follow, for it.
+    double highBandWeight = 1.0;
+    double highBandSplit_hz = 40.0;
+    double highBandStep_s = 0.01;
     /// A body line the simulated record does not show counts as ten tolerances off.
     double lineFailureResidual = 10.0;
     /// Levenberg-Marquardt (Ceres): iterations at most, and the stops on convergence: a
-    /// relative cost change below 1e-3 or a step below 1e-3 in optimiser coordinates (a 0.1 %
-    /// change of a parameter: below the simulation's own noise).
+    /// relative cost change below 1e-4 or a step below 1e-3 in optimiser coordinates (a 0.1 %
+    /// change of a parameter: below the simulation's own noise). Not 1e-3 on the cost: Ceres
+    /// tests it on every accepted step, and after a run of rejected ones the first accepted
+    /// step from a freshly shrunk trust region can gain that little far from the optimum
+    /// (seen: a stop at a cost of 0.187 that 15 more iterations took to 0.142).
     int lmMaxIterations = 25;
-    double lmFunctionTolerance = 1e-3;
+    double lmFunctionTolerance = 1e-4;
     double lmParameterTolerance = 1e-3;
     double lmGradientTolerance = 1e-10;
     /// Confidence intervals: 95 % (two-sided normal quantile 1.96); a parameter is fixed by

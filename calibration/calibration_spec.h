@@ -104,6 +104,9 @@ struct RecordObjectiveSpec {
     double bounceTolerance_pct = kCalibrationSettings.recordBounceTolerance_pct;
     double recordWeight = kCalibrationSettings.recordWeight;
     double featureWeight = kCalibrationSettings.featureWeight;
+    double highBandWeight = kCalibrationSettings.highBandWeight;  ///< 0: no high-band block
+    double highBandSplit_hz = kCalibrationSettings.highBandSplit_hz;
+    double highBandStep_s = kCalibrationSettings.highBandStep_s;
     int maxIterations = kCalibrationSettings.lmMaxIterations;
     double functionTolerance = kCalibrationSettings.lmFunctionTolerance;
     double parameterTolerance = kCalibrationSettings.lmParameterTolerance;

@@ -22,6 +22,8 @@ nlohmann::json featuresJson(const RecordFeatures& f) {
 
 nlohmann::json comparisonJson(const RecordComparison& c) {
     return {{"relative_mean_square", c.relativeMeanSquare},
+            {"high_band_relative_mean_square",
+             c.highBandRelativeRms.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.highBandRelativeMeanSquare)},
             {"features", featuresJson(c.features)},
             {"pk1_error_pct", c.pk1Error_pct},
             {"pk2_error_pct", c.pk2Error_pct},
@@ -48,12 +50,23 @@ HeldoutRecordCheck checkHeldoutRecord(const RecordTargets& t, const RecordObject
             worseChannels += std::string(worseChannels.empty() ? "" : ", ") + t.channels[k] + " " +
                              formatSignificant(c.heldoutInitial.rms_mps2[k], 3) + " -> " +
                              formatSignificant(c.heldoutCalibrated.rms_mps2[k], 3) + " m/s^2";
-    // Worse overall, or worse on any channel: a durability engineer reads every channel.
-    c.worse = after > before || !worseChannels.empty();
+    // The high band (the impacts' ringing), where the objective has it.
+    std::string highBand;
+    bool highBandWorse = false;
+    if (!c.heldoutInitial.highBandRelativeRms.empty()) {
+        const double hbBefore = std::sqrt(c.heldoutInitial.highBandRelativeMeanSquare);
+        const double hbAfter = std::sqrt(c.heldoutCalibrated.highBandRelativeMeanSquare);
+        highBandWorse = hbAfter > hbBefore;
+        highBand = std::string("; high band ") + (highBandWorse ? "WORSE " : "") + formatSignificant(hbBefore, 3) +
+                   " -> " + formatSignificant(hbAfter, 3);
+    }
+    // Worse overall, on any channel or in the high band: a durability engineer reads every
+    // channel, and the peaks and the hub loads' high-cycle content follow the high band.
+    c.worse = after > before || !worseChannels.empty() || highBandWorse;
     c.verdict = std::string(c.worse ? "WORSE on held-out data" : "better on held-out data") +
                 ": relative RMS residual of the even runs' record " + formatSignificant(before, 3) + " -> " +
                 formatSignificant(after, 3) + " (" + formatSignificant(100.0 * (after / before - 1.0), 3) + " %)" +
-                (worseChannels.empty() ? "" : "; worse on " + worseChannels);
+                highBand + (worseChannels.empty() ? "" : "; worse on " + worseChannels);
     return c;
 }
 
@@ -61,11 +74,16 @@ nlohmann::json heldoutRecordJson(const HeldoutRecordCheck& c, const RecordTarget
     nlohmann::json channels = nlohmann::json::array();
     for (std::size_t k = 0; k < t.channels.size(); ++k) {
         auto half = [&](const RecordComparison& a, const RecordComparison& b, double measuredRms) {
-            return nlohmann::json{{"measured_rms_mps2", measuredRms},
-                                  {"rms_initial_mps2", a.rms_mps2[k]},
-                                  {"rms_calibrated_mps2", b.rms_mps2[k]},
-                                  {"correlation_initial", a.correlation[k]},
-                                  {"correlation_calibrated", b.correlation[k]}};
+            nlohmann::json row{{"measured_rms_mps2", measuredRms},
+                               {"rms_initial_mps2", a.rms_mps2[k]},
+                               {"rms_calibrated_mps2", b.rms_mps2[k]},
+                               {"correlation_initial", a.correlation[k]},
+                               {"correlation_calibrated", b.correlation[k]}};
+            if (!a.highBandRelativeRms.empty()) {
+                row["high_band_relative_rms_initial"] = a.highBandRelativeRms[k];
+                row["high_band_relative_rms_calibrated"] = b.highBandRelativeRms[k];
+            }
+            return row;
         };
         channels.push_back({{"channel", t.channels[k]},
                             {"fit", half(c.fitInitial, c.fitCalibrated, t.fitRms[k])},
@@ -75,7 +93,13 @@ nlohmann::json heldoutRecordJson(const HeldoutRecordCheck& c, const RecordTarget
                                 " Hz (zero-phase Butterworth, single-pass order " + std::to_string(spec.lowpassOrder) +
                                 ") on [t_f + " + formatSignificant(spec.beginAfterFrontImpact_s, 3) + ", t_r + " +
                                 formatSignificant(spec.endAfterRearImpact_s, 3) +
-                                "] s; fit: the odd runs' average, heldout: the even runs'"},
+                                "] s; fit: the odd runs' average, heldout: the even runs'" +
+                                (t.highBandSamples.empty()
+                                     ? std::string()
+                                     : "; high band: the energy envelopes of the octaves from " +
+                                           formatSignificant(t.highBandSplit.split_hz, 3) + " Hz to the rig's " +
+                                           formatSignificant(t.highBandSplit.top_hz, 3) +
+                                           " Hz, RMS error over the measured envelope RMS")},
             {"window_s", {t.window_begin_s, t.window_end_s}},
             {"fit_runs", t.fitRuns},
             {"heldout_runs", t.heldoutRuns},

@@ -1,6 +1,7 @@
 #include "calibration/record_objective.h"
 
 #include "common/errors.h"
+#include "common/number_format.h"
 #include "loads/butterworth.h"
 
 #include <algorithm>
@@ -33,7 +34,61 @@ double rmsOf(const std::vector<double>& v) {
     return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
 }
 
+/// The named channels of `h` only (the band split filters every channel it is given).
+TimeHistory onlyChannels(const TimeHistory& h, const std::vector<std::string>& names) {
+    TimeHistory out;
+    out.time_s = h.time_s;
+    for (const std::string& n : names) out.channels.push_back(h.get(n));
+    return out;
+}
+
+/// Channel, band, sample: the split's envelopes at `samples`.
+std::vector<std::vector<std::vector<double>>> envelopesAt(const BandSplit& split, const std::vector<std::string>& channels,
+                                                          const std::vector<std::size_t>& samples) {
+    std::vector<std::vector<std::vector<double>>> out(channels.size());
+    for (std::size_t c = 0; c < channels.size(); ++c)
+        for (const TimeHistory& band : split.envelopes) {
+            const std::vector<double>& e = band.get(channels[c]).values;
+            std::vector<double> picked;
+            picked.reserve(samples.size());
+            for (std::size_t k : samples) picked.push_back(e[k]);
+            out[c].push_back(std::move(picked));
+        }
+    return out;
+}
+
+/// sqrt(mean_k sum_b e^2) of one channel's envelopes.
+double envelopeRms(const std::vector<std::vector<double>>& bands) {
+    double s = 0;
+    std::size_t n = 0;
+    for (const auto& b : bands) {
+        for (double x : b) s += x * x;
+        n = b.size();
+    }
+    return n ? std::sqrt(s / static_cast<double>(n)) : 0.0;
+}
+
+std::vector<std::vector<std::vector<double>>> envelopesOfRuns(const RecordTargets& t,
+                                                              const std::vector<const TimeHistory*>& runs) {
+    std::vector<TimeHistory> selected;
+    for (const TimeHistory* r : runs) selected.push_back(onlyChannels(*r, t.channels));
+    std::vector<const TimeHistory*> pointers;
+    for (const TimeHistory& r : selected) pointers.push_back(&r);
+    return envelopesAt(splitBands(pointers, t.highBandSplit), t.channels, t.highBandSamples);
+}
+
 }  // namespace
+
+std::vector<std::vector<std::vector<double>>> highBandEnvelopes(const RecordTargets& t, const TimeHistory& record) {
+    if (t.highBandSamples.empty()) return {};
+    if (record.sampleCount() <= t.highBandSamples.back()) {
+        std::ostringstream msg;
+        msg << "record objective: the record has " << record.sampleCount() << " samples, the high band's window needs "
+            << t.highBandSamples.back() + 1;
+        throw ComputationError(msg.str());
+    }
+    return envelopesOfRuns(t, {&record});
+}
 
 RecordFeatures calcRecordFeatures(const TimeHistory& record, const TestDefinition& test, double wheelbase_m) {
     RecordFeatures f;
@@ -126,6 +181,29 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
         if (!(t.fitRms[c] > 0))
             throw InputError(test.folder + ": the record objective's channel \"" + t.channels[c] +
                              "\" is zero throughout the window");
+    if (spec.highBandWeight > 0) {
+        t.highBandSplit = rigBandSplit(test.lowpass_hz, t.windows.frontImpact_s);
+        t.highBandSplit.split_hz = spec.highBandSplit_hz;
+        if (!(test.lowpass_hz > 2 * spec.highBandSplit_hz))
+            throw InputError(test.folder + ": the record objective's high band starts at " +
+                             formatSignificant(spec.highBandSplit_hz, 3) + " Hz (calibration spec record.high_band_split_hz), "
+                             "the rig's low-pass at " + formatSignificant(test.lowpass_hz, 3) +
+                             " Hz leaves less than an octave above it; set high_band_weight 0 for this rig");
+        const std::size_t hbStride =
+            std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(spec.highBandStep_s / step)));
+        for (std::size_t k = first; k < avg.sampleCount() && avg.time_s[k] <= t.window_end_s + 1e-6 * step; k += hbStride)
+            t.highBandSamples.push_back(k);
+        t.highBandFit = envelopesOfRuns(t, split.odd);
+        t.highBandHeldout = envelopesOfRuns(t, split.even);
+        for (std::size_t c = 0; c < t.channels.size(); ++c) {
+            t.highBandFitRms.push_back(envelopeRms(t.highBandFit[c]));
+            t.highBandHeldoutRms.push_back(envelopeRms(t.highBandHeldout[c]));
+            if (!(t.highBandFitRms[c] > 0))
+                throw InputError(test.folder + ": the record objective's channel \"" + t.channels[c] +
+                                 "\" has no energy above " + formatSignificant(spec.highBandSplit_hz, 3) +
+                                 " Hz over the window (above its approach's noise floor); set high_band_weight 0");
+        }
+    }
     t.fitRuns = static_cast<int>(split.odd.size());
     t.heldoutRuns = static_cast<int>(split.even.size());
     t.fitFeatures = calcRecordFeatures(split.fitAverage, test, wheelbase_m);
@@ -156,6 +234,26 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
             t.noise.push_back(meanAndStdDev(v).second / std::sqrt(n) * correlationInflation * scale);
         }
     }
+    if (!t.highBandSamples.empty()) {
+        // The envelopes are smoothed over the split's smoothing span: samples closer than it
+        // are not independent.
+        const double hbInflation =
+            std::sqrt(std::max(1.0, t.highBandSplit.smoothing_s / (static_cast<double>(t.highBandSamples.size() > 1
+                                                                       ? t.highBandSamples[1] - t.highBandSamples[0]
+                                                                       : 1) * step)));
+        std::vector<std::vector<std::vector<std::vector<double>>>> perRunEnvelopes;  // run, channel, band, sample
+        for (const TimeHistory* r : split.odd) perRunEnvelopes.push_back(envelopesOfRuns(t, {r}));
+        const double Kh = static_cast<double>(t.highBandSamples.size());
+        for (std::size_t c = 0; c < t.channels.size(); ++c) {
+            const double scale = spec.highBandWeight / (t.fitRms[c] * std::sqrt(Kh * C));
+            for (std::size_t b = 0; b < t.highBandFit[c].size(); ++b)
+                for (std::size_t k = 0; k < t.highBandSamples.size(); ++k) {
+                    std::vector<double> v;
+                    for (const auto& run : perRunEnvelopes) v.push_back(run[c][b][k]);
+                    t.noise.push_back(meanAndStdDev(v).second / std::sqrt(n) * hbInflation * scale);
+                }
+        }
+    }
     std::vector<double> pk1, pk2, pitch, bounce;
     int missing = 0;
     for (const TimeHistory* r : split.odd) {
@@ -183,7 +281,17 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
 
 double robustFeatureResidual(double e) { return std::copysign(std::sqrt(std::log1p(e * e)), e); }
 
-std::size_t recordResidualCount(const RecordTargets& t) { return t.channels.size() * t.samples.size() + 4; }
+namespace {
+std::size_t highBandResidualCount(const RecordTargets& t) {
+    std::size_t n = 0;
+    for (const auto& bands : t.highBandFit) n += bands.size() * t.highBandSamples.size();
+    return n;
+}
+}  // namespace
+
+std::size_t recordResidualCount(const RecordTargets& t) {
+    return t.channels.size() * t.samples.size() + highBandResidualCount(t) + 4;
+}
 
 std::vector<double> recordResiduals(const RecordTargets& t, const RecordObjectiveSpec& spec,
                                     const TimeHistory& simulated, const RecordFeatures& f) {
@@ -195,6 +303,16 @@ std::vector<double> recordResiduals(const RecordTargets& t, const RecordObjectiv
     for (std::size_t c = 0; c < t.channels.size(); ++c) {
         const double scale = spec.recordWeight / (t.fitRms[c] * std::sqrt(K * C));
         for (std::size_t k = 0; k < t.samples.size(); ++k) r.push_back((s[c][k] - t.fit[c][k]) * scale);
+    }
+    if (!t.highBandSamples.empty()) {
+        const auto e = highBandEnvelopes(t, simulated);
+        const double Kh = static_cast<double>(t.highBandSamples.size());
+        for (std::size_t c = 0; c < t.channels.size(); ++c) {
+            const double scale = spec.highBandWeight / (t.fitRms[c] * std::sqrt(Kh * C));
+            for (std::size_t b = 0; b < t.highBandFit[c].size(); ++b)
+                for (std::size_t k = 0; k < t.highBandSamples.size(); ++k)
+                    r.push_back((e[c][b][k] - t.highBandFit[c][b][k]) * scale);
+        }
     }
     const RecordFeatures& m = t.fitFeatures;
     const double wf = t.featureWeight;
@@ -240,7 +358,18 @@ std::vector<double> recordUncertainty(const RecordTargets& t, const std::vector<
         const double misfit = std::sqrt(ss / static_cast<double>(K)) * std::sqrt(integralCorrelationLength(block, K));
         for (std::size_t k = 0; k < K; ++k) sigma[c * K + k] = std::max(sigma[c * K + k], misfit);
     }
-    for (std::size_t i = t.channels.size() * K; i < r.size(); ++i) sigma[i] = std::max(sigma[i], std::fabs(r[i]));
+    // Each channel's band of the high band as one block, like a channel of the record.
+    std::size_t at = t.channels.size() * K;
+    const std::size_t Kh = t.highBandSamples.size();
+    for (const auto& bands : t.highBandFit)
+        for (std::size_t b = 0; b < bands.size(); ++b, at += Kh) {
+            double ss = 0;
+            for (std::size_t k = 0; k < Kh; ++k) ss += r[at + k] * r[at + k];
+            const double misfit =
+                std::sqrt(ss / static_cast<double>(Kh)) * std::sqrt(integralCorrelationLength(r.data() + at, Kh));
+            for (std::size_t k = 0; k < Kh; ++k) sigma[at + k] = std::max(sigma[at + k], misfit);
+        }
+    for (std::size_t i = at; i < r.size(); ++i) sigma[i] = std::max(sigma[i], std::fabs(r[i]));
     return sigma;
 }
 
@@ -270,6 +399,20 @@ RecordComparison compareRecord(const RecordTargets& t, const RecordObjectiveSpec
         out.rms_mps2.push_back(rms);
         out.correlation.push_back(ss > 0 && mmx > 0 ? sm / std::sqrt(ss * mmx) : 0.0);
         out.relativeMeanSquare += (rms / mRms[c]) * (rms / mRms[c]) / static_cast<double>(t.channels.size());
+    }
+    if (!t.highBandSamples.empty()) {
+        const auto e = highBandEnvelopes(t, simulated);
+        const auto& em = heldout ? t.highBandHeldout : t.highBandFit;
+        const auto& emRms = heldout ? t.highBandHeldoutRms : t.highBandFitRms;
+        for (std::size_t c = 0; c < t.channels.size(); ++c) {
+            double se = 0;
+            for (std::size_t b = 0; b < e[c].size(); ++b)
+                for (std::size_t k = 0; k < t.highBandSamples.size(); ++k)
+                    se += (e[c][b][k] - em[c][b][k]) * (e[c][b][k] - em[c][b][k]);
+            const double relative = std::sqrt(se / static_cast<double>(t.highBandSamples.size())) / emRms[c];
+            out.highBandRelativeRms.push_back(relative);
+            out.highBandRelativeMeanSquare += relative * relative / static_cast<double>(t.channels.size());
+        }
     }
     out.features = f;
     out.pk1Error_pct = relativeError_pct(f.pk1_mps2, mf.pk1_mps2);

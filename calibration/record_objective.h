@@ -9,6 +9,19 @@
 ///   record:   w_r (s_ck - m_ck) / (rms_c sqrt(K_c C))    for the C channels, K_c samples each:
 ///             its sum of squares is w_r^2 times the mean over the channels of the squared
 ///             relative RMS error (1: a record wholly wrong);
+///   high band: w_h (e_s - e_m) / (rms_c sqrt(K_h C))  for the same channels, each octave b
+///             of the high band (measurement/band_split_residual.h: above
+///             spec.highBandSplit_hz to the rig's low-pass) sampled every spec.highBandStep_s
+///             on the window: e the band's energy envelope (of the odd runs' mean power, less
+///             the approach's noise floor; a simulated record as one run). Scaled by the
+///             channel's record RMS like its record block, so an error of 1 m/s^2 costs the
+///             same in either band: the two blocks together are the mean over the channels of
+///             the squared RMS of the two-part residual (the diagnosis's band split) over the
+///             record's RMS. Envelopes, not samples: the ringing of the impacts falls a little
+///             apart from run to run, so the runs' average cancels it, while its energy
+///             repeats. It fixes what the 12 Hz record cannot see, the damping of the hub
+///             bushings and the contacts, which sets how the impacts ring, without trading
+///             the record for it (the ringing is a small part of a channel's signal);
 ///   features: w_f rho(e), e = (y_s - y_m) / (y_m tol_y), for pk1, pk2 (the contract's peaks
 ///             of the unfiltered FL_az) and the pitch and bounce lines (the band-pass
 ///             mode-phase identification of measurement/pitch_identification.h, run on the
@@ -34,6 +47,7 @@
 /// are not independent; per feature the standard deviation of the feature over the odd runs,
 /// over sqrt(N).
 #include "calibration/calibration_spec.h"
+#include "measurement/band_split_residual.h"
 #include "measurement/features.h"
 #include "measurement/measured_dataset.h"
 #include "measurement/run_split.h"
@@ -68,6 +82,14 @@ struct RecordTargets {
     std::vector<std::vector<double>> fit;        ///< per channel: filtered odd-run average at `samples`
     std::vector<std::vector<double>> heldout;    ///< per channel: filtered even-run average
     std::vector<double> fitRms, heldoutRms;      ///< per channel RMS of the above [m/s^2]
+    /// The high-band block (empty when spec.highBandWeight is 0): its split, the record
+    /// samples it compares, per channel, band and sample the envelopes of each half, and per
+    /// channel their RMS (over the samples, summed over the bands) [m/s^2], which the
+    /// comparisons' relative high-band error divides by.
+    BandSplitSettings highBandSplit;
+    std::vector<std::size_t> highBandSamples;
+    std::vector<std::vector<std::vector<double>>> highBandFit, highBandHeldout;
+    std::vector<double> highBandFitRms, highBandHeldoutRms;
     RecordFeatures fitFeatures, heldoutFeatures;
     std::vector<double> noise;                   ///< per residual, in residual units
     double independentSamples = 0;               ///< N = 2 f_c T C
@@ -84,7 +106,8 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
 /// The feature block's loss: sign(e) sqrt(ln(1 + e^2)) of an error e in tolerances.
 double robustFeatureResidual(double errorInTolerances);
 
-/// The number of residuals: the samples of every channel and the four features.
+/// The number of residuals: the samples of every channel, the high band's samples of every
+/// channel and band, and the four features (in this order).
 std::size_t recordResidualCount(const RecordTargets& targets);
 
 /// The residual vector described above against the fit half.
@@ -106,6 +129,9 @@ struct RecordComparison {
     std::vector<double> rms_mps2;     ///< per channel: RMS of (model - measured), filtered, on the window
     std::vector<double> correlation;  ///< per channel: Pearson correlation on the window
     double relativeMeanSquare = 0;    ///< mean over channels of (rms / measured rms)^2
+    /// per channel: RMS of the high-band envelope error over E_c (empty without the block)
+    std::vector<double> highBandRelativeRms;
+    double highBandRelativeMeanSquare = 0;  ///< mean over the channels of its square
     RecordFeatures features;          ///< the model's
     double pk1Error_pct = 0, pk2Error_pct = 0, pitchError_pct = 0, bounceError_pct = 0;
     bool patternMatches = false;      ///< same order of the antiphase and in-phase lines as measured
@@ -114,6 +140,9 @@ struct RecordComparison {
 /// @param heldout  compare with the even runs (else the odd runs)
 RecordComparison compareRecord(const RecordTargets& targets, const RecordObjectiveSpec& spec,
                                const TimeHistory& simulated, const RecordFeatures& features, bool heldout);
+
+/// The simulated channels' high-band envelopes at highBandSamples: channel, band, sample.
+std::vector<std::vector<std::vector<double>>> highBandEnvelopes(const RecordTargets& targets, const TimeHistory& record);
 
 /// The simulated channels conditioned as the targets (low-passed, at `samples`), per channel.
 std::vector<std::vector<double>> conditionRecord(const RecordTargets& targets, const RecordObjectiveSpec& spec,

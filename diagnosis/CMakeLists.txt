@@ -11,7 +11,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   ${FORKBENCH_DIAGNOSIS_BASE_FILE} ${FORKBENCH_DIAGNOSIS_FULL_ONLY_FILE})
 
 add_library(forkbench_diagnosis
-  band_split_residual.cpp
   diagnosis_data.cpp
   diagnosis_symptoms.cpp
   diagnosis_candidate.cpp

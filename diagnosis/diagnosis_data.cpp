@@ -42,10 +42,7 @@ DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase
     d.runs = std::move(split.runs);  // the odd / even pointers stay valid: the vector's buffer moves
     const std::vector<const TimeHistory*>& odd = split.odd;
     const std::vector<const TimeHistory*>& even = split.even;
-    d.split.samples = d.evalTest.sampleCount();
-    d.split.top_hz = d.test.lowpass_hz;  // above it the rig's filter leaves no signal to compare
-    d.split.quietBegin_s = kDiagnosisSettings.quietBegin_s;
-    d.split.quietEnd_s = d.windows.frontImpact_s - kDiagnosisSettings.quietEndBeforeFront_s;
+    d.split = rigBandSplit(d.test.lowpass_hz, d.windows.frontImpact_s, d.evalTest.sampleCount());
     d.fitBands = splitBands(odd, d.split);
     d.heldoutBands = splitBands(even, d.split);
     for (const TimeHistory* r : even) d.heldoutRunBands.push_back(splitBands({r}, d.split));

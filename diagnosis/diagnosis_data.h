@@ -10,7 +10,7 @@
 /// up to the rig's low-pass by its energy envelope) on one window of the record,
 /// [t_f - 0.05 s, end], end = t_r + 0.8 s or the end of the evaluated record, over every
 /// acceleration channel of the dataset, in m/s^2 (no per-channel weights).
-#include "diagnosis/band_split_residual.h"
+#include "measurement/band_split_residual.h"
 #include "measurement/features.h"
 #include "measurement/measured_dataset.h"
 #include "measurement/run_alignment.h"

@@ -4,7 +4,8 @@
 /// are built from these values. The method itself: docs/design.md.
 ///
 /// Lives elsewhere, with the code that uses it:
-///   - the band split (40 Hz, octaves up to the rig's low-pass): BandSplitSettings,
+///   - the band split (40 Hz, octaves up to the rig's low-pass, the noise floor on the quiet
+///     approach): BandSplitSettings and rigBandSplit,
 ///     band_split_residual.h;
 ///   - the base parameters: data/diagnosis/base-parameters*.json (diagnosis_base_parameters.h).
 
@@ -100,12 +101,6 @@ struct DiagnosisSettings {
     /// evaluated record [s], where the zero-phase filters' end effects live.
     double windowBeginBeforeFront_s = 0.05;
     double recordEndMargin_s = 0.05;
-
-    /// The high band's noise floor is read on the quiet approach: from this long after the
-    /// record's start (past the filters' start-up) to this long before the front impact
-    /// (before the obstacle's first touch, with room for the runs' alignment) [s].
-    double quietBegin_s = 0.05;
-    double quietEndBeforeFront_s = 0.1;
 
     /// The high-frequency burst symptom: the measured minus the simulated RMS in the band
     /// burstLow_hz .. burstHigh_hz (from the band split's 40 Hz, above every body mode, to

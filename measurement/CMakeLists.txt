@@ -13,6 +13,7 @@ add_library(forkbench_measurement
   feature_spectra.cpp
   run_alignment.cpp
   run_split.cpp
+  band_split_residual.cpp
   obstacle_clearance.cpp
   simulation.cpp
 )

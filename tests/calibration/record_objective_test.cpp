@@ -2,6 +2,7 @@
 // the same scaled, and features moved by a known fraction of their tolerance.
 #include "calibration/record_objective.h"
 #include "common/errors.h"
+#include "loads/butterworth.h"
 #include "measurement/measured_dataset.h"
 #include "measurement/run_split.h"
 
@@ -36,6 +37,10 @@ MeasuredDataset* RecordObjective::dataset = nullptr;
 RunSplit* RecordObjective::split = nullptr;
 RecordTargets* RecordObjective::targets = nullptr;
 
+/// Where the high band's block starts and the features' starts.
+std::size_t highBandBegin(const RecordTargets& t) { return t.channels.size() * t.samples.size(); }
+std::size_t featuresBegin(const RecordTargets& t) { return recordResidualCount(t) - 4; }
+
 double sumSquares(const std::vector<double>& r, std::size_t begin, std::size_t end) {
     double s = 0;
     for (std::size_t i = begin; i < end; ++i) s += r[i] * r[i];
@@ -53,7 +58,12 @@ TEST_F(RecordObjective, WindowAndSamplingFollowTheSpec) {
     EXPECT_NEAR(t.window_end_s, tr + 0.8, 1e-9);
     EXPECT_EQ(t.samples[1] - t.samples[0], 10u);
     EXPECT_EQ(t.samples.size(), static_cast<std::size_t>(std::floor((t.window_end_s - t.window_begin_s) / 0.005 + 1e-9)) + 1);
-    EXPECT_EQ(recordResidualCount(t), 3 * t.samples.size() + 4);
+    // The high band: octaves from 40 Hz while an edge is at most half the rig's 400 Hz
+    // low-pass (40-80, 80-160, 160-400 Hz), every 10 ms on the same window.
+    ASSERT_EQ(highBandEdges(t.highBandSplit), (std::vector<double>{40, 80, 160}));
+    EXPECT_EQ(t.highBandSamples.front(), t.samples.front());
+    EXPECT_EQ(t.highBandSamples[1] - t.highBandSamples[0], 20u);
+    EXPECT_EQ(recordResidualCount(t), 3 * t.samples.size() + 3 * 3 * t.highBandSamples.size() + 4);
     EXPECT_EQ(t.noise.size(), recordResidualCount(t));
     EXPECT_EQ(t.fitRuns, 8);
     // The default feature weight: one independent sample of the record, 2 x 12 Hz x T x 3 channels.
@@ -63,22 +73,56 @@ TEST_F(RecordObjective, WindowAndSamplingFollowTheSpec) {
     (void)spec;
 }
 
-TEST_F(RecordObjective, TheFitHalfItselfLeavesOnlyTheFeatureResiduals) {
+TEST_F(RecordObjective, TheFitHalfsAverageMatchesTheRecordButRingsLessThanItsRuns) {
+    // The low band and the features of the odd runs' average are the targets themselves.
+    // Its high band is not: the runs' ringing falls a little apart, so their average
+    // cancels part of it, and the envelope of the average lies below the runs' mean energy.
     const RecordObjectiveSpec spec;
-    const std::vector<double> r = recordResiduals(*targets, spec, split->fitAverage, targets->fitFeatures);
-    EXPECT_LT(sumSquares(r, 0, r.size()), 1e-20);
+    const RecordTargets& t = *targets;
+    const std::vector<double> r = recordResiduals(t, spec, split->fitAverage, t.fitFeatures);
+    EXPECT_LT(sumSquares(r, 0, highBandBegin(t)), 1e-20);
+    EXPECT_LT(sumSquares(r, featuresBegin(t), r.size()), 1e-20);
+    double sum = 0;
+    for (std::size_t i = highBandBegin(t); i < featuresBegin(t); ++i) sum += r[i];
+    EXPECT_LT(sum, 0.0);
 }
 
-TEST_F(RecordObjective, ARecordTenPerCentTooLargeCostsTheSquaredRelativeError) {
-    // Every channel scaled by 1.1: each channel's relative RMS error is 0.1, so the record
-    // block's sum of squares is the mean over channels of 0.1^2 = 0.01 (weight 1).
+TEST_F(RecordObjective, ARecordTenPerCentTooLargeRingsTenPerCentTooMuch) {
+    // Odd runs all the same run R: their mean energy is R's, so R itself leaves no high-band
+    // residual. The envelope is sqrt(power - noise floor), both of which scale with the
+    // square: R scaled by 1.1 is 10 % off in every band of every channel, so the high band's
+    // block sums to the mean over the channels of (0.1 E_c / rms_c)^2, E_c the channel's
+    // high-band envelope RMS and rms_c its record RMS (weight 1), the record's to 0.1^2.
     const RecordObjectiveSpec spec;
-    TimeHistory scaled = split->fitAverage;
+    const TimeHistory& R = *split->odd.front();
+    RunSplit same;
+    same.runs.assign(split->odd.size(), R);
+    for (const TimeHistory& run : same.runs) same.odd.push_back(&run);
+    same.even = split->even;
+    same.fitAverage = R;
+    same.heldoutAverage = split->heldoutAverage;
+    const RecordTargets t = makeRecordTargets(*dataset, same, kWheelbase_m, spec);
+    TimeHistory scaled = R;
     for (Channel& c : scaled.channels)
         for (double& x : c.values) x *= 1.1;
-    const std::vector<double> r = recordResiduals(*targets, spec, scaled, targets->fitFeatures);
-    const std::size_t record = 3 * targets->samples.size();
-    EXPECT_NEAR(sumSquares(r, 0, record), 0.01, 1e-9);
+    const std::vector<double> exact = recordResiduals(t, spec, R, t.fitFeatures);
+    EXPECT_LT(sumSquares(exact, highBandBegin(t), featuresBegin(t)), 1e-20);
+    const std::vector<double> r = recordResiduals(t, spec, scaled, t.fitFeatures);
+    double expected = 0;
+    for (std::size_t c = 0; c < 3; ++c) expected += std::pow(0.1 * t.highBandFitRms[c] / t.fitRms[c], 2) / 3.0;
+    EXPECT_NEAR(sumSquares(r, highBandBegin(t), featuresBegin(t)), expected, 1e-9 * expected);
+    EXPECT_LT(expected, 1e-3 * 0.01);  // the ringing is a small part of the record
+    EXPECT_NEAR(sumSquares(r, 0, highBandBegin(t)), 0.01, 1e-9);
+    const RecordComparison c = compareRecord(t, spec, scaled, t.fitFeatures, false);
+    for (double x : c.highBandRelativeRms) EXPECT_NEAR(x, 0.1, 1e-9);
+    // A record without any ringing (R low-passed at 20 Hz, an octave below the high band)
+    // is wholly wrong there: relative error 1, less the filter's leak into 40 Hz and above.
+    TimeHistory quiet = R;
+    for (Channel& ch : quiet.channels) ch.values = lowpassZeroPhase(ch.values, 1.0 / R.sampleStep(), 20.0, 4);
+    for (double x : compareRecord(t, spec, quiet, t.fitFeatures, false).highBandRelativeRms) {
+        EXPECT_GT(x, 0.97);
+        EXPECT_LE(x, 1.0);
+    }
 }
 
 TEST_F(RecordObjective, AFeatureAtItsToleranceWeighsLnTwoAndFarOutsideOnlyLogarithmically) {
@@ -87,7 +131,7 @@ TEST_F(RecordObjective, AFeatureAtItsToleranceWeighsLnTwoAndFarOutsideOnlyLogari
     f.pk1_mps2 *= 1.03;     // +3 %: its tolerance
     f.pitch_hz *= 0.995;    // -0.5 %: half its 1 % tolerance
     const std::vector<double> r = recordResiduals(*targets, spec, split->fitAverage, f);
-    const std::size_t record = 3 * targets->samples.size();
+    const std::size_t record = featuresBegin(*targets);
     // The Cauchy loss: (r / w_f)^2 = ln(1 + e^2) for e tolerances off.
     const double w = targets->featureWeight;
     EXPECT_NEAR(r[record + 0] * r[record + 0], w * w * std::log(2.0), 1e-12);
@@ -132,11 +176,17 @@ TEST_F(RecordObjective, AConstantMisfitCountsOncePerChannelInTheUncertainty) {
     const std::size_t K = targets->samples.size();
     std::vector<double> r(recordResidualCount(*targets), 0.0);
     for (std::size_t k = 0; k < K; ++k) r[k] = 0.01;
-    r[3 * K + 1] = 2.0;  // pk2 misfit
+    const std::size_t F = featuresBegin(*targets);
+    r[F + 1] = 2.0;  // pk2 misfit
+    // The first high-band block (FL_az, 40-80 Hz) as a channel of its own.
+    const std::size_t H = highBandBegin(*targets), Kh = targets->highBandSamples.size();
+    for (std::size_t k = 0; k < Kh; ++k) r[H + k] = 0.02;
     const std::vector<double> sigma = recordUncertainty(*targets, r);
     EXPECT_NEAR(sigma[0], 0.01 * std::sqrt(static_cast<double>(K)), 1e-9);
     EXPECT_NEAR(sigma[K - 1], 0.01 * std::sqrt(static_cast<double>(K)), 1e-9);
     EXPECT_EQ(sigma[K], targets->noise[K]);  // RL_az: no misfit, its scatter
-    EXPECT_EQ(sigma[3 * K + 1], 2.0);
-    EXPECT_EQ(sigma[3 * K], targets->noise[3 * K]);
+    EXPECT_NEAR(sigma[H + Kh - 1], 0.02 * std::sqrt(static_cast<double>(Kh)), 1e-9);
+    EXPECT_EQ(sigma[H + Kh], targets->noise[H + Kh]);  // the next band: its scatter
+    EXPECT_EQ(sigma[F + 1], 2.0);
+    EXPECT_EQ(sigma[F], targets->noise[F]);
 }

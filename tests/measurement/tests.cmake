@@ -10,6 +10,7 @@ forkbench_add_test_executable(measurement_tests
     ${CMAKE_CURRENT_LIST_DIR}/free_fall_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/features_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/run_alignment_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/band_split_residual_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/simulation_determinism_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/sensor_roles_simulation_test.cpp
   LIBRARIES forkbench_measurement)

@@ -1,6 +1,6 @@
-// The diagnosis's band-split residual: the low band compared sample by sample, each octave
+// The band-split residual: the low band compared sample by sample, each octave
 // of the high band by its energy envelope, against records built from known signals.
-#include "diagnosis/band_split_residual.h"
+#include "measurement/band_split_residual.h"
 #include "common/errors.h"
 
 #include <gtest/gtest.h>

@@ -39,6 +39,13 @@ struct BandSplitSettings {
     std::size_t samples = 0;    ///< records are cut to this length before filtering (0: as is)
 };
 
+/// The split of a rig record: the high band up to the rig's low-pass (test.lowpass_hz; above
+/// it the rig's filter leaves no signal to compare), the noise floor read on the quiet
+/// approach from 50 ms after the record's start (past the filters' start-up) to 100 ms before
+/// the front impact t_f (before the obstacle's first touch, with room for the runs'
+/// alignment). The diagnosis and the record objective compare the high band alike.
+BandSplitSettings rigBandSplit(double rigLowpass_hz, double frontImpact_s, std::size_t samples = 0);
+
 /// The high band's lower edges: split_hz, 2 split_hz, 4 split_hz, ... while an edge is at
 /// most top_hz / 2, so the top band spans one to two octaves up to top_hz. {split_hz} alone
 /// when top_hz < 4 split_hz (or 0).

@@ -1,4 +1,4 @@
-#include "diagnosis/band_split_residual.h"
+#include "measurement/band_split_residual.h"
 #include "common/errors.h"
 #include "loads/butterworth.h"
 
@@ -37,6 +37,16 @@ TimeHistory cut(const TimeHistory& h, std::size_t n) {
 }
 
 }  // namespace
+
+BandSplitSettings rigBandSplit(double rigLowpass_hz, double frontImpact_s, std::size_t samples) {
+    BandSplitSettings s;
+    s.top_hz = rigLowpass_hz;
+    constexpr double afterRecordStart_s = 0.05, beforeFrontImpact_s = 0.1;
+    s.quietBegin_s = afterRecordStart_s;
+    s.quietEnd_s = frontImpact_s - beforeFrontImpact_s;
+    s.samples = samples;
+    return s;
+}
 
 std::vector<double> highBandEdges(const BandSplitSettings& s) {
     std::vector<double> edges = {s.split_hz};
