@@ -2,6 +2,8 @@
 # own folder, and one table. Boost.Random's Sobol engine is header-only.
 add_library(forkbench_campaign
   design_of_experiments.cpp
+  sobol_indices.cpp
+  sensitivity_output.cpp
   campaign_plan.cpp
   campaign_case.cpp
   case_results.cpp

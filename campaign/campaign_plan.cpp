@@ -2,6 +2,7 @@
 
 #include "bench/vehicle_file.h"
 #include "campaign/design_of_experiments.h"
+#include "campaign/sobol_indices.h"
 #include "common/errors.h"
 #include "common/json_input.h"
 #include "common/number_format.h"
@@ -107,9 +108,9 @@ struct DesignParameter {
     double lower = 0, upper = 0;
 };
 
-std::vector<CampaignCase> readDesign(const JsonObject& plan, std::string& method) {
+std::vector<CampaignCase> readDesign(const JsonObject& plan, std::string& method, SensitivityStudy& study) {
     const JsonObject d = plan.getObject("design");
-    method = d.getChoice("method", {"grid", "lhs", "sobol"});
+    method = d.getChoice("method", {"grid", "lhs", "sobol", "saltelli"});
     const std::string vehicle = checkedVehicle(d, plan.file());
     const std::string test = checkedTest(d, plan.file());
     std::vector<DesignParameter> parameters;
@@ -136,10 +137,20 @@ std::vector<CampaignCase> readDesign(const JsonObject& plan, std::string& method
     } else if (method == "lhs") {
         const int seed = d.has("seed") ? d.getInteger("seed", 0, 2147483647) : kDefaultLhsSeed;
         unit = latinHypercubeDesign(dims, samples, static_cast<std::uint64_t>(seed));
+    } else if (method == "saltelli") {
+        if (samples < 2) throw InputError(d.where("samples") + ": " + std::to_string(samples) + " base samples, at least 2");
+        if (static_cast<double>(samples) * (dims + 2) > kMaxCases)
+            throw InputError(d.where("samples") + ": " + std::to_string(samples) + " base samples x (" +
+                             std::to_string(dims) + " parameters + 2) runs, at most " + std::to_string(kMaxCases));
+        for (const DesignParameter& p : parameters) study.parameters.push_back(p.name);
+        study.baseSamples = samples;
+        if (d.has("seed")) study.seed = static_cast<std::uint64_t>(d.getInteger("seed", 0, 2147483647));
+        if (d.has("bootstrap")) study.bootstrapResamples = d.getInteger("bootstrap", 10, 100000);
+        unit = saltelliDesign(dims, samples);
     } else {
         unit = sobolDesign(dims, samples);
     }
-    if (method != "lhs") d.allow("seed");
+    if (method != "lhs" && method != "saltelli") d.allow("seed");
     d.rejectUnknownKeys();
     std::vector<CampaignCase> out;
     for (std::size_t i = 0; i < unit.size(); ++i) {
@@ -176,7 +187,7 @@ CampaignPlan readCampaignPlan(const std::string& path) {
         out.method = "cases";
         out.cases = readCases(plan);
     } else {
-        out.cases = readDesign(plan, out.method);
+        out.cases = readDesign(plan, out.method, out.sensitivity);
     }
     plan.rejectUnknownKeys();
     for (const CampaignCase& c : out.cases)

@@ -6,6 +6,7 @@
 /// test fields. Paths are relative to the plan's folder.
 #include "calibration/parameter_map.h"
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -28,17 +29,28 @@ struct CampaignCase {
     std::vector<NamedValue> testOverrides;        ///< kCampaignTestFields
 };
 
+/// A sensitivity study (design method "saltelli", sobol_indices.h): the sampled parameters
+/// in design order and the bootstrap of the indices' intervals.
+struct SensitivityStudy {
+    std::vector<std::string> parameters;
+    int baseSamples = 0;
+    int bootstrapResamples = 1000;
+    std::uint64_t seed = 1;
+};
+
 struct CampaignPlan {
     std::string file;
     std::string description;
-    std::string method;                  ///< "cases", "grid", "lhs" or "sobol"
+    std::string method;                  ///< "cases", "grid", "lhs", "sobol" or "saltelli"
+    SensitivityStudy sensitivity;        ///< for "saltelli" only
     std::vector<CampaignCase> cases;
     std::vector<std::string> inputNames; ///< every override and test field some case sets, in plan order
 };
 
 /// Reads and checks the plan: the keys (unknown ones are typos), the cases' names (unique,
 /// letters, digits, '-', '_', '.'), the vehicle files and test folders (they exist), the
-/// design's method, samples (grid: 1..1000 levels, at most 100000 points in all) and
+/// design's method, samples (grid: 1..1000 levels; saltelli: base samples, N (p + 2) runs; at
+/// most 100000 points in all), the bootstrap resamples (saltelli) and
 /// parameters (lower < upper, no name twice).
 /// @throws InputError naming the file, the field and the value.
 CampaignPlan readCampaignPlan(const std::string& path);

@@ -3,6 +3,7 @@
 #include "campaign/campaign_case.h"
 #include "campaign/campaign_plan.h"
 #include "campaign/case_results.h"
+#include "campaign/sensitivity_output.h"
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "common/json_input.h"
@@ -13,6 +14,8 @@
 #include "common/stopwatch.h"
 #include "reports/simulation_outputs.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <mutex>
 #include <optional>
@@ -122,6 +125,22 @@ std::string tableText(const CampaignPlan& plan, const std::vector<CheckedCase>& 
     return text;
 }
 
+/// Per case the sensitivity outputs' values, NaN where a case failed or left a cell empty.
+std::vector<std::vector<double>> outputValues(const std::vector<CaseRow>& rows) {
+    const std::vector<std::string>& columns = caseResultColumns();
+    std::vector<std::vector<double>> out;
+    for (const CaseRow& row : rows) {
+        std::vector<double> v;
+        for (const std::string& name : sensitivityOutputs()) {
+            const std::size_t k = static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+            const bool present = row.status == "ok" && k < row.results.size() && !row.results[k].empty();
+            v.push_back(present ? std::stod(row.results[k]) : std::nan(""));
+        }
+        out.push_back(std::move(v));
+    }
+    return out;
+}
+
 }  // namespace
 
 CampaignSummary runCampaign(const CampaignOptions& o) {
@@ -137,7 +156,7 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
 
     const OutputFolderLock lock(o.outFolder, "campaign");
     // A resume keeps the case folders; the table and the timing are always made anew.
-    removeEarlierResults(o.outFolder, {"campaign.csv", "timing.json"});
+    removeEarlierResults(o.outFolder, {"campaign.csv", "timing.json", "sensitivity.json"});
     if (!o.resume) removeEarlierResults(o.outFolder, {"cases"});
 
     CampaignSummary summary;
@@ -172,6 +191,8 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
     });
     for (const CaseRow& r : rows) summary.failed += r.status != "ok";
     writeFileAtomically((fs::path(o.outFolder) / "campaign.csv").string(), tableText(plan, checked, rows));
+    if (plan.method == "saltelli")
+        writeJsonFile((fs::path(o.outFolder) / "sensitivity.json").string(), sensitivityJson(plan, outputValues(rows)));
     summary.wallTime_s = clock.elapsed_s();
     nlohmann::json cases = nlohmann::json::object();
     for (std::size_t i = 0; i < rows.size(); ++i) cases[plan.cases[i].id] = rows[i].wall_s;

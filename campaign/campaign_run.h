@@ -6,6 +6,7 @@
 ///                               the inputs the plan varies, the results (case_results.h),
 ///                               message (why a case failed; commas replaced)
 ///   <out>/timing.json           wall time of the campaign and of each case
+///   <out>/sensitivity.json      a Saltelli design's Sobol indices (sensitivity_output.h)
 ///   <out>/cases/<id>/           channels.csv, loads.csv, summary.json, timing.json (simulate's),
 ///                               case.json (the case's inputs), result.json (its row, written
 ///                               last: a case with one is finished)

@@ -261,6 +261,15 @@ Cell changeCell(double initial, double calibrated) {
     return {formatPercent(100.0 * (calibrated / initial - 1.0), 1)};
 }
 
+/// The high band's relative envelope error, "initial → calibrated", coloured as a residual;
+/// "-" when the objective had no high band.
+Cell highBandCell(double initial, double calibrated) {
+    if (!(std::isfinite(initial) && std::isfinite(calibrated))) return {"-"};
+    Cell c = residualCell(initial, calibrated, 2);
+    c.text = formatFixed(initial, 2) + " → " + formatFixed(calibrated, 2);
+    return c;
+}
+
 std::vector<Cell> channelRow(const std::string& channel, const std::string& half, const json& h) {
     const double before = jsonNumber(h, "rms_initial_mps2"), after = jsonNumber(h, "rms_calibrated_mps2");
     return {{channel},
@@ -270,7 +279,9 @@ std::vector<Cell> channelRow(const std::string& channel, const std::string& half
             residualCell(before, after, 3),
             changeCell(before, after),
             {formatFixed(jsonNumber(h, "correlation_initial"), 3)},
-            {formatFixed(jsonNumber(h, "correlation_calibrated"), 3), Colour::White, Font::SansBold}};
+            {formatFixed(jsonNumber(h, "correlation_calibrated"), 3), Colour::White, Font::SansBold},
+            highBandCell(jsonNumber(h, "high_band_relative_rms_initial"),
+                         jsonNumber(h, "high_band_relative_rms_calibrated"))};
 }
 
 /// The summary row of one half: the relative RMS residual over all channels (the square root
@@ -281,8 +292,13 @@ std::vector<Cell> relativeRow(const std::string& half, const json& halfJson) {
         return ms >= 0 ? std::sqrt(ms) : NAN;
     };
     const double before = relative("initial"), after = relative("calibrated");
+    auto highBand = [&](const char* model) {
+        const double ms = jsonNumber(member(halfJson, model), "high_band_relative_mean_square");
+        return ms >= 0 ? std::sqrt(ms) : NAN;
+    };
     return {{"all, relative", Colour::White, Font::SansItalic}, {half}, {"1"}, {formatFixed(before, 3)},
-            residualCell(before, after, 3), changeCell(before, after), {""}, {""}};
+            residualCell(before, after, 3), changeCell(before, after), {""}, {""},
+            highBandCell(highBand("initial"), highBand("calibrated"))};
 }
 
 /// Before and after for every channel of the record section, on the fitted and the held-out
@@ -305,16 +321,18 @@ double drawRecordTable(PdfDocument& doc, const json& cal, double top) {
         rows.push_back(relativeRow(half == std::string("fit") ? fit : heldout, member(record, half)));
     }
     const double bottom = doc.table(PageLayout::left, top - 8,
-                                    {{"channel", 22, 0}, {"half", 32, 0}, {"meas. RMS", 25, 1},
-                                     {"initial", 20, 1}, {"calibrated", 22, 1}, {"change", 17, 1},
-                                     {"r initial", 19, 1}, {"r calibrated", 23, 1}},
+                                    {{"channel", 18, 0}, {"half", 29, 0}, {"meas. RMS", 20, 1},
+                                     {"initial", 16, 1}, {"calibrated", 19, 1}, {"change", 15, 1},
+                                     {"r initial", 17, 1}, {"r calibrated", 20, 1}, {"high band", 26, 1}},
                                     rows, 3.8, TextSize::table);
     std::string note = "Low-passed records on the window";
     const json& window = record.contains("window_s") ? record["window_s"] : json();
     if (window.is_array() && window.size() == 2 && window[0].is_number() && window[1].is_number())
         note += " " + formatFixed(window[0].get<double>(), 3) + " to " + formatFixed(window[1].get<double>(), 3) + " s";
     note += "; green: the residual fell, red: it rose. \"all, relative\": sqrt of the mean over the channels of "
-            "(RMS residual / measured RMS)², the held-out verdict's measure.";
+            "(RMS residual / measured RMS)², the held-out verdict's measure. \"high band\": the RMS error of the "
+            "energy envelopes above 40 Hz (the impacts' ringing, in octaves to the rig's low-pass) over the measured "
+            "envelopes' RMS, initial → calibrated; a rise there is a WORSE verdict too.";
     return doc.paragraph(PageLayout::left, bottom - 2.5, PageLayout::right - PageLayout::left, note, TextSize::small,
                          Font::Sans, Colour::DarkGrey);
 }

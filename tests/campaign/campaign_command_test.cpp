@@ -144,3 +144,33 @@ TEST_F(CampaignCommand, AKilledCampaignResumesToTheSameTableWithEveryCaseOnce) {
         << resumed.err;
     EXPECT_EQ(testing_files::readFileText(killed / "campaign.csv"), testing_files::readFileText(dir / "straight" / "campaign.csv"));
 }
+
+TEST_F(CampaignCommand, ASaltelliDesignGivesSobolIndicesAndAParameterThatCannotActHasNone) {
+    // The rear obstacle contact acts only once the rear wheels reach the obstacle, after
+    // the front impact's peak pk1: the runs that differ only in it are identical up to
+    // then, so its first-order and total indices for pk1 are exactly zero, while the front
+    // ground contact, the spring the front axle lands on, moves pk1.
+    const std::string test = shortTest();
+    const std::string file = (dir / "sensitivity-plan.json").string();
+    writeFileAtomically(file, R"({"design": {"vehicle": ")" + synthetic::kBundledVehicle + R"(", "test": ")" + test +
+                                  R"(", "method": "saltelli", "samples": 3, "bootstrap": 50, "parameters": [
+        {"name": "contact.front.ground.stiffness", "lower": 4e6, "upper": 8e6},
+        {"name": "contact.rear.obstacle.stiffness", "lower": 3.6e6, "upper": 1.44e7}]}})");
+    const auto r = run({"campaign", "--plan", file, "--out", (dir / "out").string(), "--jobs", "2"}, "saltelli");
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::istringstream table(testing_files::readFileText((dir / "out" / "campaign.csv").string()));
+    std::string line;
+    int rows = -1;
+    while (std::getline(table, line)) ++rows;
+    EXPECT_EQ(rows, 3 * (2 + 2));  // N (p + 2)
+    const nlohmann::json s = readJsonFile((dir / "out" / "sensitivity.json").string());
+    EXPECT_EQ(s.at("base_samples"), 3);
+    const nlohmann::json& pk1 = s.at("outputs").at("pk1_mps2").at("parameters");
+    ASSERT_EQ(pk1.size(), 2u);
+    EXPECT_EQ(pk1[1].at("parameter"), "contact.rear.obstacle.stiffness");
+    EXPECT_EQ(pk1[1].at("total").get<double>(), 0.0);
+    EXPECT_EQ(pk1[1].at("first_order").get<double>(), 0.0);
+    EXPECT_GT(pk1[0].at("total").get<double>(), 0.1);
+    for (const char* output : {"pk2_mps2", "hub_peak_N", "hub_del_m5_N"})
+        EXPECT_TRUE(s.at("outputs").at(output).contains("parameters")) << output;
+}

@@ -108,3 +108,16 @@ TEST(BundledCampaignPlan, TheSpeedCampaignHasFourSpeedsOnThreeTyreLaws) {
     EXPECT_EQ(lugre, 4);
     EXPECT_EQ(tmeasy, 4);
 }
+
+TEST(BundledCampaignPlan, TheSensitivityStudyIsASaltelliDesignOfFiveTerms) {
+    const CampaignPlan p = readCampaignPlan(std::string(FORKBENCH_DATA_DIR) + "/campaigns/traigo80-sensitivity-campaign.json");
+    EXPECT_EQ(p.method, "saltelli");
+    ASSERT_EQ(p.sensitivity.parameters.size(), 5u);
+    EXPECT_EQ(p.cases.size(), 16u * (5 + 2));
+    EXPECT_EQ(p.inputNames, p.sensitivity.parameters);
+    // Within a block, A with parameter 3 from B differs from A in parameter 3 only.
+    const CampaignCase& a = p.cases[7], &ab3 = p.cases[7 + 2 + 2];
+    for (std::size_t i = 0; i < 5; ++i)
+        if (i == 2) EXPECT_NE(a.overrides[i].value, ab3.overrides[i].value);
+        else EXPECT_EQ(a.overrides[i].value, ab3.overrides[i].value);
+}

@@ -1,6 +1,7 @@
 forkbench_add_test_executable(campaign_tests
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/design_of_experiments_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/sobol_indices_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/campaign_plan_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/campaign_command_test.cpp
   LIBRARIES forkbench_campaign)
