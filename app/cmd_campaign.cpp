@@ -3,6 +3,7 @@
 #include "campaign/campaign_run.h"
 
 #include <iostream>
+#include "forkbench_revision.h"
 #include <memory>
 
 namespace forkbench::app {
@@ -10,6 +11,7 @@ namespace forkbench::app {
 namespace {
 int runCampaignCommand(CampaignOptions o) {
     o.progress = [](const std::string& m) { std::cerr << "campaign: " << m << "\n"; };
+    o.generator = "forkbench " FORKBENCH_VERSION " (" FORKBENCH_GIT_REVISION ")";
     const CampaignSummary s = runCampaign(o);
     std::cout << "campaign: " << s.cases << " cases, " << s.failed << " failed"
               << (s.resumed ? ", " + std::to_string(s.resumed) + " from the earlier run" : "") << ", in " << s.wallTime_s
@@ -24,7 +26,8 @@ void addCampaignCommand(CLI::App& root, CommandAction& action) {
         "campaign",
         "Many bump runs from one plan (JSON): a list of cases (vehicle, test, swapped vehicle sections, overrides of "
         "calibration parameters and of speed_kmh / obstacle.height_m) or a design over named parameters (full grid, "
-        "Latin hypercube, Sobol). Every case writes its own folder under cases/ (the simulate outputs, case.json, "
+        "Latin hypercube, Sobol, or Saltelli's design for Sobol sensitivity indices: sensitivity.json and "
+        "sensitivity.pdf). Every case writes its own folder under cases/ (the simulate outputs, case.json, "
         "result.json) and one row of campaign.csv (inputs, pk1, pk2, pitch and bounce lines, hub peak, front "
         "lift-off, hub DEL, status). Exit 0 when every case ran, 1 when any failed (the table is still complete), 2 "
         "for a bad plan.");

@@ -118,6 +118,14 @@ struct CalibrationSettings {
     double highBandWeight = 1.0;
     double highBandSplit_hz = 40.0;
     double highBandStep_s = 0.01;
+    /// The high band also of each record sensor's fore-aft channel (FL_ax beside FL_az, ...):
+    /// the hub bushings' fore-aft stiffness is a calibration unknown, and only the fore-aft
+    /// channels see how the hubs ring in x at the impacts. Off by default: on the bundled
+    /// Traigo 80 data the fit then traded the rear hub's fore-aft ringing (relative envelope
+    /// error 5.8 -> 11.3) for the record, and the held-out high band got worse as a whole
+    /// (4.61 -> 5.1): the model's rear hub sensor sits behind a fore-aft bushing and cannot
+    /// ring in x like the truck's, a structural mismatch that no bushing term fixes.
+    bool highBandForeAft = false;
     /// A body line the simulated record does not show counts as ten tolerances off.
     double lineFailureResidual = 10.0;
     /// Levenberg-Marquardt (Ceres): iterations at most, and the stops on convergence: a

@@ -195,6 +195,7 @@ CalibrationSpec parseCalibrationSpec(const nlohmann::json& doc, const std::strin
         s.highBandWeight = o->getNumber("high_band_weight", s.highBandWeight, 0.0, 1e6);  // 0: no high band
         s.highBandSplit_hz = o->getNumber("high_band_split_hz", s.highBandSplit_hz, 1.0, 1e4);
         s.highBandStep_s = o->getNumber("high_band_step_s", s.highBandStep_s, 1e-4, 1.0);
+        if (o->has("high_band_fore_aft")) s.highBandForeAft = o->getBool("high_band_fore_aft");
         if (o->has("max_iterations")) s.maxIterations = o->getInteger("max_iterations", 1, 10000);
         s.functionTolerance = o->getNumber("function_tolerance", s.functionTolerance, 1e-12, 1.0);
         s.parameterTolerance = o->getNumber("parameter_tolerance", s.parameterTolerance, 1e-12, 1.0);

@@ -107,6 +107,7 @@ struct RecordObjectiveSpec {
     double highBandWeight = kCalibrationSettings.highBandWeight;  ///< 0: no high-band block
     double highBandSplit_hz = kCalibrationSettings.highBandSplit_hz;
     double highBandStep_s = kCalibrationSettings.highBandStep_s;
+    bool highBandForeAft = kCalibrationSettings.highBandForeAft;  ///< add the sensors' _ax channels
     int maxIterations = kCalibrationSettings.lmMaxIterations;
     double functionTolerance = kCalibrationSettings.lmFunctionTolerance;
     double parameterTolerance = kCalibrationSettings.lmParameterTolerance;

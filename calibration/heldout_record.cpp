@@ -79,7 +79,7 @@ nlohmann::json heldoutRecordJson(const HeldoutRecordCheck& c, const RecordTarget
                                {"rms_calibrated_mps2", b.rms_mps2[k]},
                                {"correlation_initial", a.correlation[k]},
                                {"correlation_calibrated", b.correlation[k]}};
-            if (!a.highBandRelativeRms.empty()) {
+            if (!a.highBandRelativeRms.empty()) {  // the record channels lead the high band's list
                 row["high_band_relative_rms_initial"] = a.highBandRelativeRms[k];
                 row["high_band_relative_rms_calibrated"] = b.highBandRelativeRms[k];
             }
@@ -88,6 +88,17 @@ nlohmann::json heldoutRecordJson(const HeldoutRecordCheck& c, const RecordTarget
         channels.push_back({{"channel", t.channels[k]},
                             {"fit", half(c.fitInitial, c.fitCalibrated, t.fitRms[k])},
                             {"heldout", half(c.heldoutInitial, c.heldoutCalibrated, t.heldoutRms[k])}});
+    }
+    nlohmann::json highBand = nlohmann::json::array();
+    for (std::size_t k = 0; k < t.highBandChannels.size(); ++k) {
+        auto half = [&](const RecordComparison& a, const RecordComparison& b, double measuredRms) {
+            return nlohmann::json{{"measured_envelope_rms_mps2", measuredRms},
+                                  {"relative_rms_initial", a.highBandRelativeRms[k]},
+                                  {"relative_rms_calibrated", b.highBandRelativeRms[k]}};
+        };
+        highBand.push_back({{"channel", t.highBandChannels[k]},
+                            {"fit", half(c.fitInitial, c.fitCalibrated, t.highBandFitRms[k])},
+                            {"heldout", half(c.heldoutInitial, c.heldoutCalibrated, t.highBandHeldoutRms[k])}});
     }
     return {{"description", "the channels low-passed at " + formatSignificant(spec.lowpass_hz, 3) +
                                 " Hz (zero-phase Butterworth, single-pass order " + std::to_string(spec.lowpassOrder) +
@@ -104,6 +115,7 @@ nlohmann::json heldoutRecordJson(const HeldoutRecordCheck& c, const RecordTarget
             {"fit_runs", t.fitRuns},
             {"heldout_runs", t.heldoutRuns},
             {"channels", channels},
+            {"high_band_channels", highBand},
             {"measured", {{"fit", featuresJson(t.fitFeatures)}, {"heldout", featuresJson(t.heldoutFeatures)}}},
             {"fit", {{"initial", comparisonJson(c.fitInitial)}, {"calibrated", comparisonJson(c.fitCalibrated)}}},
             {"heldout",

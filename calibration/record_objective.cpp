@@ -71,10 +71,10 @@ double envelopeRms(const std::vector<std::vector<double>>& bands) {
 std::vector<std::vector<std::vector<double>>> envelopesOfRuns(const RecordTargets& t,
                                                               const std::vector<const TimeHistory*>& runs) {
     std::vector<TimeHistory> selected;
-    for (const TimeHistory* r : runs) selected.push_back(onlyChannels(*r, t.channels));
+    for (const TimeHistory* r : runs) selected.push_back(onlyChannels(*r, t.highBandChannels));
     std::vector<const TimeHistory*> pointers;
     for (const TimeHistory& r : selected) pointers.push_back(&r);
-    return envelopesAt(splitBands(pointers, t.highBandSplit), t.channels, t.highBandSamples);
+    return envelopesAt(splitBands(pointers, t.highBandSplit), t.highBandChannels, t.highBandSamples);
 }
 
 }  // namespace
@@ -193,13 +193,30 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
             std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(spec.highBandStep_s / step)));
         for (std::size_t k = first; k < avg.sampleCount() && avg.time_s[k] <= t.window_end_s + 1e-6 * step; k += hbStride)
             t.highBandSamples.push_back(k);
+        // Each record channel, and with spec.highBandForeAft its sensor's fore-aft channel
+        // where the dataset has it, scaled by the record channel's RMS.
+        for (std::size_t c = 0; c < t.channels.size(); ++c) {
+            t.highBandChannels.push_back(t.channels[c]);
+            t.highBandScaleChannel.push_back(c);
+        }
+        if (spec.highBandForeAft)
+            for (std::size_t c = 0; c < t.channels.size(); ++c) {
+                const std::string& name = t.channels[c];
+                if (name.size() < 3 || name.compare(name.size() - 3, 3, "_az") != 0) continue;
+                const std::string foreAft = name.substr(0, name.size() - 3) + "_ax";
+                if (!avg.find(foreAft)) continue;
+                if (std::find(t.highBandChannels.begin(), t.highBandChannels.end(), foreAft) != t.highBandChannels.end())
+                    continue;
+                t.highBandChannels.push_back(foreAft);
+                t.highBandScaleChannel.push_back(c);
+            }
         t.highBandFit = envelopesOfRuns(t, split.odd);
         t.highBandHeldout = envelopesOfRuns(t, split.even);
-        for (std::size_t c = 0; c < t.channels.size(); ++c) {
+        for (std::size_t c = 0; c < t.highBandChannels.size(); ++c) {
             t.highBandFitRms.push_back(envelopeRms(t.highBandFit[c]));
             t.highBandHeldoutRms.push_back(envelopeRms(t.highBandHeldout[c]));
             if (!(t.highBandFitRms[c] > 0))
-                throw InputError(test.folder + ": the record objective's channel \"" + t.channels[c] +
+                throw InputError(test.folder + ": the record objective's channel \"" + t.highBandChannels[c] +
                                  "\" has no energy above " + formatSignificant(spec.highBandSplit_hz, 3) +
                                  " Hz over the window (above its approach's noise floor); set high_band_weight 0");
         }
@@ -244,8 +261,8 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
         std::vector<std::vector<std::vector<std::vector<double>>>> perRunEnvelopes;  // run, channel, band, sample
         for (const TimeHistory* r : split.odd) perRunEnvelopes.push_back(envelopesOfRuns(t, {r}));
         const double Kh = static_cast<double>(t.highBandSamples.size());
-        for (std::size_t c = 0; c < t.channels.size(); ++c) {
-            const double scale = spec.highBandWeight / (t.fitRms[c] * std::sqrt(Kh * C));
+        for (std::size_t c = 0; c < t.highBandChannels.size(); ++c) {
+            const double scale = spec.highBandWeight / (t.fitRms[t.highBandScaleChannel[c]] * std::sqrt(Kh * C));
             for (std::size_t b = 0; b < t.highBandFit[c].size(); ++b)
                 for (std::size_t k = 0; k < t.highBandSamples.size(); ++k) {
                     std::vector<double> v;
@@ -307,8 +324,8 @@ std::vector<double> recordResiduals(const RecordTargets& t, const RecordObjectiv
     if (!t.highBandSamples.empty()) {
         const auto e = highBandEnvelopes(t, simulated);
         const double Kh = static_cast<double>(t.highBandSamples.size());
-        for (std::size_t c = 0; c < t.channels.size(); ++c) {
-            const double scale = spec.highBandWeight / (t.fitRms[c] * std::sqrt(Kh * C));
+        for (std::size_t c = 0; c < t.highBandChannels.size(); ++c) {
+            const double scale = spec.highBandWeight / (t.fitRms[t.highBandScaleChannel[c]] * std::sqrt(Kh * C));
             for (std::size_t b = 0; b < t.highBandFit[c].size(); ++b)
                 for (std::size_t k = 0; k < t.highBandSamples.size(); ++k)
                     r.push_back((e[c][b][k] - t.highBandFit[c][b][k]) * scale);
@@ -404,14 +421,14 @@ RecordComparison compareRecord(const RecordTargets& t, const RecordObjectiveSpec
         const auto e = highBandEnvelopes(t, simulated);
         const auto& em = heldout ? t.highBandHeldout : t.highBandFit;
         const auto& emRms = heldout ? t.highBandHeldoutRms : t.highBandFitRms;
-        for (std::size_t c = 0; c < t.channels.size(); ++c) {
+        for (std::size_t c = 0; c < t.highBandChannels.size(); ++c) {
             double se = 0;
             for (std::size_t b = 0; b < e[c].size(); ++b)
                 for (std::size_t k = 0; k < t.highBandSamples.size(); ++k)
                     se += (e[c][b][k] - em[c][b][k]) * (e[c][b][k] - em[c][b][k]);
             const double relative = std::sqrt(se / static_cast<double>(t.highBandSamples.size())) / emRms[c];
             out.highBandRelativeRms.push_back(relative);
-            out.highBandRelativeMeanSquare += relative * relative / static_cast<double>(t.channels.size());
+            out.highBandRelativeMeanSquare += relative * relative / static_cast<double>(t.highBandChannels.size());
         }
     }
     out.features = f;

@@ -9,7 +9,8 @@
 ///   record:   w_r (s_ck - m_ck) / (rms_c sqrt(K_c C))    for the C channels, K_c samples each:
 ///             its sum of squares is w_r^2 times the mean over the channels of the squared
 ///             relative RMS error (1: a record wholly wrong);
-///   high band: w_h (e_s - e_m) / (rms_c sqrt(K_h C))  for the same channels, each octave b
+///   high band: w_h (e_s - e_m) / (rms_c sqrt(K_h C))  for the same channels and (with
+///             spec.highBandForeAft) their sensors' fore-aft channels, each octave b
 ///             of the high band (measurement/band_split_residual.h: above
 ///             spec.highBandSplit_hz to the rig's low-pass) sampled every spec.highBandStep_s
 ///             on the window: e the band's energy envelope (of the odd runs' mean power, less
@@ -21,7 +22,9 @@
 ///             apart from run to run, so the runs' average cancels it, while its energy
 ///             repeats. It fixes what the 12 Hz record cannot see, the damping of the hub
 ///             bushings and the contacts, which sets how the impacts ring, without trading
-///             the record for it (the ringing is a small part of a channel's signal);
+///             the record for it (the ringing is a small part of a channel's signal). A
+///             fore-aft channel is scaled by its sensor's record channel: it is the one that
+///             sees the hub bushings' fore-aft terms, which the vertical channels barely do;
 ///   features: w_f rho(e), e = (y_s - y_m) / (y_m tol_y), for pk1, pk2 (the contract's peaks
 ///             of the unfiltered FL_az) and the pitch and bounce lines (the band-pass
 ///             mode-phase identification of measurement/pitch_identification.h, run on the
@@ -87,6 +90,8 @@ struct RecordTargets {
     /// channel their RMS (over the samples, summed over the bands) [m/s^2], which the
     /// comparisons' relative high-band error divides by.
     BandSplitSettings highBandSplit;
+    std::vector<std::string> highBandChannels;       ///< the record channels, then fore-aft ones
+    std::vector<std::size_t> highBandScaleChannel;   ///< per high-band channel: the record channel whose RMS scales it
     std::vector<std::size_t> highBandSamples;
     std::vector<std::vector<std::vector<double>>> highBandFit, highBandHeldout;
     std::vector<double> highBandFitRms, highBandHeldoutRms;
@@ -129,7 +134,8 @@ struct RecordComparison {
     std::vector<double> rms_mps2;     ///< per channel: RMS of (model - measured), filtered, on the window
     std::vector<double> correlation;  ///< per channel: Pearson correlation on the window
     double relativeMeanSquare = 0;    ///< mean over channels of (rms / measured rms)^2
-    /// per channel: RMS of the high-band envelope error over E_c (empty without the block)
+    /// per high-band channel: RMS of its envelope error over the measured envelope RMS
+    /// (empty without the block)
     std::vector<double> highBandRelativeRms;
     double highBandRelativeMeanSquare = 0;  ///< mean over the channels of its square
     RecordFeatures features;          ///< the model's

@@ -12,6 +12,7 @@
 #include "common/output_folder.h"
 #include "common/parallel_for.h"
 #include "common/stopwatch.h"
+#include "reports/sensitivity_report.h"
 #include "reports/simulation_outputs.h"
 
 #include <algorithm>
@@ -156,7 +157,7 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
 
     const OutputFolderLock lock(o.outFolder, "campaign");
     // A resume keeps the case folders; the table and the timing are always made anew.
-    removeEarlierResults(o.outFolder, {"campaign.csv", "timing.json", "sensitivity.json"});
+    removeEarlierResults(o.outFolder, {"campaign.csv", "timing.json", "sensitivity.json", "sensitivity.pdf"});
     if (!o.resume) removeEarlierResults(o.outFolder, {"cases"});
 
     CampaignSummary summary;
@@ -191,8 +192,11 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
     });
     for (const CaseRow& r : rows) summary.failed += r.status != "ok";
     writeFileAtomically((fs::path(o.outFolder) / "campaign.csv").string(), tableText(plan, checked, rows));
-    if (plan.method == "saltelli")
-        writeJsonFile((fs::path(o.outFolder) / "sensitivity.json").string(), sensitivityJson(plan, outputValues(rows)));
+    if (plan.method == "saltelli") {
+        const nlohmann::json sensitivity = sensitivityJson(plan, outputValues(rows));
+        writeJsonFile((fs::path(o.outFolder) / "sensitivity.json").string(), sensitivity);
+        writeSensitivityReport(sensitivity, (fs::path(o.outFolder) / "sensitivity.pdf").string(), o.generator);
+    }
     summary.wallTime_s = clock.elapsed_s();
     nlohmann::json cases = nlohmann::json::object();
     for (std::size_t i = 0; i < rows.size(); ++i) cases[plan.cases[i].id] = rows[i].wall_s;

@@ -7,6 +7,7 @@
 ///                               message (why a case failed; commas replaced)
 ///   <out>/timing.json           wall time of the campaign and of each case
 ///   <out>/sensitivity.json      a Saltelli design's Sobol indices (sensitivity_output.h)
+///   <out>/sensitivity.pdf       their bar charts (reports/sensitivity_report.h)
 ///   <out>/cases/<id>/           channels.csv, loads.csv, summary.json, timing.json (simulate's),
 ///                               case.json (the case's inputs), result.json (its row, written
 ///                               last: a case with one is finished)
@@ -25,6 +26,7 @@ struct CampaignOptions {
     std::string outFolder = "forkbench-out/campaign";
     int jobs = 1;
     bool resume = false;
+    std::string generator = "forkbench";  ///< sensitivity.pdf's footer
     std::function<void(const std::string&)> progress;
 };
 

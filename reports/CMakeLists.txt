@@ -21,6 +21,7 @@ add_library(forkbench_reports
   page_diagnosis_checks.cpp
   test_report.cpp
   run_job.cpp
+  sensitivity_report.cpp
 )
 target_include_directories(forkbench_reports PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forkbench_reports

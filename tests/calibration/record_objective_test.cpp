@@ -63,7 +63,17 @@ TEST_F(RecordObjective, WindowAndSamplingFollowTheSpec) {
     ASSERT_EQ(highBandEdges(t.highBandSplit), (std::vector<double>{40, 80, 160}));
     EXPECT_EQ(t.highBandSamples.front(), t.samples.front());
     EXPECT_EQ(t.highBandSamples[1] - t.highBandSamples[0], 20u);
+    EXPECT_EQ(t.highBandChannels, t.channels);
     EXPECT_EQ(recordResidualCount(t), 3 * t.samples.size() + 3 * 3 * t.highBandSamples.size() + 4);
+    // With the fore-aft channels: the record's, then the same sensors' _ax, each scaled by
+    // its sensor's record channel.
+    RecordObjectiveSpec foreAft;
+    foreAft.highBandForeAft = true;
+    const RecordTargets f = makeRecordTargets(*dataset, *split, kWheelbase_m, foreAft);
+    EXPECT_EQ(f.highBandChannels, (std::vector<std::string>{"FL_az", "RL_az", "CH_az", "FL_ax", "RL_ax", "CH_ax"}));
+    EXPECT_EQ(f.highBandScaleChannel, (std::vector<std::size_t>{0, 1, 2, 0, 1, 2}));
+    EXPECT_EQ(recordResidualCount(f), 3 * f.samples.size() + 6 * 3 * f.highBandSamples.size() + 4);
+    EXPECT_EQ(f.noise.size(), recordResidualCount(f));
     EXPECT_EQ(t.noise.size(), recordResidualCount(t));
     EXPECT_EQ(t.fitRuns, 8);
     // The default feature weight: one independent sample of the record, 2 x 12 Hz x T x 3 channels.
@@ -109,7 +119,8 @@ TEST_F(RecordObjective, ARecordTenPerCentTooLargeRingsTenPerCentTooMuch) {
     EXPECT_LT(sumSquares(exact, highBandBegin(t), featuresBegin(t)), 1e-20);
     const std::vector<double> r = recordResiduals(t, spec, scaled, t.fitFeatures);
     double expected = 0;
-    for (std::size_t c = 0; c < 3; ++c) expected += std::pow(0.1 * t.highBandFitRms[c] / t.fitRms[c], 2) / 3.0;
+    for (std::size_t c = 0; c < t.highBandChannels.size(); ++c)
+        expected += std::pow(0.1 * t.highBandFitRms[c] / t.fitRms[t.highBandScaleChannel[c]], 2) / 3.0;
     EXPECT_NEAR(sumSquares(r, highBandBegin(t), featuresBegin(t)), expected, 1e-9 * expected);
     EXPECT_LT(expected, 1e-3 * 0.01);  // the ringing is a small part of the record
     EXPECT_NEAR(sumSquares(r, 0, highBandBegin(t)), 0.01, 1e-9);

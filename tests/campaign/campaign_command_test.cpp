@@ -173,4 +173,10 @@ TEST_F(CampaignCommand, ASaltelliDesignGivesSobolIndicesAndAParameterThatCannotA
     EXPECT_GT(pk1[0].at("total").get<double>(), 0.1);
     for (const char* output : {"pk2_mps2", "hub_peak_N", "hub_del_m5_N"})
         EXPECT_TRUE(s.at("outputs").at(output).contains("parameters")) << output;
+    // The charts: one per result, three to a page, the parameters named under the bars.
+    const testing_process::Result text =
+        testing_process::runShellCommand("pdftotext '" + (dir / "out" / "sensitivity.pdf").string() + "' -");
+    ASSERT_EQ(text.code, 0);
+    for (const char* word : {"Sobol indices", "pk1_mps2", "hub_del_m5_N", "contact.rear.obstacle.stiffness", "page 2 / 2"})
+        EXPECT_NE(text.out.find(word), std::string::npos) << word;
 }

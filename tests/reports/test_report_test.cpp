@@ -11,6 +11,8 @@
 #include "reports/test_report.h"
 #include "tests/scratch_dir.h"
 
+#include "tests/support/process.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -26,33 +28,18 @@ namespace {
 const std::string kVehicle = std::string(FORKBENCH_DATA_DIR) + "/vehicles/traigo80/vehicle.json";
 const std::string kTest = std::string(FORKBENCH_DATA_DIR) + "/tests/traigo80-bump-11kmh";
 
-struct CommandRun {
-    int exitCode = -1;
-    std::string out;
-};
-
-/// Runs a shell command, stdout and stderr together.
-CommandRun runCommand(const std::string& command) {
-    CommandRun r;
-    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+using testing_process::runShellCommand;
 
 /// The text layer of one page (pdftotext from poppler-utils), or of all pages with page 0.
 std::string pdfText(const fs::path& pdf, int page = 0) {
     const std::string range = page > 0 ? " -f " + std::to_string(page) + " -l " + std::to_string(page) : "";
-    const CommandRun r = runCommand("pdftotext" + range + " '" + pdf.string() + "' -");
-    EXPECT_EQ(r.exitCode, 0) << r.out;
+    const testing_process::Result r = runShellCommand("pdftotext" + range + " '" + pdf.string() + "' -");
+    EXPECT_EQ(r.code, 0) << r.out;
     return r.out;
 }
 
 int pdfPageCount(const fs::path& pdf) {
-    const CommandRun r = runCommand("pdfinfo '" + pdf.string() + "'");
+    const testing_process::Result r = runShellCommand("pdfinfo '" + pdf.string() + "'");
     const auto at = r.out.find("Pages:");
     return at == std::string::npos ? -1 : std::stoi(r.out.substr(at + 6));
 }
@@ -127,8 +114,8 @@ TEST_F(ReportFromRunFolder, HasItsPagesAndTheKeyNumbersOfTheSummary) {
     EXPECT_TRUE(contains(text, fixed(hubFl / 1000.0, 2) + " kN")) << "static FL hub force " << fixed(hubFl / 1000.0, 2);
 
     // The vehicle file's hash as coreutils computes it, on the title page.
-    const CommandRun sha = runCommand("sha256sum '" + kVehicle + "'");
-    ASSERT_EQ(sha.exitCode, 0) << sha.out;
+    const testing_process::Result sha = runShellCommand("sha256sum '" + kVehicle + "'");
+    ASSERT_EQ(sha.code, 0) << sha.out;
     EXPECT_TRUE(contains(pdfText(pdf, 1), sha.out.substr(0, 64))) << sha.out;
 
     // Each page in its place; the steps that did not run say so.
@@ -376,18 +363,18 @@ TEST_F(ReportFromRunFolder, AFolderWithoutRunJsonIsAnInputErrorAndWritesNoPdf) {
         EXPECT_TRUE(contains(e.what(), "run.json")) << e.what();
     }
     EXPECT_FALSE(fs::exists(empty / "report.pdf"));
-    const CommandRun r = runCommand(std::string("'") + FORKBENCH_EXECUTABLE + "' report --from '" + empty.string() +
+    const testing_process::Result r = runShellCommand(std::string("'") + FORKBENCH_EXECUTABLE + "' report --from '" + empty.string() +
                                     "' --out '" + (empty / "r.pdf").string() + "'");
-    EXPECT_EQ(r.exitCode, 2) << r.out;
+    EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_TRUE(contains(r.out, "run.json")) << r.out;
 }
 
 TEST(RunCommand, AMissingInputIsExitCode2NamingTheFileAndTheWorkingDirectory) {
     const fs::path out = fs::path(testing_scratch::scratchDir("run_missing_input"));
     fs::remove_all(out);
-    const CommandRun r = runCommand("cd '" + fs::temp_directory_path().string() + "' && '" + FORKBENCH_EXECUTABLE +
+    const testing_process::Result r = runShellCommand("cd '" + fs::temp_directory_path().string() + "' && '" + FORKBENCH_EXECUTABLE +
                                     "' run --out '" + out.string() + "'");
-    EXPECT_EQ(r.exitCode, 2) << r.out;
+    EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_TRUE(contains(r.out, "data/vehicles/traigo80/vehicle.json")) << r.out;
     EXPECT_TRUE(contains(r.out, "working directory")) << r.out;
     EXPECT_FALSE(fs::exists(out / "run.json"));

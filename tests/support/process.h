@@ -7,6 +7,7 @@
 
 #include "tests/support/file_text.h"
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,18 @@ struct Result {
     int code = -1;
     std::string out, err;
 };
+
+/// Runs a shell command; stdout and stderr together in `out`.
+inline Result runShellCommand(const std::string& command) {
+    Result r;
+    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+    if (!pipe) return r;
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.out.append(buffer, n);
+    const int status = ::pclose(pipe);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
 
 inline Result runForkbench(const std::vector<std::string>& args, const std::string& scratch) {
     const pid_t pid = spawnForkbench(args, scratch + ".out", scratch + ".err");
