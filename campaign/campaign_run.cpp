@@ -3,6 +3,7 @@
 #include "campaign/campaign_case.h"
 #include "campaign/campaign_plan.h"
 #include "campaign/case_results.h"
+#include "campaign/mpi_scheduler.h"
 #include "campaign/sensitivity_output.h"
 #include "common/errors.h"
 #include "common/file_output.h"
@@ -55,6 +56,22 @@ nlohmann::json rowJson(const CampaignCase& c, const PreparedCase& p, const CaseR
             {"input_fingerprint", p.inputFingerprint},
             {"results", results},
             {"message", row.message}};
+}
+
+/// A row as one worker rank sends it to rank 0 (mpi_scheduler.h).
+std::string rowMessage(const CaseRow& row) {
+    return nlohmann::json{{"status", row.status}, {"results", row.results}, {"message", row.message}, {"wall_s", row.wall_s}}
+        .dump();
+}
+
+CaseRow rowFromMessage(const std::string& text) {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    CaseRow row;
+    row.status = j.at("status").get<std::string>();
+    row.results = j.at("results").get<std::vector<std::string>>();
+    row.message = j.at("message").get<std::string>();
+    row.wall_s = j.at("wall_s").get<double>();
+    return row;
 }
 
 /// A finished row of an earlier run with the same inputs, if result.json holds one.
@@ -142,19 +159,14 @@ std::vector<std::vector<double>> outputValues(const std::vector<CaseRow>& rows) 
     return out;
 }
 
-}  // namespace
-
-CampaignSummary runCampaign(const CampaignOptions& o) {
-    const Stopwatch clock;
+/// Rank 0's part (the whole campaign without MPI): the output folder, the cases run here or
+/// handed to the worker ranks, the table. `workersReleased` turns true once the workers have
+/// been told to stop.
+CampaignSummary runOnRankZero(const CampaignOptions& o, const CampaignPlan& plan, const std::vector<CheckedCase>& checked,
+                              const MpiSession* mpi, const Stopwatch& clock, bool& workersReleased) {
     auto say = [&](const std::string& m) {
         if (o.progress) o.progress(m);
     };
-    if (o.jobs < 1) throw InputError("--jobs: " + std::to_string(o.jobs) + " must be at least 1");
-    const CampaignPlan plan = readCampaignPlan(o.planFile);
-    // Every case is built before anything runs: a bad override is a bad plan, found now.
-    std::vector<CheckedCase> checked;
-    for (const CampaignCase& c : plan.cases) checked.push_back(checkCase(c, plan.file));
-
     const OutputFolderLock lock(o.outFolder, "campaign");
     // A resume keeps the case folders; the table and the timing are always made anew.
     removeEarlierResults(o.outFolder, {"campaign.csv", "timing.json", "sensitivity.json", "sensitivity.pdf"});
@@ -177,19 +189,33 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
     say(o.planFile + " (" + (plan.method == "cases" ? std::string("a list of cases") : plan.method + " design") + "): " +
         std::to_string(plan.cases.size()) + " cases" +
         (summary.resumed ? ", " + std::to_string(summary.resumed) + " finished earlier" : "") + ", " +
-        std::to_string(toRun.size()) + " to simulate on " + std::to_string(o.jobs) + " jobs");
+        std::to_string(toRun.size()) + " to simulate on " +
+        (mpi && mpi->size() > 1 ? std::to_string(mpi->size() - 1) + " MPI worker ranks of " : std::string()) +
+        std::to_string(o.jobs) + " jobs");
     std::mutex mutex;
     std::size_t done = 0;
-    parallelFor(toRun.size(), o.jobs, [&](std::size_t k) {
-        const std::size_t i = toRun[k];
-        const CampaignCase& c = plan.cases[i];
-        rows[i] = runCase(c, plan.file, (fs::path(o.outFolder) / "cases" / c.id).string());
-        std::lock_guard<std::mutex> guard(mutex);
+    auto report = [&](std::size_t i) {
         ++done;
-        say("case " + c.id + " (" + std::to_string(done) + "/" + std::to_string(toRun.size()) + "): " + rows[i].status +
+        say("case " + plan.cases[i].id + " (" + std::to_string(done) + "/" + std::to_string(toRun.size()) + "): " +
+            rows[i].status +
             (rows[i].status == "ok" ? ", pk1 " + rows[i].results[0] + " m/s^2" : ": " + rows[i].message) + ", " +
             formatFixed(rows[i].wall_s, 1) + " s");
-    });
+    };
+    if (mpi && mpi->size() > 1) {
+        scheduleCases(*mpi, toRun, o.jobs, [&](std::size_t i, const std::string& row) {
+            rows.at(i) = rowFromMessage(row);
+            report(i);
+        });
+        workersReleased = true;
+    } else {
+        parallelFor(toRun.size(), o.jobs, [&](std::size_t k) {
+            const std::size_t i = toRun[k];
+            const CampaignCase& c = plan.cases[i];
+            rows[i] = runCase(c, plan.file, (fs::path(o.outFolder) / "cases" / c.id).string());
+            std::lock_guard<std::mutex> guard(mutex);
+            report(i);
+        });
+    }
     for (const CaseRow& r : rows) summary.failed += r.status != "ok";
     writeFileAtomically((fs::path(o.outFolder) / "campaign.csv").string(), tableText(plan, checked, rows));
     if (plan.method == "saltelli") {
@@ -203,6 +229,44 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
     writeJsonFile((fs::path(o.outFolder) / "timing.json").string(),
                   {{"wall_time_s", summary.wallTime_s}, {"cases_wall_time_s", cases}, {"jobs", o.jobs}});
     return summary;
+}
+
+}  // namespace
+
+CampaignSummary runCampaign(const CampaignOptions& o) {
+    const Stopwatch clock;
+    std::optional<MpiSession> mpi;
+    if (launchedUnderMpi()) mpi.emplace();
+    if (o.jobs < 1) throw InputError("--jobs: " + std::to_string(o.jobs) + " must be at least 1");
+    const CampaignPlan plan = readCampaignPlan(o.planFile);
+    // Every case is built before anything runs: a bad override is a bad plan, found now.
+    std::vector<CheckedCase> checked;
+    for (const CampaignCase& c : plan.cases) checked.push_back(checkCase(c, plan.file));
+
+    if (mpi && mpi->rank() > 0) {  // a worker rank: simulate what rank 0 hands out, nothing else
+        workOnCases(*mpi, o.jobs, [&](std::size_t i) {
+            const CampaignCase& c = plan.cases.at(i);
+            try {
+                return rowMessage(runCase(c, plan.file, (fs::path(o.outFolder) / "cases" / c.id).string()));
+            } catch (const std::exception& e) {  // the case folder could not be written
+                CaseRow failed;
+                failed.message = e.what();
+                return rowMessage(failed);
+            }
+        });
+        CampaignSummary worker;
+        worker.workerRank = true;
+        return worker;
+    }
+    bool workersReleased = false;
+    try {
+        return runOnRankZero(o, plan, checked, mpi ? &*mpi : nullptr, clock, workersReleased);
+    } catch (...) {
+        // The workers wait for rank 0: tell every one of their threads to stop before failing.
+        if (mpi && mpi->size() > 1 && !workersReleased)
+            scheduleCases(*mpi, {}, o.jobs, [](std::size_t, const std::string&) {});
+        throw;
+    }
 }
 
 }  // namespace forkbench

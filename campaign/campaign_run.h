@@ -12,6 +12,9 @@
 ///                               case.json (the case's inputs), result.json (its row, written
 ///                               last: a case with one is finished)
 ///
+/// Under `mpirun -np N` (N > 1) rank 0 hands the cases out to the other ranks
+/// (mpi_scheduler.h), which simulate them on --jobs threads each; the table is the same.
+///
 /// A case that fails (a diverged run, a vehicle the bench cannot build) is a row with its
 /// error, never a lost campaign. --resume keeps every finished case whose inputs are
 /// unchanged and simulates the rest; the table is rewritten whole at the end, the same
@@ -33,6 +36,7 @@ struct CampaignOptions {
 struct CampaignSummary {
     std::size_t cases = 0, failed = 0, resumed = 0;
     double wallTime_s = 0;
+    bool workerRank = false;  ///< an MPI rank above 0: it simulated, rank 0 wrote the results
 };
 
 /// @throws InputError for a bad plan, before anything is written (exit 2).

@@ -321,9 +321,9 @@ double drawRecordTable(PdfDocument& doc, const json& cal, double top) {
         rows.push_back(relativeRow(half == std::string("fit") ? fit : heldout, member(record, half)));
     }
     const double bottom = doc.table(PageLayout::left, top - 8,
-                                    {{"channel", 18, 0}, {"half", 29, 0}, {"meas. RMS", 20, 1},
-                                     {"initial", 16, 1}, {"calibrated", 19, 1}, {"change", 15, 1},
-                                     {"r initial", 17, 1}, {"r calibrated", 20, 1}, {"high band", 26, 1}},
+                                    {{"channel", 17, 0}, {"half", 32, 0}, {"meas. RMS", 19, 1},
+                                     {"initial", 16, 1}, {"calibrated", 18, 1}, {"change", 14, 1},
+                                     {"r initial", 16, 1}, {"r calibrated", 20, 1}, {"high band", 28, 1}},
                                     rows, 3.8, TextSize::table);
     std::string note = "Low-passed records on the window";
     const json& window = record.contains("window_s") ? record["window_s"] : json();

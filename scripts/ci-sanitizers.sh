@@ -30,7 +30,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 start=$(date +%s)
-CC=clang CXX=clang++ cmake -S . -B "$build" -DFORKBENCH_SANITIZE=ON -DFORKBENCH_FUZZ=ON
+# Without MPI: OpenMPI's own allocations at exit are not ours to check (the MPI test skips).
+CC=clang CXX=clang++ cmake -S . -B "$build" -DFORKBENCH_SANITIZE=ON -DFORKBENCH_FUZZ=ON -DFORKBENCH_MPI=OFF
 cmake --build "$build" -j2
 built=$(date +%s)
 

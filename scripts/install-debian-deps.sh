@@ -9,6 +9,7 @@ packages=(
   libplplot-dev plplot-driver-cairo libcairo2-dev libssl-dev
   libgtest-dev libbenchmark-dev poppler-utils libceres-dev libvalijson-dev
   libblas3 liblapack3
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -180,3 +180,41 @@ TEST_F(CampaignCommand, ASaltelliDesignGivesSobolIndicesAndAParameterThatCannotA
     for (const char* word : {"Sobol indices", "pk1_mps2", "hub_del_m5_N", "contact.rear.obstacle.stiffness", "page 2 / 2"})
         EXPECT_NE(text.out.find(word), std::string::npos) << word;
 }
+
+TEST_F(CampaignCommand, UnderMpirunTheRanksShareTheCasesAndTheTableIsTheSame) {
+#ifndef FORKBENCH_WITH_MPI
+    GTEST_SKIP() << "this forkbench is built without MPI (FORKBENCH_MPI=OFF or no MPI found)";
+#else
+    // Five cases of different cost (speeds) over rank 0 and two worker ranks with two
+    // threads each, against the plain threaded run: the same table, every case once.
+    const std::string test = shortTest();
+    std::string cases;
+    for (int k = 0; k < 5; ++k)
+        cases += (k ? "," : "") + aCase("v" + std::to_string(k), R"(, "overrides": {"speed_kmh": )" + std::to_string(9 + k) + "}", test);
+    const std::string p = plan(cases);
+    const auto threads = run({"campaign", "--plan", p, "--out", (dir / "threads").string(), "--jobs", "2"}, "threads");
+    ASSERT_EQ(threads.code, 0) << threads.err;
+    const std::string mpirun = std::string(FORKBENCH_MPIEXEC) + " -np 3 --oversubscribe --allow-run-as-root '" +
+                               FORKBENCH_EXECUTABLE + "' campaign --plan '" + p + "' --out '" + (dir / "mpi").string() +
+                               "' --jobs 2";
+    const testing_process::Result r = testing_process::runShellCommand(mpirun);
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("on 2 MPI worker ranks of 2 jobs"), std::string::npos) << r.out;
+    // One summary line: only rank 0 reports.
+    std::size_t lines = 0;
+    for (std::size_t at = r.out.find("campaign: 5 cases"); at != std::string::npos; at = r.out.find("campaign: 5 cases", at + 1))
+        ++lines;
+    EXPECT_EQ(lines, 1u) << r.out;
+    EXPECT_EQ(testing_files::readFileText((dir / "mpi" / "campaign.csv").string()),
+              testing_files::readFileText((dir / "threads" / "campaign.csv").string()));
+    for (int k = 0; k < 5; ++k) EXPECT_TRUE(fs::exists(dir / "mpi" / "cases" / ("v" + std::to_string(k)) / "result.json"));
+    // A bad plan under mpirun: every rank refuses it, nothing is written, the job fails.
+    const std::string bad = (dir / "bad.json").string();
+    writeFileAtomically(bad, "{\"cases\": []}");
+    const testing_process::Result refused = testing_process::runShellCommand(
+        std::string(FORKBENCH_MPIEXEC) + " -np 2 --oversubscribe --allow-run-as-root '" + FORKBENCH_EXECUTABLE +
+        "' campaign --plan '" + bad + "' --out '" + (dir / "bad").string() + "'");
+    EXPECT_NE(refused.code, 0);
+    EXPECT_FALSE(fs::exists(dir / "bad" / "campaign.csv"));
+#endif
+}
