@@ -34,7 +34,7 @@ Estimate estimate(const std::vector<const Block*>& blocks, std::size_t p) {
     for (std::size_t i = 0; i < p; ++i) {
         double s = 0, st = 0;
         for (const Block* k : blocks) {
-            s += k->b * (k->ab[i] - k->a);
+            s += (k->b - mean) * (k->ab[i] - k->a);
             st += (k->a - k->ab[i]) * (k->a - k->ab[i]);
         }
         e.first.push_back(variance > 0 ? s / n / variance : NAN);

@@ -12,7 +12,11 @@
 ///
 /// Estimators (Saltelli et al. 2010, Table 2, rows b and f), V the variance of f over the
 /// 2N points of A and B:
-///   first order  S_i  = (1/N) sum_j f(B)_j (f(A_B^i)_j - f(A)_j) / V     (Saltelli 2010)
+///   first order  S_i  = (1/N) sum_j (f(B)_j - m) (f(A_B^i)_j - f(A)_j) / V   (Saltelli 2010)
+/// with m the mean of f over A and B: subtracting a constant leaves the estimator's
+/// expectation as it is (the differences average to zero) but removes the noise that a large
+/// mean (pk1 about 30 m/s^2 against a spread of a few) multiplies into it; without it, 16
+/// base samples gave first-order indices of -2.5 and +4.3 where indices lie in [0, 1].
 ///   total        ST_i = (1/2N) sum_j (f(A)_j - f(A_B^i)_j)^2 / V         (Jansen 1999)
 /// The 95 % intervals are bootstrap percentiles: the base samples j resampled with
 /// replacement (each resample keeps a sample's p + 2 runs together), the indices estimated

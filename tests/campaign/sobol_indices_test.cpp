@@ -92,3 +92,19 @@ TEST(SobolIndices, AFailedRunDropsItsWholeBlockAndBadInputIsRefused) {
     EXPECT_THROW(estimateSobolIndices(std::vector<double>(f.begin(), f.end() - 1), 3, 10, 1), InputError);
     EXPECT_THROW(estimateSobolIndices(std::vector<double>(20, 1.0), 3, 10, 1), InputError);  // no variance
 }
+
+TEST(SobolIndices, AnOffsetOfTheOutputChangesNoIndex) {
+    // Indices are shares of the variance: f + 1000 (a pk1 of 30 m/s^2 varying by a few is
+    // such a case) must give the indices of f, which the centred first-order estimator does.
+    std::vector<double> f, shifted;
+    for (const auto& u : saltelliDesign(3, 128)) {
+        f.push_back(ishigami(u));
+        shifted.push_back(ishigami(u) + 1000.0);
+    }
+    const SobolIndices a = estimateSobolIndices(f, 3, 100, 5), b = estimateSobolIndices(shifted, 3, 100, 5);
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_NEAR(a.first[i].value, b.first[i].value, 1e-6);
+        EXPECT_NEAR(a.total[i].value, b.total[i].value, 1e-6);
+        EXPECT_NEAR(a.first[i].upper, b.first[i].upper, 1e-6);
+    }
+}
