@@ -27,6 +27,7 @@ add_library(forkbench_calibration
   calibration_result.cpp
   calibration_run.cpp
   calibration_output.cpp
+  record_high_band.cpp
   record_objective.cpp
   heldout_record.cpp
   record_calibration.cpp

@@ -90,26 +90,26 @@ nlohmann::json heldoutRecordJson(const HeldoutRecordCheck& c, const RecordTarget
                             {"heldout", half(c.heldoutInitial, c.heldoutCalibrated, t.heldoutRms[k])}});
     }
     nlohmann::json highBand = nlohmann::json::array();
-    for (std::size_t k = 0; k < t.highBandChannels.size(); ++k) {
+    for (std::size_t k = 0; k < t.highBand.channels.size(); ++k) {
         auto half = [&](const RecordComparison& a, const RecordComparison& b, double measuredRms) {
             return nlohmann::json{{"measured_envelope_rms_mps2", measuredRms},
                                   {"relative_rms_initial", a.highBandRelativeRms[k]},
                                   {"relative_rms_calibrated", b.highBandRelativeRms[k]}};
         };
-        highBand.push_back({{"channel", t.highBandChannels[k]},
-                            {"fit", half(c.fitInitial, c.fitCalibrated, t.highBandFitRms[k])},
-                            {"heldout", half(c.heldoutInitial, c.heldoutCalibrated, t.highBandHeldoutRms[k])}});
+        highBand.push_back({{"channel", t.highBand.channels[k]},
+                            {"fit", half(c.fitInitial, c.fitCalibrated, t.highBand.fitRms[k])},
+                            {"heldout", half(c.heldoutInitial, c.heldoutCalibrated, t.highBand.heldoutRms[k])}});
     }
     return {{"description", "the channels low-passed at " + formatSignificant(spec.lowpass_hz, 3) +
                                 " Hz (zero-phase Butterworth, single-pass order " + std::to_string(spec.lowpassOrder) +
                                 ") on [t_f + " + formatSignificant(spec.beginAfterFrontImpact_s, 3) + ", t_r + " +
                                 formatSignificant(spec.endAfterRearImpact_s, 3) +
                                 "] s; fit: the odd runs' average, heldout: the even runs'" +
-                                (t.highBandSamples.empty()
+                                (t.highBand.samples.empty()
                                      ? std::string()
                                      : "; high band: the energy envelopes of the octaves from " +
-                                           formatSignificant(t.highBandSplit.split_hz, 3) + " Hz to the rig's " +
-                                           formatSignificant(t.highBandSplit.top_hz, 3) +
+                                           formatSignificant(t.highBand.split.split_hz, 3) + " Hz to the rig's " +
+                                           formatSignificant(t.highBand.split.top_hz, 3) +
                                            " Hz, RMS error over the measured envelope RMS")},
             {"window_s", {t.window_begin_s, t.window_end_s}},
             {"fit_runs", t.fitRuns},

@@ -115,9 +115,9 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
     say("Levenberg-Marquardt on the record objective: " + std::to_string(n) + " parameters, " +
         std::to_string(lsq.residualCount) + " residuals (" + std::to_string(targets->channels.size()) + " channels x " +
         std::to_string(targets->samples.size()) + " samples, " +
-        std::to_string(targets->highBandChannels.size()) + " channels x " +
-        std::to_string(highBandEdges(targets->highBandSplit).size() * !targets->highBandSamples.empty()) + " octaves x " +
-        std::to_string(targets->highBandSamples.size()) + " envelope samples + 4 features), at most " +
+        std::to_string(targets->highBand.channels.size()) + " channels x " +
+        std::to_string(highBandEdges(targets->highBand.split).size() * !targets->highBand.samples.empty()) + " octaves x " +
+        std::to_string(targets->highBand.samples.size()) + " envelope samples + 4 features), at most " +
         std::to_string(st.maxIterations) + " iterations of " + std::to_string(n) +
         " parallel finite-difference runs, " + std::to_string(o.jobs) + " jobs");
     const LeastSquaresOutcome solved = solveLeastSquares(lsq, st);

@@ -34,61 +34,7 @@ double rmsOf(const std::vector<double>& v) {
     return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
 }
 
-/// The named channels of `h` only (the band split filters every channel it is given).
-TimeHistory onlyChannels(const TimeHistory& h, const std::vector<std::string>& names) {
-    TimeHistory out;
-    out.time_s = h.time_s;
-    for (const std::string& n : names) out.channels.push_back(h.get(n));
-    return out;
-}
-
-/// Channel, band, sample: the split's envelopes at `samples`.
-std::vector<std::vector<std::vector<double>>> envelopesAt(const BandSplit& split, const std::vector<std::string>& channels,
-                                                          const std::vector<std::size_t>& samples) {
-    std::vector<std::vector<std::vector<double>>> out(channels.size());
-    for (std::size_t c = 0; c < channels.size(); ++c)
-        for (const TimeHistory& band : split.envelopes) {
-            const std::vector<double>& e = band.get(channels[c]).values;
-            std::vector<double> picked;
-            picked.reserve(samples.size());
-            for (std::size_t k : samples) picked.push_back(e[k]);
-            out[c].push_back(std::move(picked));
-        }
-    return out;
-}
-
-/// sqrt(mean_k sum_b e^2) of one channel's envelopes.
-double envelopeRms(const std::vector<std::vector<double>>& bands) {
-    double s = 0;
-    std::size_t n = 0;
-    for (const auto& b : bands) {
-        for (double x : b) s += x * x;
-        n = b.size();
-    }
-    return n ? std::sqrt(s / static_cast<double>(n)) : 0.0;
-}
-
-std::vector<std::vector<std::vector<double>>> envelopesOfRuns(const RecordTargets& t,
-                                                              const std::vector<const TimeHistory*>& runs) {
-    std::vector<TimeHistory> selected;
-    for (const TimeHistory* r : runs) selected.push_back(onlyChannels(*r, t.highBandChannels));
-    std::vector<const TimeHistory*> pointers;
-    for (const TimeHistory& r : selected) pointers.push_back(&r);
-    return envelopesAt(splitBands(pointers, t.highBandSplit), t.highBandChannels, t.highBandSamples);
-}
-
 }  // namespace
-
-std::vector<std::vector<std::vector<double>>> highBandEnvelopes(const RecordTargets& t, const TimeHistory& record) {
-    if (t.highBandSamples.empty()) return {};
-    if (record.sampleCount() <= t.highBandSamples.back()) {
-        std::ostringstream msg;
-        msg << "record objective: the record has " << record.sampleCount() << " samples, the high band's window needs "
-            << t.highBandSamples.back() + 1;
-        throw ComputationError(msg.str());
-    }
-    return envelopesOfRuns(t, {&record});
-}
 
 RecordFeatures calcRecordFeatures(const TimeHistory& record, const TestDefinition& test, double wheelbase_m) {
     RecordFeatures f;
@@ -181,46 +127,8 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
         if (!(t.fitRms[c] > 0))
             throw InputError(test.folder + ": the record objective's channel \"" + t.channels[c] +
                              "\" is zero throughout the window");
-    if (spec.highBandWeight > 0) {
-        t.highBandSplit = rigBandSplit(test.lowpass_hz, t.windows.frontImpact_s);
-        t.highBandSplit.split_hz = spec.highBandSplit_hz;
-        if (!(test.lowpass_hz > 2 * spec.highBandSplit_hz))
-            throw InputError(test.folder + ": the record objective's high band starts at " +
-                             formatSignificant(spec.highBandSplit_hz, 3) + " Hz (calibration spec record.high_band_split_hz), "
-                             "the rig's low-pass at " + formatSignificant(test.lowpass_hz, 3) +
-                             " Hz leaves less than an octave above it; set high_band_weight 0 for this rig");
-        const std::size_t hbStride =
-            std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(spec.highBandStep_s / step)));
-        for (std::size_t k = first; k < avg.sampleCount() && avg.time_s[k] <= t.window_end_s + 1e-6 * step; k += hbStride)
-            t.highBandSamples.push_back(k);
-        // Each record channel, and with spec.highBandForeAft its sensor's fore-aft channel
-        // where the dataset has it, scaled by the record channel's RMS.
-        for (std::size_t c = 0; c < t.channels.size(); ++c) {
-            t.highBandChannels.push_back(t.channels[c]);
-            t.highBandScaleChannel.push_back(c);
-        }
-        if (spec.highBandForeAft)
-            for (std::size_t c = 0; c < t.channels.size(); ++c) {
-                const std::string& name = t.channels[c];
-                if (name.size() < 3 || name.compare(name.size() - 3, 3, "_az") != 0) continue;
-                const std::string foreAft = name.substr(0, name.size() - 3) + "_ax";
-                if (!avg.find(foreAft)) continue;
-                if (std::find(t.highBandChannels.begin(), t.highBandChannels.end(), foreAft) != t.highBandChannels.end())
-                    continue;
-                t.highBandChannels.push_back(foreAft);
-                t.highBandScaleChannel.push_back(c);
-            }
-        t.highBandFit = envelopesOfRuns(t, split.odd);
-        t.highBandHeldout = envelopesOfRuns(t, split.even);
-        for (std::size_t c = 0; c < t.highBandChannels.size(); ++c) {
-            t.highBandFitRms.push_back(envelopeRms(t.highBandFit[c]));
-            t.highBandHeldoutRms.push_back(envelopeRms(t.highBandHeldout[c]));
-            if (!(t.highBandFitRms[c] > 0))
-                throw InputError(test.folder + ": the record objective's channel \"" + t.highBandChannels[c] +
-                                 "\" has no energy above " + formatSignificant(spec.highBandSplit_hz, 3) +
-                                 " Hz over the window (above its approach's noise floor); set high_band_weight 0");
-        }
-    }
+    t.highBand = makeRecordHighBand(split, test, t.channels, spec, t.windows.frontImpact_s, t.window_begin_s,
+                                    t.window_end_s);
     t.fitRuns = static_cast<int>(split.odd.size());
     t.heldoutRuns = static_cast<int>(split.even.size());
     t.fitFeatures = calcRecordFeatures(split.fitAverage, test, wheelbase_m);
@@ -251,26 +159,7 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
             t.noise.push_back(meanAndStdDev(v).second / std::sqrt(n) * correlationInflation * scale);
         }
     }
-    if (!t.highBandSamples.empty()) {
-        // The envelopes are smoothed over the split's smoothing span: samples closer than it
-        // are not independent.
-        const double hbInflation =
-            std::sqrt(std::max(1.0, t.highBandSplit.smoothing_s / (static_cast<double>(t.highBandSamples.size() > 1
-                                                                       ? t.highBandSamples[1] - t.highBandSamples[0]
-                                                                       : 1) * step)));
-        std::vector<std::vector<std::vector<std::vector<double>>>> perRunEnvelopes;  // run, channel, band, sample
-        for (const TimeHistory* r : split.odd) perRunEnvelopes.push_back(envelopesOfRuns(t, {r}));
-        const double Kh = static_cast<double>(t.highBandSamples.size());
-        for (std::size_t c = 0; c < t.highBandChannels.size(); ++c) {
-            const double scale = spec.highBandWeight / (t.fitRms[t.highBandScaleChannel[c]] * std::sqrt(Kh * C));
-            for (std::size_t b = 0; b < t.highBandFit[c].size(); ++b)
-                for (std::size_t k = 0; k < t.highBandSamples.size(); ++k) {
-                    std::vector<double> v;
-                    for (const auto& run : perRunEnvelopes) v.push_back(run[c][b][k]);
-                    t.noise.push_back(meanAndStdDev(v).second / std::sqrt(n) * hbInflation * scale);
-                }
-        }
-    }
+    appendHighBandNoise(t.noise, t.highBand, split, t.fitRms, spec.highBandWeight);
     std::vector<double> pk1, pk2, pitch, bounce;
     int missing = 0;
     for (const TimeHistory* r : split.odd) {
@@ -298,16 +187,8 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
 
 double robustFeatureResidual(double e) { return std::copysign(std::sqrt(std::log1p(e * e)), e); }
 
-namespace {
-std::size_t highBandResidualCount(const RecordTargets& t) {
-    std::size_t n = 0;
-    for (const auto& bands : t.highBandFit) n += bands.size() * t.highBandSamples.size();
-    return n;
-}
-}  // namespace
-
 std::size_t recordResidualCount(const RecordTargets& t) {
-    return t.channels.size() * t.samples.size() + highBandResidualCount(t) + 4;
+    return t.channels.size() * t.samples.size() + t.highBand.residualCount() + 4;
 }
 
 std::vector<double> recordResiduals(const RecordTargets& t, const RecordObjectiveSpec& spec,
@@ -321,16 +202,7 @@ std::vector<double> recordResiduals(const RecordTargets& t, const RecordObjectiv
         const double scale = spec.recordWeight / (t.fitRms[c] * std::sqrt(K * C));
         for (std::size_t k = 0; k < t.samples.size(); ++k) r.push_back((s[c][k] - t.fit[c][k]) * scale);
     }
-    if (!t.highBandSamples.empty()) {
-        const auto e = highBandEnvelopes(t, simulated);
-        const double Kh = static_cast<double>(t.highBandSamples.size());
-        for (std::size_t c = 0; c < t.highBandChannels.size(); ++c) {
-            const double scale = spec.highBandWeight / (t.fitRms[t.highBandScaleChannel[c]] * std::sqrt(Kh * C));
-            for (std::size_t b = 0; b < t.highBandFit[c].size(); ++b)
-                for (std::size_t k = 0; k < t.highBandSamples.size(); ++k)
-                    r.push_back((e[c][b][k] - t.highBandFit[c][b][k]) * scale);
-        }
-    }
+    appendHighBandResiduals(r, t.highBand, simulated, t.fitRms, spec.highBandWeight);
     const RecordFeatures& m = t.fitFeatures;
     const double wf = t.featureWeight;
     r.push_back(wf * robustFeatureResidual(relativeError_pct(f.pk1_mps2, m.pk1_mps2) / spec.pk1Tolerance_pct));
@@ -377,8 +249,8 @@ std::vector<double> recordUncertainty(const RecordTargets& t, const std::vector<
     }
     // Each channel's band of the high band as one block, like a channel of the record.
     std::size_t at = t.channels.size() * K;
-    const std::size_t Kh = t.highBandSamples.size();
-    for (const auto& bands : t.highBandFit)
+    const std::size_t Kh = t.highBand.samples.size();
+    for (const auto& bands : t.highBand.fit)
         for (std::size_t b = 0; b < bands.size(); ++b, at += Kh) {
             double ss = 0;
             for (std::size_t k = 0; k < Kh; ++k) ss += r[at + k] * r[at + k];
@@ -417,20 +289,9 @@ RecordComparison compareRecord(const RecordTargets& t, const RecordObjectiveSpec
         out.correlation.push_back(ss > 0 && mmx > 0 ? sm / std::sqrt(ss * mmx) : 0.0);
         out.relativeMeanSquare += (rms / mRms[c]) * (rms / mRms[c]) / static_cast<double>(t.channels.size());
     }
-    if (!t.highBandSamples.empty()) {
-        const auto e = highBandEnvelopes(t, simulated);
-        const auto& em = heldout ? t.highBandHeldout : t.highBandFit;
-        const auto& emRms = heldout ? t.highBandHeldoutRms : t.highBandFitRms;
-        for (std::size_t c = 0; c < t.highBandChannels.size(); ++c) {
-            double se = 0;
-            for (std::size_t b = 0; b < e[c].size(); ++b)
-                for (std::size_t k = 0; k < t.highBandSamples.size(); ++k)
-                    se += (e[c][b][k] - em[c][b][k]) * (e[c][b][k] - em[c][b][k]);
-            const double relative = std::sqrt(se / static_cast<double>(t.highBandSamples.size())) / emRms[c];
-            out.highBandRelativeRms.push_back(relative);
-            out.highBandRelativeMeanSquare += relative * relative / static_cast<double>(t.highBandChannels.size());
-        }
-    }
+    out.highBandRelativeRms = highBandRelativeRms(t.highBand, simulated, heldout);
+    for (double x : out.highBandRelativeRms)
+        out.highBandRelativeMeanSquare += x * x / static_cast<double>(out.highBandRelativeRms.size());
     out.features = f;
     out.pk1Error_pct = relativeError_pct(f.pk1_mps2, mf.pk1_mps2);
     out.pk2Error_pct = relativeError_pct(f.pk2_mps2, mf.pk2_mps2);

@@ -50,7 +50,7 @@
 /// are not independent; per feature the standard deviation of the feature over the odd runs,
 /// over sqrt(N).
 #include "calibration/calibration_spec.h"
-#include "measurement/band_split_residual.h"
+#include "calibration/record_high_band.h"
 #include "measurement/features.h"
 #include "measurement/measured_dataset.h"
 #include "measurement/run_split.h"
@@ -85,16 +85,7 @@ struct RecordTargets {
     std::vector<std::vector<double>> fit;        ///< per channel: filtered odd-run average at `samples`
     std::vector<std::vector<double>> heldout;    ///< per channel: filtered even-run average
     std::vector<double> fitRms, heldoutRms;      ///< per channel RMS of the above [m/s^2]
-    /// The high-band block (empty when spec.highBandWeight is 0): its split, the record
-    /// samples it compares, per channel, band and sample the envelopes of each half, and per
-    /// channel their RMS (over the samples, summed over the bands) [m/s^2], which the
-    /// comparisons' relative high-band error divides by.
-    BandSplitSettings highBandSplit;
-    std::vector<std::string> highBandChannels;       ///< the record channels, then fore-aft ones
-    std::vector<std::size_t> highBandScaleChannel;   ///< per high-band channel: the record channel whose RMS scales it
-    std::vector<std::size_t> highBandSamples;
-    std::vector<std::vector<std::vector<double>>> highBandFit, highBandHeldout;
-    std::vector<double> highBandFitRms, highBandHeldoutRms;
+    RecordHighBand highBand;                     ///< empty when spec.highBandWeight is 0
     RecordFeatures fitFeatures, heldoutFeatures;
     std::vector<double> noise;                   ///< per residual, in residual units
     double independentSamples = 0;               ///< N = 2 f_c T C
@@ -146,9 +137,6 @@ struct RecordComparison {
 /// @param heldout  compare with the even runs (else the odd runs)
 RecordComparison compareRecord(const RecordTargets& targets, const RecordObjectiveSpec& spec,
                                const TimeHistory& simulated, const RecordFeatures& features, bool heldout);
-
-/// The simulated channels' high-band envelopes at highBandSamples: channel, band, sample.
-std::vector<std::vector<std::vector<double>>> highBandEnvelopes(const RecordTargets& targets, const TimeHistory& record);
 
 /// The simulated channels conditioned as the targets (low-passed, at `samples`), per channel.
 std::vector<std::vector<double>> conditionRecord(const RecordTargets& targets, const RecordObjectiveSpec& spec,

@@ -60,19 +60,19 @@ TEST_F(RecordObjective, WindowAndSamplingFollowTheSpec) {
     EXPECT_EQ(t.samples.size(), static_cast<std::size_t>(std::floor((t.window_end_s - t.window_begin_s) / 0.005 + 1e-9)) + 1);
     // The high band: octaves from 40 Hz while an edge is at most half the rig's 400 Hz
     // low-pass (40-80, 80-160, 160-400 Hz), every 10 ms on the same window.
-    ASSERT_EQ(highBandEdges(t.highBandSplit), (std::vector<double>{40, 80, 160}));
-    EXPECT_EQ(t.highBandSamples.front(), t.samples.front());
-    EXPECT_EQ(t.highBandSamples[1] - t.highBandSamples[0], 20u);
-    EXPECT_EQ(t.highBandChannels, t.channels);
-    EXPECT_EQ(recordResidualCount(t), 3 * t.samples.size() + 3 * 3 * t.highBandSamples.size() + 4);
+    ASSERT_EQ(highBandEdges(t.highBand.split), (std::vector<double>{40, 80, 160}));
+    EXPECT_EQ(t.highBand.samples.front(), t.samples.front());
+    EXPECT_EQ(t.highBand.samples[1] - t.highBand.samples[0], 20u);
+    EXPECT_EQ(t.highBand.channels, t.channels);
+    EXPECT_EQ(recordResidualCount(t), 3 * t.samples.size() + 3 * 3 * t.highBand.samples.size() + 4);
     // With the fore-aft channels: the record's, then the same sensors' _ax, each scaled by
     // its sensor's record channel.
     RecordObjectiveSpec foreAft;
     foreAft.highBandForeAft = true;
     const RecordTargets f = makeRecordTargets(*dataset, *split, kWheelbase_m, foreAft);
-    EXPECT_EQ(f.highBandChannels, (std::vector<std::string>{"FL_az", "RL_az", "CH_az", "FL_ax", "RL_ax", "CH_ax"}));
-    EXPECT_EQ(f.highBandScaleChannel, (std::vector<std::size_t>{0, 1, 2, 0, 1, 2}));
-    EXPECT_EQ(recordResidualCount(f), 3 * f.samples.size() + 6 * 3 * f.highBandSamples.size() + 4);
+    EXPECT_EQ(f.highBand.channels, (std::vector<std::string>{"FL_az", "RL_az", "CH_az", "FL_ax", "RL_ax", "CH_ax"}));
+    EXPECT_EQ(f.highBand.scaleChannel, (std::vector<std::size_t>{0, 1, 2, 0, 1, 2}));
+    EXPECT_EQ(recordResidualCount(f), 3 * f.samples.size() + 6 * 3 * f.highBand.samples.size() + 4);
     EXPECT_EQ(f.noise.size(), recordResidualCount(f));
     EXPECT_EQ(t.noise.size(), recordResidualCount(t));
     EXPECT_EQ(t.fitRuns, 8);
@@ -119,8 +119,8 @@ TEST_F(RecordObjective, ARecordTenPerCentTooLargeRingsTenPerCentTooMuch) {
     EXPECT_LT(sumSquares(exact, highBandBegin(t), featuresBegin(t)), 1e-20);
     const std::vector<double> r = recordResiduals(t, spec, scaled, t.fitFeatures);
     double expected = 0;
-    for (std::size_t c = 0; c < t.highBandChannels.size(); ++c)
-        expected += std::pow(0.1 * t.highBandFitRms[c] / t.fitRms[t.highBandScaleChannel[c]], 2) / 3.0;
+    for (std::size_t c = 0; c < t.highBand.channels.size(); ++c)
+        expected += std::pow(0.1 * t.highBand.fitRms[c] / t.fitRms[t.highBand.scaleChannel[c]], 2) / 3.0;
     EXPECT_NEAR(sumSquares(r, highBandBegin(t), featuresBegin(t)), expected, 1e-9 * expected);
     EXPECT_LT(expected, 1e-3 * 0.01);  // the ringing is a small part of the record
     EXPECT_NEAR(sumSquares(r, 0, highBandBegin(t)), 0.01, 1e-9);
@@ -190,7 +190,7 @@ TEST_F(RecordObjective, AConstantMisfitCountsOncePerChannelInTheUncertainty) {
     const std::size_t F = featuresBegin(*targets);
     r[F + 1] = 2.0;  // pk2 misfit
     // The first high-band block (FL_az, 40-80 Hz) as a channel of its own.
-    const std::size_t H = highBandBegin(*targets), Kh = targets->highBandSamples.size();
+    const std::size_t H = highBandBegin(*targets), Kh = targets->highBand.samples.size();
     for (std::size_t k = 0; k < Kh; ++k) r[H + k] = 0.02;
     const std::vector<double> sigma = recordUncertainty(*targets, r);
     EXPECT_NEAR(sigma[0], 0.01 * std::sqrt(static_cast<double>(K)), 1e-9);
