@@ -59,9 +59,16 @@ HeldoutRecordCheck checkHeldoutRecord(const RecordTargets& t, const RecordObject
         highBandWorse = hbAfter > hbBefore;
         highBand = std::string("; high band ") + (highBandWorse ? "WORSE " : "") + formatSignificant(hbBefore, 3) +
                    " -> " + formatSignificant(hbAfter, 3);
+        // A channel whose ringing got worse is named like one whose record did.
+        for (std::size_t k = 0; k < t.highBand.channels.size(); ++k)
+            if (c.heldoutCalibrated.highBandRelativeRms[k] > c.heldoutInitial.highBandRelativeRms[k])
+                worseChannels += std::string(worseChannels.empty() ? "" : ", ") + t.highBand.channels[k] +
+                                 " high band " + formatSignificant(c.heldoutInitial.highBandRelativeRms[k], 3) + " -> " +
+                                 formatSignificant(c.heldoutCalibrated.highBandRelativeRms[k], 3);
     }
-    // Worse overall, on any channel or in the high band: a durability engineer reads every
-    // channel, and the peaks and the hub loads' high-cycle content follow the high band.
+    // Worse overall, on any channel, in the high band or in any channel's high band: a
+    // durability engineer reads every channel, and the peaks and the loads' high-cycle
+    // content follow the high band.
     c.worse = after > before || !worseChannels.empty() || highBandWorse;
     c.verdict = std::string(c.worse ? "WORSE on held-out data" : "better on held-out data") +
                 ": relative RMS residual of the even runs' record " + formatSignificant(before, 3) + " -> " +

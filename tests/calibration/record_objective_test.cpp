@@ -1,5 +1,6 @@
 // The record objective's residuals against hand-made records: the measured fit half itself,
 // the same scaled, and features moved by a known fraction of their tolerance.
+#include "calibration/heldout_record.h"
 #include "calibration/record_objective.h"
 #include "common/errors.h"
 #include "loads/butterworth.h"
@@ -200,4 +201,27 @@ TEST_F(RecordObjective, AConstantMisfitCountsOncePerChannelInTheUncertainty) {
     EXPECT_EQ(sigma[H + Kh], targets->noise[H + Kh]);  // the next band: its scatter
     EXPECT_EQ(sigma[F + 1], 2.0);
     EXPECT_EQ(sigma[F], targets->noise[F]);
+}
+
+TEST_F(RecordObjective, ACalibrationThatRingsMoreOnOneChannelIsWorseOnHeldOutData) {
+    // Two models with the same low-passed record (the held-out average itself); the
+    // "calibrated" one adds a 120 Hz burst on CH_az at the rear impact, far above the 12 Hz
+    // record and inside the high band. Its record is as good, its chassis rings more: the
+    // held-out check must call it worse and name the channel's high band.
+    const RecordObjectiveSpec spec;
+    const TimeHistory& initial = split->heldoutAverage;
+    TimeHistory ringing = initial;
+    const double tr = targets->windows.rearImpact_s;
+    for (Channel& ch : ringing.channels)
+        if (ch.name == "CH_az")
+            for (std::size_t k = 0; k < ringing.sampleCount(); ++k) {
+                const double t = ringing.time_s[k] - tr;
+                if (t > 0) ch.values[k] += 2.0 * std::exp(-t / 0.05) * std::sin(2 * M_PI * 120.0 * t);
+            }
+    const HeldoutRecordCheck c = checkHeldoutRecord(*targets, spec, initial, targets->heldoutFeatures, ringing,
+                                                    targets->heldoutFeatures);
+    EXPECT_TRUE(c.worse) << c.verdict;
+    EXPECT_NE(c.verdict.find("CH_az high band"), std::string::npos) << c.verdict;
+    EXPECT_EQ(c.verdict.find("FL_az high band"), std::string::npos) << c.verdict;
+    EXPECT_LT(c.heldoutCalibrated.rms_mps2[2], 0.05);  // the record itself is (nearly) untouched
 }
