@@ -148,7 +148,15 @@ void appendHighBandNoise(std::vector<double>& noise, const RecordHighBand& h, co
     if (h.empty()) return;
     const double step = split.fitAverage.sampleStep();
     const double spacing_s = static_cast<double>(h.samples.size() > 1 ? h.samples[1] - h.samples[0] : 1) * step;
-    const double inflation = std::sqrt(std::max(1.0, h.split.smoothing_s / spacing_s));
+    // Envelope samples closer than their correlation length are not independent: the
+    // smoothing span plus the band's own, 1 / bandwidth (the power of a band-limited signal
+    // fluctuates no faster than its band is wide).
+    const std::vector<double> edges = highBandEdges(h.split);
+    const double top = h.split.top_hz > 0 ? h.split.top_hz : 0.5 / step;
+    auto inflation = [&](std::size_t b) {
+        const double width_hz = (b + 1 < edges.size() ? edges[b + 1] : top) - edges[b];
+        return std::sqrt(std::max(1.0, (h.split.smoothing_s + 1.0 / width_hz) / spacing_s));
+    };
     std::vector<BandEnvelopes> perRun;
     for (const TimeHistory* r : split.odd) perRun.push_back(envelopesOfRuns(h, {r}));
     const double n = static_cast<double>(split.odd.size());
@@ -158,7 +166,7 @@ void appendHighBandNoise(std::vector<double>& noise, const RecordHighBand& h, co
             for (std::size_t k = 0; k < h.samples.size(); ++k) {
                 std::vector<double> v;
                 for (const BandEnvelopes& run : perRun) v.push_back(run[c][b][k]);
-                noise.push_back(sampleStdDev(v) / std::sqrt(n) * inflation * scale);
+                noise.push_back(sampleStdDev(v) / std::sqrt(n) * inflation(b) * scale);
             }
     }
 }

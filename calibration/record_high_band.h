@@ -45,8 +45,9 @@ void appendHighBandResiduals(std::vector<double>& residuals, const RecordHighBan
                              const std::vector<double>& recordRms, double weight);
 
 /// The noise of those residuals: the odd runs' scatter of each envelope sample over
-/// sqrt(runs), inflated for the envelopes' smoothing (samples closer than it are not
-/// independent), scaled like the residual.
+/// sqrt(runs), inflated by sqrt(L / spacing) for the envelope's correlation length L, the
+/// smoothing span plus 1 / the band's width (samples closer than L are not independent),
+/// scaled like the residual.
 void appendHighBandNoise(std::vector<double>& noise, const RecordHighBand& h, const RunSplit& split,
                          const std::vector<double>& recordRms, double weight);
 

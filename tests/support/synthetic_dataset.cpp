@@ -169,6 +169,13 @@ SyntheticDataset makeSyntheticDataset(const VehicleSpec& base, const TestDefinit
                         {"sensors", sensors},
                         {"runs", o.runs},
                         {"units", "m/s^2"}};
+    // The test's sensor roles, so that a test whose hubs are not FL, FR, RL, RR (a
+    // three-wheeler's single rear "R") keeps them.
+    j["reference_channel"] = test.reference_channel;
+    if (!test.front_sensors.empty()) j["front_sensors"] = test.front_sensors;
+    if (!test.rear_sensors.empty()) j["rear_sensors"] = test.rear_sensors;
+    if (!test.chassis_sensor.empty()) j["chassis_sensor"] = test.chassis_sensor;
+    if (!test.cabin_sensor.empty()) j["cabin_sensor"] = test.cabin_sensor;
     writeJsonFile(out.folder + "/test.json", j);
     return out;
 }
