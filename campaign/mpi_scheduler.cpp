@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
@@ -62,8 +63,16 @@ void scheduleCases(const MpiSession& session, const std::vector<std::size_t>& ca
     std::size_t next = 0;
     long long stopped = 0;
     while (stopped < workerThreads) {
+        // Poll with a pause rather than block in MPI_Probe: OpenMPI's blocking calls spin,
+        // and rank 0, which only schedules, would take a core from the simulating ranks
+        // (measured on 2 cores with 2 workers: 1.44 times one worker's throughput instead
+        // of about 1.9). A millisecond's delay is nothing against a case of about a second.
         MPI_Status status;
-        PMPI_Probe(MPI_ANY_SOURCE, kReadyTag, MPI_COMM_WORLD, &status);
+        for (int ready = 0;;) {
+            PMPI_Iprobe(MPI_ANY_SOURCE, kReadyTag, MPI_COMM_WORLD, &ready, &status);
+            if (ready) break;
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
         int bytes = 0;
         PMPI_Get_count(&status, MPI_CHAR, &bytes);
         std::string message(static_cast<std::size_t>(bytes), '\0');
