@@ -70,10 +70,9 @@ CalibrationProblem::CalibrationProblem(VehicleSpec base, TestDefinition test, Me
     shortTest_.record_length_s = std::min(test_.record_length_s, samples / test_.sample_rate_hz);
 
     const TimeHistory& avg = measured_.average;
-    signalBegin_ = 0;
-    while (signalBegin_ < avg.sampleCount() && avg.time_s[signalBegin_] < signalBegin_s - 1e-6 * step) ++signalBegin_;
-    signalEnd_ = signalBegin_;
-    while (signalEnd_ < avg.sampleCount() && avg.time_s[signalEnd_] <= signalEnd_s + 1e-6 * step) ++signalEnd_;
+    const SampleRange signal = sampleRangeOf(avg, signalBegin_s, signalEnd_s);
+    signalBegin_ = signal.first;
+    signalEnd_ = signal.end;
     spec_.signal.channels = resolveChannelRoles(spec_.signal.channels, test_, spec_.file + ": signal.channels");
     const double C = static_cast<double>(spec_.signal.channels.size());
     for (const std::string& name : spec_.signal.channels) {

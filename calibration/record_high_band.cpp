@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 #include "common/number_format.h"
+#include "common/sample_statistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,16 +50,6 @@ BandEnvelopes envelopesOfRuns(const RecordHighBand& h, const std::vector<const T
     return out;
 }
 
-double sampleStdDev(const std::vector<double>& v) {
-    if (v.size() < 2) return 0.0;
-    double sum = 0;
-    for (double x : v) sum += x;
-    const double mean = sum / static_cast<double>(v.size());
-    double ss = 0;
-    for (double x : v) ss += (x - mean) * (x - mean);
-    return std::sqrt(ss / static_cast<double>(v.size() - 1));
-}
-
 /// The residual scale of channel c: w_h / (rms of its record channel sqrt(K_h C)).
 double scaleOf(const RecordHighBand& h, std::size_t c, const std::vector<double>& recordRms, double weight) {
     const double Kh = static_cast<double>(h.samples.size()), C = static_cast<double>(recordRms.size());
@@ -86,12 +77,7 @@ RecordHighBand makeRecordHighBand(const RunSplit& split, const TestDefinition& t
     h.split = rigBandSplit(test.lowpass_hz, frontImpact_s);
     h.split.split_hz = spec.highBandSplit_hz;
     const TimeHistory& avg = split.fitAverage;
-    const double step = avg.sampleStep();
-    const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(spec.highBandStep_s / step)));
-    std::size_t first = 0;
-    while (first < avg.sampleCount() && avg.time_s[first] < windowBegin_s - 1e-6 * step) ++first;
-    for (std::size_t k = first; k < avg.sampleCount() && avg.time_s[k] <= windowEnd_s + 1e-6 * step; k += stride)
-        h.samples.push_back(k);
+    h.samples = sampleIndicesEvery(avg, windowBegin_s, windowEnd_s, spec.highBandStep_s);
     // Each record channel, and with spec.highBandForeAft its sensor's fore-aft channel where
     // the dataset has it, scaled by the record channel's RMS.
     for (std::size_t c = 0; c < recordChannels.size(); ++c) {
@@ -166,7 +152,7 @@ void appendHighBandNoise(std::vector<double>& noise, const RecordHighBand& h, co
             for (std::size_t k = 0; k < h.samples.size(); ++k) {
                 std::vector<double> v;
                 for (const BandEnvelopes& run : perRun) v.push_back(run[c][b][k]);
-                noise.push_back(sampleStdDev(v) / std::sqrt(n) * inflation(b) * scale);
+                noise.push_back(meanAndStdDev(v).second / std::sqrt(n) * inflation(b) * scale);
             }
     }
 }

@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 #include "common/number_format.h"
+#include "common/sample_statistics.h"
 #include "loads/butterworth.h"
 
 #include <algorithm>
@@ -13,20 +14,6 @@ namespace forkbench {
 namespace {
 
 double relativeError_pct(double model, double measured) { return 100.0 * (model - measured) / measured; }
-
-/// Mean and sample standard deviation of the finite values.
-std::pair<double, double> meanAndStdDev(const std::vector<double>& v) {
-    double sum = 0;
-    int n = 0;
-    for (double x : v)
-        if (std::isfinite(x)) sum += x, ++n;
-    if (n < 2) return {n ? sum : 0.0, 0.0};
-    const double mean = sum / n;
-    double ss = 0;
-    for (double x : v)
-        if (std::isfinite(x)) ss += (x - mean) * (x - mean);
-    return {mean, std::sqrt(ss / (n - 1))};
-}
 
 double rmsOf(const std::vector<double>& v) {
     double s = 0;
@@ -113,11 +100,7 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
             << "] s must lie inside the record [0, " << avg.time_s.back() << "] s of " << test.folder;
         throw InputError(msg.str());
     }
-    const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(spec.residualStep_s / step)));
-    std::size_t first = 0;
-    while (first < avg.sampleCount() && avg.time_s[first] < t.window_begin_s - 1e-6 * step) ++first;
-    for (std::size_t k = first; k < avg.sampleCount() && avg.time_s[k] <= t.window_end_s + 1e-6 * step; k += stride)
-        t.samples.push_back(k);
+    t.samples = sampleIndicesEvery(avg, t.window_begin_s, t.window_end_s, spec.residualStep_s);
 
     t.fit = conditionRecord(t, spec, split.fitAverage);
     t.heldout = conditionRecord(t, spec, split.heldoutAverage);
@@ -147,7 +130,8 @@ RecordTargets makeRecordTargets(const MeasuredDataset& dataset, const RunSplit& 
     const double n = static_cast<double>(split.odd.size());
     const double C = static_cast<double>(t.channels.size());
     const double correlationInflation =
-        std::sqrt(std::max(1.0, 1.0 / (static_cast<double>(stride) * step) / (2.0 * spec.lowpass_hz)));
+        std::sqrt(std::max(1.0, 1.0 / (static_cast<double>(samplesPer(avg, spec.residualStep_s)) * step) /
+                                     (2.0 * spec.lowpass_hz)));
     std::vector<std::vector<std::vector<double>>> perRun;  // run, channel, sample
     for (const TimeHistory* r : split.odd) perRun.push_back(conditionRecord(t, spec, *r));
     for (std::size_t c = 0; c < t.channels.size(); ++c) {

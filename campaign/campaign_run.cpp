@@ -58,6 +58,11 @@ nlohmann::json rowJson(const CampaignCase& c, const PreparedCase& p, const CaseR
             {"message", row.message}};
 }
 
+/// Where a case's files go: <out>/cases/<id>.
+std::string caseFolder(const CampaignOptions& o, const CampaignCase& c) {
+    return (fs::path(o.outFolder) / "cases" / c.id).string();
+}
+
 /// A row as one worker rank sends it to rank 0 (mpi_scheduler.h).
 std::string rowMessage(const CaseRow& row) {
     return nlohmann::json{{"status", row.status}, {"results", row.results}, {"message", row.message}, {"wall_s", row.wall_s}}
@@ -149,8 +154,9 @@ std::vector<std::vector<double>> outputValues(const std::vector<CaseRow>& rows) 
     std::vector<std::vector<double>> out;
     for (const CaseRow& row : rows) {
         std::vector<double> v;
-        for (const std::string& name : sensitivityOutputs()) {
-            const std::size_t k = static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+        for (const SensitivityOutput& output : sensitivityOutputs()) {
+            const std::size_t k =
+                static_cast<std::size_t>(std::find(columns.begin(), columns.end(), output.column) - columns.begin());
             const bool present = row.status == "ok" && k < row.results.size() && !row.results[k].empty();
             v.push_back(present ? std::stod(row.results[k]) : std::nan(""));
         }
@@ -177,7 +183,7 @@ CampaignSummary runOnRankZero(const CampaignOptions& o, const CampaignPlan& plan
     std::vector<CaseRow> rows(plan.cases.size());
     std::vector<std::size_t> toRun;
     for (std::size_t i = 0; i < plan.cases.size(); ++i) {
-        const std::string folder = (fs::path(o.outFolder) / "cases" / plan.cases[i].id).string();
+        const std::string folder = caseFolder(o, plan.cases[i]);
         if (o.resume)
             if (auto row = finishedRow(folder, checked[i])) {
                 rows[i] = *row;
@@ -211,7 +217,7 @@ CampaignSummary runOnRankZero(const CampaignOptions& o, const CampaignPlan& plan
         parallelFor(toRun.size(), o.jobs, [&](std::size_t k) {
             const std::size_t i = toRun[k];
             const CampaignCase& c = plan.cases[i];
-            rows[i] = runCase(c, plan.file, (fs::path(o.outFolder) / "cases" / c.id).string());
+            rows[i] = runCase(c, plan.file, caseFolder(o, c));
             std::lock_guard<std::mutex> guard(mutex);
             report(i);
         });
@@ -247,7 +253,7 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
         workOnCases(*mpi, o.jobs, [&](std::size_t i) {
             const CampaignCase& c = plan.cases.at(i);
             try {
-                return rowMessage(runCase(c, plan.file, (fs::path(o.outFolder) / "cases" / c.id).string()));
+                return rowMessage(runCase(c, plan.file, caseFolder(o, c)));
             } catch (const std::exception& e) {  // the case folder could not be written
                 CaseRow failed;
                 failed.message = e.what();

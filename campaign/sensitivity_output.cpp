@@ -5,12 +5,6 @@
 
 namespace forkbench {
 
-const std::vector<std::string>& sensitivityOutputs() {
-    static const std::vector<std::string> outputs{"pk1_mps2",      "pk2_mps2",   "pitch_line_hz",
-                                                  "bounce_line_hz", "hub_peak_N", "hub_del_m5_N"};
-    return outputs;
-}
-
 nlohmann::json sensitivityJson(const CampaignPlan& plan, const std::vector<std::vector<double>>& values) {
     const SensitivityStudy& study = plan.sensitivity;
     const int p = static_cast<int>(study.parameters.size());
@@ -35,7 +29,7 @@ nlohmann::json sensitivityJson(const CampaignPlan& plan, const std::vector<std::
         } catch (const InputError& e) {
             entry = {{"error", e.what()}};
         }
-        outputs[sensitivityOutputs()[k]] = entry;
+        outputs[sensitivityOutputs()[k].column] = entry;
     }
     return {{"method",
              "Sobol indices from Saltelli's design (N (p + 2) runs on a 2p-dimensional Sobol sequence): first order "

@@ -3,6 +3,7 @@
 /// table's headline results the Sobol first-order and total indices of every sampled
 /// parameter with their 95 % bootstrap intervals.
 #include "campaign/campaign_plan.h"
+#include "reports/sensitivity_report.h"
 
 #include <nlohmann/json.hpp>
 
@@ -11,11 +12,8 @@
 
 namespace forkbench {
 
-/// The results the indices are computed for, as the table names them: pk1, pk2, both body
-/// lines, the hub peak and the hub DEL.
-const std::vector<std::string>& sensitivityOutputs();
-
-/// @param values  per case (plan order), per sensitivityOutputs() entry; NaN where a case
+/// @param values  per case (plan order), per sensitivityOutputs() entry
+/// (reports/sensitivity_report.h); NaN where a case
 /// failed or has no value (the line not identified): that base sample's block is left out.
 /// An output that cannot be analysed (no variance, too few complete blocks) gets its reason
 /// instead of indices.

@@ -30,9 +30,9 @@ DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase
         throw InputError(msg.str());
     }
     const TimeHistory& avg = d.average;
-    while (d.begin < avg.sampleCount() && avg.time_s[d.begin] < begin_s - 1e-6 * step) ++d.begin;
-    d.end = d.begin;
-    while (d.end < avg.sampleCount() && avg.time_s[d.end] <= end_s + 1e-6 * step) ++d.end;
+    const SampleRange window = sampleRangeOf(avg, begin_s, end_s);
+    d.begin = window.first;
+    d.end = window.end;
     for (const Channel& c : avg.channels) d.channels.push_back(c.name);
 
     RunSplit split = splitRunsOddEven(dataset, d.windows, "the diagnosis");

@@ -4,6 +4,7 @@
 #include "common/file_output.h"
 #include "common/message_text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -28,6 +29,27 @@ const Channel& TimeHistory::get(const std::string& name) const {
 Channel& TimeHistory::add(const std::string& name, const std::string& unit) {
     channels.push_back(Channel{name, unit, {}});
     return channels.back();
+}
+
+SampleRange sampleRangeOf(const TimeHistory& h, double begin_s, double end_s) {
+    const double tolerance = 1e-6 * h.sampleStep();
+    SampleRange r;
+    while (r.first < h.sampleCount() && h.time_s[r.first] < begin_s - tolerance) ++r.first;
+    r.end = r.first;
+    while (r.end < h.sampleCount() && h.time_s[r.end] <= end_s + tolerance) ++r.end;
+    return r;
+}
+
+std::size_t samplesPer(const TimeHistory& h, double every_s) {
+    return std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(every_s / h.sampleStep())));
+}
+
+std::vector<std::size_t> sampleIndicesEvery(const TimeHistory& h, double begin_s, double end_s, double every_s) {
+    const SampleRange r = sampleRangeOf(h, begin_s, end_s);
+    const std::size_t stride = samplesPer(h, every_s);
+    std::vector<std::size_t> out;
+    for (std::size_t k = r.first; k < r.end; k += stride) out.push_back(k);
+    return out;
 }
 
 std::string csvColumnName(const Channel& channel) {

@@ -31,6 +31,19 @@ struct TimeHistory {
     Channel& add(const std::string& name, const std::string& unit);
 };
 
+/// The samples [first, end) whose times lie in [begin_s, end_s], within a millionth of a step
+/// at both ends (so a window given in seconds keeps its end samples whatever the rounding).
+struct SampleRange {
+    std::size_t first = 0, end = 0;
+};
+SampleRange sampleRangeOf(const TimeHistory& h, double begin_s, double end_s);
+
+/// `every_s` as the nearest whole number of sample steps, at least one.
+std::size_t samplesPer(const TimeHistory& h, double every_s);
+
+/// Of that range every samplesPer(h, every_s)-th sample, from its first on.
+std::vector<std::size_t> sampleIndicesEvery(const TimeHistory& h, double begin_s, double end_s, double every_s);
+
 /// How strictly the reader checks the time column.
 struct CsvReadOptions {
     /// Relative tolerance on the uniform step (a CSV with 6-digit times still passes).

@@ -17,21 +17,9 @@ using nlohmann::json;
 constexpr double kLeft = 16, kRight = 196, kPlotLeft = 30, kPlotRight = 194;
 constexpr int kChartsPerPage = 3;
 
-/// The results in the order an engineer reads them, with their meaning for the chart titles.
-const std::vector<std::pair<std::string, std::string>>& knownOutputs() {
-    static const std::vector<std::pair<std::string, std::string>> outputs{
-        {"pk1_mps2", "pk1, front impact peak of FL_az"},
-        {"pk2_mps2", "pk2, rebound peak of FL_az"},
-        {"pitch_line_hz", "pitch line (front and rear in antiphase)"},
-        {"bounce_line_hz", "bounce line (front and rear in phase)"},
-        {"hub_peak_N", "largest hub force"},
-        {"hub_del_m5_N", "hub vertical force DEL (m = 5, 1e6 cycles)"}};
-    return outputs;
-}
-
 std::string describe(const std::string& output) {
-    for (const auto& [name, text] : knownOutputs())
-        if (name == output) return text;
+    for (const SensitivityOutput& o : sensitivityOutputs())
+        if (o.column == output) return o.description;
     return output;
 }
 
@@ -136,11 +124,22 @@ void drawChart(PdfDocument& doc, const std::string& output, const json& entry, c
 
 }  // namespace
 
+const std::vector<SensitivityOutput>& sensitivityOutputs() {
+    static const std::vector<SensitivityOutput> outputs{
+        {"pk1_mps2", "pk1, front impact peak of FL_az"},
+        {"pk2_mps2", "pk2, rebound peak of FL_az"},
+        {"pitch_line_hz", "pitch line (front and rear in antiphase)"},
+        {"bounce_line_hz", "bounce line (front and rear in phase)"},
+        {"hub_peak_N", "largest hub force"},
+        {"hub_del_m5_N", "hub vertical force DEL (m = 5, 1e6 cycles)"}};
+    return outputs;
+}
+
 void writeSensitivityReport(const json& s, const std::string& pdfPath, const std::string& generator) {
     std::vector<std::pair<std::string, json>> outputs;
     const json& all = s.contains("outputs") && s["outputs"].is_object() ? s["outputs"] : json::object();
-    for (const auto& [name, text] : knownOutputs())
-        if (all.contains(name)) outputs.emplace_back(name, all[name]);
+    for (const SensitivityOutput& o : sensitivityOutputs())
+        if (all.contains(o.column)) outputs.emplace_back(o.column, all[o.column]);
     for (const auto& [name, entry] : all.items())
         if (describe(name) == name) outputs.emplace_back(name, entry);
     const int pages = std::max(1, static_cast<int>((outputs.size() + kChartsPerPage - 1) / kChartsPerPage));

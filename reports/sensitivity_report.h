@@ -7,8 +7,18 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 namespace forkbench {
+
+/// The campaign table's results a sensitivity study analyses, in the order an engineer reads
+/// them, with what each is for the charts' titles: pk1, pk2, both body lines, the hub peak
+/// and the hub DEL.
+struct SensitivityOutput {
+    std::string column;  ///< as campaign.csv names it
+    std::string description;
+};
+const std::vector<SensitivityOutput>& sensitivityOutputs();
 
 /// Writes the PDF (write-and-rename) from the contents of sensitivity.json.
 /// @param generator  printed in the footer ("forkbench <version> (<git revision>)")
