@@ -16,6 +16,7 @@ add_library(forkbench_reports
   page_spectra.cpp
   page_loads.cpp
   page_calibration.cpp
+  page_calibration_records.cpp
   page_calibration_parameters.cpp
   page_diagnosis.cpp
   page_diagnosis_checks.cpp

@@ -1,8 +1,9 @@
 // The first model-updating page: calibrate/calibration.json, top to bottom the headline, the
 // verdict on held-out data with the failed targets, the warnings, the targets (pk1, pk2, both
-// body lines and their order), the records before and after per channel and half, and the FL
-// hub's vertical force before and after. The parameters and the objective history follow on
-// the next page (page_calibration_parameters.cpp).
+// body lines and their order), the records before and after per channel and half (their table in
+// page_calibration_records.cpp), and the FL hub's vertical force before and after. The parameters
+// and the objective history follow on the next page (page_calibration_parameters.cpp).
+#include "reports/page_calibration_records.h"
 #include "reports/page_json_cells.h"
 #include "reports/report_pages.h"
 
@@ -15,13 +16,6 @@ using namespace plot;
 using nlohmann::json;
 
 namespace {
-
-/// `j[key]` when it is an object, else an empty object: the record section is optional and so
-/// are its parts.
-const json& member(const json& j, const char* key) {
-    static const json empty = json::object();
-    return j.is_object() && j.contains(key) && j[key].is_object() ? j[key] : empty;
-}
 
 /// "algorithm lm, objective record, 42 evaluations, converged, result feasible", red when not.
 void drawCalibrationHeadline(PdfDocument& doc, const json& cal, double top) {
@@ -45,7 +39,7 @@ std::vector<std::string> listFailedTargets(const json& cal) {
             if (t.is_string()) out.push_back(t.get<std::string>());
         return out;
     }
-    for (const auto& [name, t] : member(cal, "targets").items())
+    for (const auto& [name, t] : jsonMember(cal, "targets").items())
         if (t.is_object() && t.contains("pass") && t["pass"].is_boolean() && !t["pass"].get<bool>()) out.push_back(name);
     return out;
 }
@@ -175,7 +169,7 @@ std::vector<Cell> patternRow(const json& pattern, const json& record) {
         return {ok ? "same order" : "reversed", ok ? Colour::PassFill : Colour::FailFill};
     };
     auto modelOrder = [&](const char* model, const char* matchKey) {
-        const std::string order = lineOrder(member(member(member(record, "fit"), model), "features"));
+        const std::string order = lineOrder(jsonMember(jsonMember(jsonMember(record, "fit"), model), "features"));
         if (!order.empty()) return order;
         const bool measuredAbove = pattern.value("measured_pitch_above_bounce", true);
         if (!pattern.contains(matchKey) || !pattern[matchKey].is_boolean()) return std::string("-");
@@ -198,7 +192,7 @@ std::vector<Cell> patternRow(const json& pattern, const json& record) {
 /// The targets: pk1, pk2, pitch_hz and bounce_hz first, then any others, then the order of the
 /// two body lines when calibration.json judges it. Returns the table's bottom.
 double drawTargetTable(PdfDocument& doc, const json& cal, double top) {
-    const json& targets = member(cal, "targets");
+    const json& targets = jsonMember(cal, "targets");
     const char* const known[] = {"pk1", "pk2", "pitch_hz", "bounce_hz"};
     std::vector<std::vector<Cell>> rows;
     for (const char* name : known)
@@ -207,7 +201,7 @@ double drawTargetTable(PdfDocument& doc, const json& cal, double top) {
         if (std::find(std::begin(known), std::end(known), name) == std::end(known) && name != "pattern" && t.is_object())
             rows.push_back(numericTargetRow(name, t));
     if (targets.contains("pattern") && targets["pattern"].is_object())
-        rows.push_back(patternRow(targets["pattern"], member(cal, "record")));
+        rows.push_back(patternRow(targets["pattern"], jsonMember(cal, "record")));
     doc.text(PageLayout::left, top - 4, "Targets (fitted half; error = (model - measured) / measured)",
              TextSize::heading, 0.0, Font::SansBold);
     return doc.table(PageLayout::left, top - 7,
@@ -219,8 +213,8 @@ double drawTargetTable(PdfDocument& doc, const json& cal, double top) {
 /// One sentence on the held-out half's features: the lines measured there and the calibrated
 /// model's errors against them, so that the body lines are judged on unseen runs too.
 std::string describeHeldoutFeatures(const json& record) {
-    const json& measured = member(member(record, "measured"), "heldout");
-    const json& calibrated = member(member(record, "heldout"), "calibrated");
+    const json& measured = jsonMember(jsonMember(record, "measured"), "heldout");
+    const json& calibrated = jsonMember(jsonMember(record, "heldout"), "calibrated");
     if (measured.empty() || calibrated.empty()) return "";
     auto hz = [](double x) { return formatFixed(x, 3) + " Hz"; };
     std::string s = "Held-out half (even runs), measured: pk1 " + formatFixed(jsonNumber(measured, "pk1_mps2"), 2) +
@@ -240,100 +234,10 @@ std::string describeHeldoutFeatures(const json& record) {
 /// features. Returns the y below.
 double drawTargetNotes(PdfDocument& doc, const json& cal, double top) {
     std::string note = "pitch: the body line whose front and rear hubs move in antiphase";
-    note += member(cal, "targets").contains("bounce_hz") ? "; bounce: in phase." : ".";
-    const std::string heldout = describeHeldoutFeatures(member(cal, "record"));
+    note += jsonMember(cal, "targets").contains("bounce_hz") ? "; bounce: in phase." : ".";
+    const std::string heldout = describeHeldoutFeatures(jsonMember(cal, "record"));
     if (!heldout.empty()) note += " " + heldout;
     return doc.paragraph(PageLayout::left, top - 2.5, PageLayout::right - PageLayout::left, note, TextSize::small,
-                         Font::Sans, Colour::DarkGrey);
-}
-
-/// The calibrated value against the initial one: green when the residual fell, red when it rose.
-Cell residualCell(double initial, double calibrated, int decimals) {
-    const Colour fill = !(std::isfinite(initial) && std::isfinite(calibrated)) ? Colour::White
-                        : calibrated <= initial                                ? Colour::PassFill
-                                                                               : Colour::FailFill;
-    return {formatFixed(calibrated, decimals), fill, Font::SansBold};
-}
-
-/// The change of a residual in percent, "-" when it cannot be formed.
-Cell changeCell(double initial, double calibrated) {
-    if (!(std::isfinite(initial) && std::isfinite(calibrated)) || initial == 0) return {"-"};
-    return {formatPercent(100.0 * (calibrated / initial - 1.0), 1)};
-}
-
-/// The high band's relative envelope error, "initial → calibrated", coloured as a residual;
-/// "-" when the objective had no high band.
-Cell highBandCell(double initial, double calibrated) {
-    if (!(std::isfinite(initial) && std::isfinite(calibrated))) return {"-"};
-    Cell c = residualCell(initial, calibrated, 2);
-    c.text = formatFixed(initial, 2) + " → " + formatFixed(calibrated, 2);
-    return c;
-}
-
-std::vector<Cell> channelRow(const std::string& channel, const std::string& half, const json& h) {
-    const double before = jsonNumber(h, "rms_initial_mps2"), after = jsonNumber(h, "rms_calibrated_mps2");
-    return {{channel},
-            {half},
-            {formatFixed(jsonNumber(h, "measured_rms_mps2"), 3)},
-            {formatFixed(before, 3)},
-            residualCell(before, after, 3),
-            changeCell(before, after),
-            {formatFixed(jsonNumber(h, "correlation_initial"), 3)},
-            {formatFixed(jsonNumber(h, "correlation_calibrated"), 3), Colour::White, Font::SansBold},
-            highBandCell(jsonNumber(h, "high_band_relative_rms_initial"),
-                         jsonNumber(h, "high_band_relative_rms_calibrated"))};
-}
-
-/// The summary row of one half: the relative RMS residual over all channels (the square root
-/// of the record's relative mean square), the number the held-out verdict compares.
-std::vector<Cell> relativeRow(const std::string& half, const json& halfJson) {
-    auto relative = [&](const char* model) {
-        const double ms = jsonNumber(member(halfJson, model), "relative_mean_square");
-        return ms >= 0 ? std::sqrt(ms) : NAN;
-    };
-    const double before = relative("initial"), after = relative("calibrated");
-    auto highBand = [&](const char* model) {
-        const double ms = jsonNumber(member(halfJson, model), "high_band_relative_mean_square");
-        return ms >= 0 ? std::sqrt(ms) : NAN;
-    };
-    return {{"all, relative", Colour::White, Font::SansItalic}, {half}, {"1"}, {formatFixed(before, 3)},
-            residualCell(before, after, 3), changeCell(before, after), {""}, {""},
-            highBandCell(highBand("initial"), highBand("calibrated"))};
-}
-
-/// Before and after for every channel of the record section, on the fitted and the held-out
-/// half. Returns the table's bottom; a note when calibration.json has no record section.
-double drawRecordTable(PdfDocument& doc, const json& cal, double top) {
-    const json& record = member(cal, "record");
-    const std::string heading = "Records: RMS of (model - measured) [m/s²] and correlation r, initial → calibrated";
-    doc.text(PageLayout::left, top - 5, heading, TextSize::heading, 0.0, Font::SansBold);
-    if (!record.contains("channels") || !record["channels"].is_array() || record["channels"].empty())
-        return doc.paragraph(PageLayout::left, top - 9, PageLayout::right - PageLayout::left,
-                             "calibration.json has no record section (objective " + jsonText(cal, "objective") +
-                                 "): no comparison of the records before and after.",
-                             TextSize::body, Font::SansItalic, Colour::DarkGrey);
-    const std::string fit = "fitted (odd runs)", heldout = "held out (even runs)";
-    std::vector<std::vector<Cell>> rows;
-    for (const char* half : {"fit", "heldout"}) {
-        for (const auto& ch : record["channels"])
-            rows.push_back(channelRow(jsonText(ch, "channel"), half == std::string("fit") ? fit : heldout,
-                                      member(ch, half)));
-        rows.push_back(relativeRow(half == std::string("fit") ? fit : heldout, member(record, half)));
-    }
-    const double bottom = doc.table(PageLayout::left, top - 8,
-                                    {{"channel", 17, 0}, {"half", 32, 0}, {"meas. RMS", 19, 1},
-                                     {"initial", 16, 1}, {"calibrated", 18, 1}, {"change", 14, 1},
-                                     {"r initial", 16, 1}, {"r calibrated", 20, 1}, {"high band", 28, 1}},
-                                    rows, 3.8, TextSize::table);
-    std::string note = "Low-passed records on the window";
-    const json& window = record.contains("window_s") ? record["window_s"] : json();
-    if (window.is_array() && window.size() == 2 && window[0].is_number() && window[1].is_number())
-        note += " " + formatFixed(window[0].get<double>(), 3) + " to " + formatFixed(window[1].get<double>(), 3) + " s";
-    note += "; green: the residual fell, red: it rose. \"all, relative\": sqrt of the mean over the channels of "
-            "(RMS residual / measured RMS)², the held-out verdict's measure. \"high band\": the RMS error of the "
-            "energy envelopes above 40 Hz (the impacts' ringing, in octaves to the rig's low-pass) over the measured "
-            "envelopes' RMS, initial → calibrated; a rise there is a WORSE verdict too.";
-    return doc.paragraph(PageLayout::left, bottom - 2.5, PageLayout::right - PageLayout::left, note, TextSize::small,
                          Font::Sans, Colour::DarkGrey);
 }
 
@@ -341,7 +245,7 @@ double drawRecordTable(PdfDocument& doc, const json& cal, double top) {
 /// residual's (the published layout), else the whole record.
 std::pair<double, double> findCalibrationWindow(const json& cal, double recordEnd_s) {
     for (const char* section : {"record", "signal_residual"}) {
-        const json& s = member(cal, section);
+        const json& s = jsonMember(cal, section);
         if (s.contains("window_s") && s["window_s"].is_array() && s["window_s"].size() == 2 &&
             s["window_s"][0].is_number() && s["window_s"][1].is_number()) {
             const double begin = s["window_s"][0].get<double>(), end = s["window_s"][1].get<double>();
@@ -377,7 +281,7 @@ std::string describeObjective(const std::optional<json>& cal) {
     const std::string objective = cal ? jsonText(*cal, "objective", "") : "";
     if (objective == "record") {
         std::string channels;
-        for (const auto& ch : member(*cal, "record").value("channels", json::array()))
+        for (const auto& ch : jsonMember(*cal, "record").value("channels", json::array()))
             channels += (channels.empty() ? "" : ", ") + jsonText(ch, "channel");
         return "The record objective: least squares of the low-passed records" +
                (channels.empty() ? std::string() : " (" + channels + ")") +

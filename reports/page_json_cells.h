@@ -12,6 +12,12 @@
 
 namespace forkbench::report {
 
+/// `j[key]` when it is an object, else an empty object: optional sections and their parts.
+inline const nlohmann::json& jsonMember(const nlohmann::json& j, const char* key) {
+    static const nlohmann::json empty = nlohmann::json::object();
+    return j.is_object() && j.contains(key) && j[key].is_object() ? j[key] : empty;
+}
+
 /// `j[key]` if it is a number, else NaN (shown as "-").
 inline double jsonNumber(const nlohmann::json& j, const char* key) {
     return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
