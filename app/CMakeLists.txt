@@ -11,6 +11,7 @@ add_executable(forkbench
   cmd_diagnose.cpp
   cmd_massprops.cpp
   cmd_campaign.cpp
+  remote_tasks.cpp
 )
 target_include_directories(forkbench PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(forkbench PRIVATE FORKBENCH_VERSION="${PROJECT_VERSION}")

@@ -13,7 +13,6 @@ int runCampaignCommand(CampaignOptions o) {
     o.progress = [](const std::string& m) { std::cerr << "campaign: " << m << "\n"; };
     o.generator = "forkbench " FORKBENCH_VERSION " (" FORKBENCH_GIT_REVISION ")";
     const CampaignSummary s = runCampaign(o);
-    if (s.workerRank) return 0;  // rank 0 reports
     std::cout << "campaign: " << s.cases << " cases, " << s.failed << " failed"
               << (s.resumed ? ", " + std::to_string(s.resumed) + " from the earlier run" : "") << ", in " << s.wallTime_s
               << " s -> " << o.outFolder << "/campaign.csv\n";

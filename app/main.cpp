@@ -1,8 +1,61 @@
 #include "app/commands.h"
+#include "app/remote_tasks.h"
 #include "common/errors.h"
+#include "common/mpi_session.h"
+#include "common/remote_work.h"
 
+#include <algorithm>
 #include <iostream>
+#include <optional>
 #include "forkbench_revision.h"
+
+namespace {
+
+int runCommand(const forkbench::app::CommandAction& action) {
+    using namespace forkbench;
+    try {
+        return action ? action() : 2;
+    } catch (const InputError& e) {
+        std::cerr << "forkbench: error: " << e.what() << "\n";
+        return 2;
+    } catch (const ComputationError& e) {
+        std::cerr << "forkbench: computation failed: " << e.what() << "\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "forkbench: internal error: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+/// The --jobs the command line gave the command (1 when it has none or none was given).
+int jobsOption(const CLI::App& root) {
+    for (const CLI::App* command : root.get_subcommands()) {
+        const CLI::Option* jobs = command->get_option_no_throw("--jobs");
+        if (jobs && jobs->count() > 0) return jobs->as<int>();
+    }
+    return 1;
+}
+
+/// Under mpirun: rank 0 runs the command and hands its simulations to the other ranks
+/// (common/remote_work.h), which serve them on --jobs threads each until rank 0 is done.
+int runUnderMpi(const CLI::App& root, const forkbench::app::CommandAction& action) {
+    using namespace forkbench;
+    std::optional<MpiSession> session;
+    try {
+        session.emplace();
+    } catch (const ComputationError& e) {
+        std::cerr << "forkbench: computation failed: " << e.what() << "\n";
+        return 1;
+    }
+    if (session->rank() > 0) {
+        serveRemoteWork(*session, std::max(1, jobsOption(root)), app::remoteTaskHandlers());
+        return 0;
+    }
+    const RemoteWork work(*session);
+    return runCommand(action);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace forkbench;
@@ -32,16 +85,5 @@ int main(int argc, char** argv) {
         root.exit(e);
         return 2;
     }
-    try {
-        return action ? action() : 2;
-    } catch (const InputError& e) {
-        std::cerr << "forkbench: error: " << e.what() << "\n";
-        return 2;
-    } catch (const ComputationError& e) {
-        std::cerr << "forkbench: computation failed: " << e.what() << "\n";
-        return 1;
-    } catch (const std::exception& e) {
-        std::cerr << "forkbench: internal error: " << e.what() << "\n";
-        return 1;
-    }
+    return forkbench::launchedUnderMpi() ? runUnderMpi(root, action) : runCommand(action);
 }

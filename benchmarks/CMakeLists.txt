@@ -10,9 +10,9 @@ add_executable(diagnosis_benchmark diagnosis_benchmark.cpp)
 target_compile_definitions(diagnosis_benchmark PRIVATE FORKBENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(diagnosis_benchmark PRIVATE forkbench_diagnosis)
 if(FORKBENCH_WITH_MPI)
-  add_executable(campaign_benchmark campaign_benchmark.cpp)
-  target_compile_definitions(campaign_benchmark PRIVATE FORKBENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  add_executable(mpi_benchmark mpi_benchmark.cpp)
+  target_compile_definitions(mpi_benchmark PRIVATE FORKBENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     FORKBENCH_EXECUTABLE="$<TARGET_FILE:forkbench>" FORKBENCH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-  target_link_libraries(campaign_benchmark PRIVATE forkbench_common)
-  add_dependencies(campaign_benchmark forkbench)
+  target_link_libraries(mpi_benchmark PRIVATE forkbench_common)
+  add_dependencies(mpi_benchmark forkbench)
 endif()

@@ -16,6 +16,8 @@ add_library(forkbench_calibration
   objective.cpp
   evaluation_cache.cpp
   calibration_evaluator.cpp
+  calibration_setup.cpp
+  remote_evaluation.cpp
   optimizer.cpp
   optimizer_status.cpp
   nlopt_optimizers.cpp

@@ -1,7 +1,10 @@
 #include "calibration/calibration_evaluator.h"
 
 #include "common/errors.h"
+#include "calibration/remote_evaluation.h"
+#include "common/byte_message.h"
 #include "common/parallel_for.h"
+#include "common/remote_work.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -11,8 +14,18 @@ namespace forkbench {
 PointValue toPointValue(const Evaluation& e) { return {e.objective, e.constraints}; }
 
 CalibrationEvaluator::CalibrationEvaluator(const CalibrationProblem& problem, EvaluationHistory& history, int jobs,
-                                           Progress progress)
-    : problem_(problem), history_(history), jobs_(std::max(1, jobs)), progress_(std::move(progress)) {}
+                                           Progress progress, std::string remoteContext)
+    : problem_(problem),
+      history_(history),
+      jobs_(std::max(1, jobs)),
+      progress_(std::move(progress)),
+      remoteContext_(std::move(remoteContext)) {}
+
+Evaluation CalibrationEvaluator::evaluatePoint(const std::vector<double>& physical) const {
+    RemoteWork* remote = remoteContext_.empty() ? nullptr : RemoteWork::active();
+    if (!remote) return problem_.evaluate(physical);
+    return decodeEvaluation(remote->call(kCalibrationEvaluationTask, remoteContext_, ByteWriter().put(physical).release()));
+}
 
 BatchEvaluator CalibrationEvaluator::batchEvaluator() {
     return [this](int stream, const std::vector<std::vector<double>>& z) { return evaluate(stream, z); };
@@ -62,10 +75,10 @@ std::vector<PointValue> CalibrationEvaluator::evaluate(int stream, const std::ve
             toSimulate.push_back(i);
         }
     }
-    // Simulate the new points on up to jobs_ threads.
-    parallelFor(toSimulate.size(), jobs_, [&](std::size_t k) {
+    // Simulate the new points on up to jobs_ threads, or on every worker rank's threads.
+    parallelFor(toSimulate.size(), remoteContext_.empty() ? jobs_ : simulationThreads(jobs_), [&](std::size_t k) {
         HistoryRow& row = pending[toSimulate[k]];
-        row.evaluation = problem_.evaluate(row.physical);
+        row.evaluation = evaluatePoint(row.physical);
         std::lock_guard<std::mutex> lock(mutex_);
         history_.append(row);
         ++simulated_;

@@ -5,6 +5,8 @@
 /// Every distinct point gets its (stream, step) at request time, in batch order, so the
 /// numbering does not depend on which thread finishes first. history.csv keeps no residual
 /// vectors, so the record objective's points are simulated again on --resume.
+/// Under mpirun the points go to the worker ranks (remote_evaluation.h), as many at once as
+/// they have threads, and come back bit for bit as a local evaluation would give them.
 #include "calibration/evaluation_cache.h"
 #include "calibration/least_squares.h"
 #include "calibration/objective.h"
@@ -23,7 +25,10 @@ class CalibrationEvaluator {
 public:
     using Progress = std::function<void(const std::string&)>;
 
-    CalibrationEvaluator(const CalibrationProblem& problem, EvaluationHistory& history, int jobs, Progress progress);
+    /// `remoteContext`: the task context that rebuilds `problem` on a worker rank
+    /// (calibrationTaskContext); empty: every point is simulated in this process.
+    CalibrationEvaluator(const CalibrationProblem& problem, EvaluationHistory& history, int jobs, Progress progress,
+                         std::string remoteContext = {});
 
     /// The BatchEvaluator contract (optimizer.h); thread-safe.
     std::vector<PointValue> evaluate(int stream, const std::vector<std::vector<double>>& z);
@@ -41,11 +46,14 @@ public:
 
 private:
     void report(const HistoryRow& row, bool fromHistory);
+    /// Here, or on a worker rank when there are any.
+    Evaluation evaluatePoint(const std::vector<double>& physical) const;
 
     const CalibrationProblem& problem_;
     EvaluationHistory& history_;
     int jobs_;
     Progress progress_;
+    std::string remoteContext_;
     Stopwatch clock_;  ///< since construction, for the progress lines
     mutable std::mutex mutex_;
     std::map<int, long> nextStep_;

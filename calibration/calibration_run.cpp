@@ -5,6 +5,8 @@
 #include "calibration/calibration_output.h"
 #include "calibration/record_calibration.h"
 #include "calibration/calibration_result.h"
+#include "calibration/calibration_setup.h"
+#include "calibration/remote_evaluation.h"
 #include "calibration/chosen_point_check.h"
 #include "calibration/evaluation_cache.h"
 #include "calibration/heldout_record.h"
@@ -16,6 +18,7 @@
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "common/json_input.h"
+#include "common/remote_work.h"
 #include "common/stopwatch.h"
 #include "measurement/measured_dataset.h"
 
@@ -102,19 +105,18 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& options) {
     };
     checkRunLimits(o.jobs, o.maxEvaluations);
     const std::unique_ptr<Optimizer> optimizer = makeOptimizer(o.algorithm);
-    const ObjectiveKind kind = parseObjectiveKind(o.objective);
-    const VehicleSpec vehicle = readVehicleSpec(o.vehicleFile);
-    const MeasuredDataset dataset = readMeasuredDataset(o.testFolder);
-    CalibrationSpec spec = o.specFile.empty() ? readDefaultCalibrationSpec() : readCalibrationSpec(o.specFile);
-    appendVehicleUnknowns(spec, o.vehicleFile);
-    const std::string specText = o.specFile.empty() ? defaultCalibrationSpecText() : readCalibrationInput(o.specFile);
-    const ParameterMap map(spec, vehicle);
-    const MeasuredTargets measured = calcMeasuredTargets(dataset, vehicle.wheelbase_m());
-    const CalibrationProblem problem(vehicle, dataset.test, measured, map, spec, kind);
+    const CalibrationSetup setup = readCalibrationSetup(o);
+    const ObjectiveKind kind = setup.kind;
+    const VehicleSpec& vehicle = setup.vehicle;
+    const MeasuredDataset& dataset = setup.dataset;
+    const CalibrationSpec& spec = setup.spec;
+    const MeasuredTargets& measured = setup.measured;
+    const CalibrationProblem& problem = *setup.problem;
+    const ParameterMap& map = problem.map();
     const std::size_t n = map.size();
 
     const fs::path out(o.outFolder);
-    const OutputFolderLock lock = prepareCalibrationOutput(o, spec, specText);
+    const OutputFolderLock lock = prepareCalibrationOutput(o, spec, setup.specText);
     EvaluationHistory history((out / "history.csv").string(), map.names(), o.resume, problem.constraintCount());
     if (o.resume) say(std::to_string(history.resumedRows()) + " finished evaluations in history.csv");
 
@@ -124,14 +126,15 @@ CalibrationRunSummary runCalibration(const CalibrationRunOptions& options) {
         std::async(o.jobs >= 2 ? std::launch::async : std::launch::deferred,
                    [&] { return simulatePoint(problem, initial, true); });
 
-    CalibrationEvaluator evaluator(problem, history, o.jobs, [&](const std::string& m) { say(m); });
+    CalibrationEvaluator evaluator(problem, history, o.jobs, [&](const std::string& m) { say(m); },
+                                   calibrationTaskContext(o));
     OptimizerProblem op;
     op.lower = map.lowerZ();
     op.upper = map.upperZ();
     op.start = map.toOptimiser(initial);
     op.constraintCount = problem.constraintCount();
     op.evaluate = evaluator.batchEvaluator();
-    op.jobs = o.jobs;
+    op.jobs = simulationThreads(o.jobs);  // MLSL's local searches side by side, on every worker thread under MPI
     const OptimizerSettings st = optimizerSettings(spec, kind, o.maxEvaluations);
     say(optimizer->name() + " on the " + objectiveName(kind) + " objective: " + std::to_string(n) +
         " parameters, at most " + std::to_string(st.maxEvaluations) + " evaluations, " + std::to_string(o.jobs) +

@@ -3,6 +3,8 @@
 #include "calibration/calibration_evaluator.h"
 #include "calibration/calibration_output.h"
 #include "calibration/calibration_result.h"
+#include "calibration/calibration_setup.h"
+#include "calibration/remote_evaluation.h"
 #include "calibration/chosen_point_check.h"
 #include "calibration/confidence_intervals.h"
 #include "calibration/evaluation_cache.h"
@@ -75,22 +77,17 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
         if (o.progress) o.progress(m);
     };
     checkRunLimits(o.jobs, o.maxEvaluations);
-    const VehicleSpec vehicle = readVehicleSpec(o.vehicleFile);
-    const MeasuredDataset dataset = readMeasuredDataset(o.testFolder);
-    CalibrationSpec spec = o.specFile.empty() ? readDefaultRecordCalibrationSpec() : readCalibrationSpec(o.specFile);
-    appendVehicleUnknowns(spec, o.vehicleFile);
-    const std::string specText = o.specFile.empty() ? defaultRecordCalibrationSpecText() : readCalibrationInput(o.specFile);
+    const CalibrationSetup setup = readCalibrationSetup(o);
+    const MeasuredDataset& dataset = setup.dataset;
+    const CalibrationSpec& spec = setup.spec;
     const RecordObjectiveSpec& rs = spec.record;
-    const ParameterMap map(spec, vehicle);
-    const MeasuredTargets measured = calcMeasuredTargets(dataset, vehicle.wheelbase_m());
-    const RunSplit split = splitRunsOddEven(dataset, measured.windows, "the record objective");
-    auto targets = std::make_shared<const RecordTargets>(makeRecordTargets(dataset, split, vehicle.wheelbase_m(), rs));
-    CalibrationProblem problem(vehicle, dataset.test, measured, map, spec, ObjectiveKind::Record);
-    problem.setRecordTargets(targets);
+    const std::shared_ptr<const RecordTargets>& targets = setup.targets;
+    const CalibrationProblem& problem = *setup.problem;
+    const ParameterMap& map = problem.map();
     const std::size_t n = map.size();
 
     const fs::path out(o.outFolder);
-    const OutputFolderLock lock = prepareCalibrationOutput(o, spec, specText);
+    const OutputFolderLock lock = prepareCalibrationOutput(o, spec, setup.specText);
     EvaluationHistory history((out / "history.csv").string(), map.names(), false, 0);
 
     const std::vector<double> initial = map.initialPhysical();
@@ -98,7 +95,8 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
         std::async(o.jobs >= 2 ? std::launch::async : std::launch::deferred,
                    [&] { return simulatePoint(problem, initial, true); });
 
-    CalibrationEvaluator evaluator(problem, history, o.jobs, [&](const std::string& m) { say(m); });
+    CalibrationEvaluator evaluator(problem, history, o.jobs, [&](const std::string& m) { say(m); },
+                                   calibrationTaskContext(o));
     LeastSquaresProblem lsq;
     lsq.lower = map.lowerZ();
     lsq.upper = map.upperZ();

@@ -3,7 +3,6 @@
 #include "campaign/campaign_case.h"
 #include "campaign/campaign_plan.h"
 #include "campaign/case_results.h"
-#include "campaign/mpi_scheduler.h"
 #include "campaign/sensitivity_output.h"
 #include "common/errors.h"
 #include "common/file_output.h"
@@ -12,6 +11,8 @@
 #include "common/number_format.h"
 #include "common/output_folder.h"
 #include "common/parallel_for.h"
+#include "common/remote_work.h"
+#include "common/byte_message.h"
 #include "common/stopwatch.h"
 #include "reports/sensitivity_report.h"
 #include "reports/simulation_outputs.h"
@@ -59,11 +60,11 @@ nlohmann::json rowJson(const CampaignCase& c, const PreparedCase& p, const CaseR
 }
 
 /// Where a case's files go: <out>/cases/<id>.
-std::string caseFolder(const CampaignOptions& o, const CampaignCase& c) {
-    return (fs::path(o.outFolder) / "cases" / c.id).string();
+std::string caseFolder(const std::string& outFolder, const CampaignCase& c) {
+    return (fs::path(outFolder) / "cases" / c.id).string();
 }
 
-/// A row as one worker rank sends it to rank 0 (mpi_scheduler.h).
+/// A row as a worker rank sends it to rank 0 (remote_work.h).
 std::string rowMessage(const CaseRow& row) {
     return nlohmann::json{{"status", row.status}, {"results", row.results}, {"message", row.message}, {"wall_s", row.wall_s}}
         .dump();
@@ -165,11 +166,10 @@ std::vector<std::vector<double>> outputValues(const std::vector<CaseRow>& rows) 
     return out;
 }
 
-/// Rank 0's part (the whole campaign without MPI): the output folder, the cases run here or
-/// handed to the worker ranks, the table. `workersReleased` turns true once the workers have
-/// been told to stop.
-CampaignSummary runOnRankZero(const CampaignOptions& o, const CampaignPlan& plan, const std::vector<CheckedCase>& checked,
-                              const MpiSession* mpi, const Stopwatch& clock, bool& workersReleased) {
+/// The output folder, the cases run here or handed to the worker ranks (remote_work.h),
+/// the table.
+CampaignSummary runCases(const CampaignOptions& o, const CampaignPlan& plan, const std::vector<CheckedCase>& checked,
+                         const Stopwatch& clock) {
     auto say = [&](const std::string& m) {
         if (o.progress) o.progress(m);
     };
@@ -178,12 +178,13 @@ CampaignSummary runOnRankZero(const CampaignOptions& o, const CampaignPlan& plan
     removeEarlierResults(o.outFolder, {"campaign.csv", "timing.json", "sensitivity.json", "sensitivity.pdf"});
     if (!o.resume) removeEarlierResults(o.outFolder, {"cases"});
 
+    RemoteWork* const remote = RemoteWork::active();
     CampaignSummary summary;
     summary.cases = plan.cases.size();
     std::vector<CaseRow> rows(plan.cases.size());
     std::vector<std::size_t> toRun;
     for (std::size_t i = 0; i < plan.cases.size(); ++i) {
-        const std::string folder = caseFolder(o, plan.cases[i]);
+        const std::string folder = caseFolder(o.outFolder, plan.cases[i]);
         if (o.resume)
             if (auto row = finishedRow(folder, checked[i])) {
                 rows[i] = *row;
@@ -196,8 +197,9 @@ CampaignSummary runOnRankZero(const CampaignOptions& o, const CampaignPlan& plan
         std::to_string(plan.cases.size()) + " cases" +
         (summary.resumed ? ", " + std::to_string(summary.resumed) + " finished earlier" : "") + ", " +
         std::to_string(toRun.size()) + " to simulate on " +
-        (mpi && mpi->size() > 1 ? std::to_string(mpi->size() - 1) + " MPI worker ranks of " : std::string()) +
-        std::to_string(o.jobs) + " jobs");
+        (remote ? std::to_string(remote->slots()) + " threads of " + std::to_string(remote->workerRanks()) +
+                      " MPI worker ranks"
+                : std::to_string(o.jobs) + " jobs"));
     std::mutex mutex;
     std::size_t done = 0;
     auto report = [&](std::size_t i) {
@@ -207,21 +209,16 @@ CampaignSummary runOnRankZero(const CampaignOptions& o, const CampaignPlan& plan
             (rows[i].status == "ok" ? ", pk1 " + rows[i].results[0] + " m/s^2" : ": " + rows[i].message) + ", " +
             formatFixed(rows[i].wall_s, 1) + " s");
     };
-    if (mpi && mpi->size() > 1) {
-        scheduleCases(*mpi, toRun, o.jobs, [&](std::size_t i, const std::string& row) {
-            rows.at(i) = rowFromMessage(row);
-            report(i);
-        });
-        workersReleased = true;
-    } else {
-        parallelFor(toRun.size(), o.jobs, [&](std::size_t k) {
-            const std::size_t i = toRun[k];
-            const CampaignCase& c = plan.cases[i];
-            rows[i] = runCase(c, plan.file, caseFolder(o, c));
-            std::lock_guard<std::mutex> guard(mutex);
-            report(i);
-        });
-    }
+    const std::string context = remoteContext({{"plan", o.planFile}, {"out", o.outFolder}});
+    parallelFor(toRun.size(), simulationThreads(o.jobs), [&](std::size_t k) {
+        const std::size_t i = toRun[k];
+        const CampaignCase& c = plan.cases[i];
+        CaseRow row = remote ? rowFromMessage(remote->call(kCampaignCaseTask, context, ByteWriter().put(std::uint64_t{i}).release()))
+                             : runCase(c, plan.file, caseFolder(o.outFolder, c));
+        std::lock_guard<std::mutex> guard(mutex);
+        rows[i] = std::move(row);
+        report(i);
+    });
     for (const CaseRow& r : rows) summary.failed += r.status != "ok";
     writeFileAtomically((fs::path(o.outFolder) / "campaign.csv").string(), tableText(plan, checked, rows));
     if (plan.method == "saltelli") {
@@ -241,37 +238,28 @@ CampaignSummary runOnRankZero(const CampaignOptions& o, const CampaignPlan& plan
 
 CampaignSummary runCampaign(const CampaignOptions& o) {
     const Stopwatch clock;
-    std::optional<MpiSession> mpi;
-    if (launchedUnderMpi()) mpi.emplace();
     if (o.jobs < 1) throw InputError("--jobs: " + std::to_string(o.jobs) + " must be at least 1");
     const CampaignPlan plan = readCampaignPlan(o.planFile);
     // Every case is built before anything runs: a bad override is a bad plan, found now.
     std::vector<CheckedCase> checked;
     for (const CampaignCase& c : plan.cases) checked.push_back(checkCase(c, plan.file));
+    return runCases(o, plan, checked, clock);
+}
 
-    if (mpi && mpi->rank() > 0) {  // a worker rank: simulate what rank 0 hands out, nothing else
-        workOnCases(*mpi, o.jobs, [&](std::size_t i) {
-            const CampaignCase& c = plan.cases.at(i);
-            try {
-                return rowMessage(runCase(c, plan.file, caseFolder(o, c)));
-            } catch (const std::exception& e) {  // the case folder could not be written
-                CaseRow failed;
-                failed.message = e.what();
-                return rowMessage(failed);
-            }
-        });
-        CampaignSummary worker;
-        worker.workerRank = true;
-        return worker;
-    }
-    bool workersReleased = false;
+std::string runCampaignCaseTask(const std::string& context, const std::string& payload) {
+    static ContextCache<CampaignPlan> plans;
+    const nlohmann::json fields = readRemoteContext(context);
+    const std::shared_ptr<const CampaignPlan> plan = plans.get(context, [&](const std::string&) {
+        return std::make_shared<const CampaignPlan>(readCampaignPlan(fields.at("plan").get<std::string>()));
+    });
+    ByteReader in(payload, "campaign case task");
+    const CampaignCase& c = plan->cases.at(static_cast<std::size_t>(in.get<std::uint64_t>()));
     try {
-        return runOnRankZero(o, plan, checked, mpi ? &*mpi : nullptr, clock, workersReleased);
-    } catch (...) {
-        // The workers wait for rank 0: tell every one of their threads to stop before failing.
-        if (mpi && mpi->size() > 1 && !workersReleased)
-            scheduleCases(*mpi, {}, o.jobs, [](std::size_t, const std::string&) {});
-        throw;
+        return rowMessage(runCase(c, plan->file, caseFolder(fields.at("out").get<std::string>(), c)));
+    } catch (const std::exception& e) {  // the case folder could not be written
+        CaseRow failed;
+        failed.message = e.what();
+        return rowMessage(failed);
     }
 }
 

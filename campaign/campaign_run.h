@@ -13,7 +13,7 @@
 ///                               last: a case with one is finished)
 ///
 /// Under `mpirun -np N` (N > 1) rank 0 hands the cases out to the other ranks
-/// (mpi_scheduler.h), which simulate them on --jobs threads each; the table is the same.
+/// (remote_work.h), which simulate them on --jobs threads each; the table is the same.
 ///
 /// A case that fails (a diverged run, a vehicle the bench cannot build) is a row with its
 /// error, never a lost campaign. --resume keeps every finished case whose inputs are
@@ -36,10 +36,13 @@ struct CampaignOptions {
 struct CampaignSummary {
     std::size_t cases = 0, failed = 0, resumed = 0;
     double wallTime_s = 0;
-    bool workerRank = false;  ///< an MPI rank above 0: it simulated, rank 0 wrote the results
 };
 
 /// @throws InputError for a bad plan, before anything is written (exit 2).
 CampaignSummary runCampaign(const CampaignOptions& options);
+
+/// The worker ranks' task: one case of the plan (remote_work.h).
+inline constexpr const char* kCampaignCaseTask = "campaign.case";
+std::string runCampaignCaseTask(const std::string& context, const std::string& payload);
 
 }  // namespace forkbench

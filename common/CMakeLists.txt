@@ -5,6 +5,8 @@ add_library(forkbench_common
   output_folder.cpp
   number_format.cpp
   parallel_for.cpp
+  mpi_session.cpp
+  remote_work.cpp
   test_definition.cpp
   bundled_data.cpp
 )
@@ -17,3 +19,17 @@ file(RELATIVE_PATH forkbench_data_from_bindir ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_DATADIR}/forkbench)
 set_source_files_properties(bundled_data.cpp PROPERTIES
   COMPILE_DEFINITIONS FORKBENCH_DATA_FROM_BINDIR="${forkbench_data_from_bindir}")
+# Under mpirun the commands' simulations spread over the ranks (remote_work.h); without MPI
+# at build time everything runs on threads only. FORKBENCH_MPI=OFF leaves MPI out (the
+# sanitizer build: OpenMPI's own allocations are not ours to check).
+option(FORKBENCH_MPI "spread simulations over MPI ranks under mpirun" ON)
+if(FORKBENCH_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+if(FORKBENCH_MPI AND MPI_C_FOUND)
+  target_link_libraries(forkbench_common PRIVATE MPI::MPI_C)
+  set_source_files_properties(mpi_session.cpp remote_work.cpp PROPERTIES COMPILE_DEFINITIONS FORKBENCH_WITH_MPI)
+  set(FORKBENCH_WITH_MPI ON CACHE INTERNAL "forkbench is built with MPI")
+else()
+  set(FORKBENCH_WITH_MPI OFF CACHE INTERNAL "forkbench is built with MPI")
+endif()

@@ -24,6 +24,8 @@ add_library(forkbench_diagnosis
   diagnosis_evidence.cpp
   diagnosis_result.cpp
   diagnosis_run.cpp
+  diagnosis_inputs.cpp
+  remote_candidate_evaluation.cpp
 )
 target_include_directories(forkbench_diagnosis PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(forkbench_diagnosis PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,9 +1,12 @@
 #include "diagnosis/diagnosis_candidate.h"
 #include "diagnosis/diagnosis_settings.h"
+#include "diagnosis/remote_candidate_evaluation.h"
 #include "bench/extensions/model_extension.h"
 #include "calibration/optimizer.h"
 #include "measurement/simulation.h"
 #include "common/errors.h"
+#include "common/parallel_for.h"
+#include "common/remote_work.h"
 #include "common/number_format.h"
 #include "common/stopwatch.h"
 
@@ -22,7 +25,12 @@ constexpr double kFailureObjective = 1e6;
 
 CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& baseMap, std::vector<double> warmStart,
                                std::string extension, std::size_t addedFromMap, bool warmBase)
-    : base_(base), baseMap_(baseMap), extension_(std::move(extension)) {
+    : base_(base),
+      baseMap_(baseMap),
+      extension_(std::move(extension)),
+      warmStart_(warmStart),
+      addedFromMap_(addedFromMap),
+      warmBase_(warmBase) {
     const bool warm = warmBase || !extension_.empty() || addedFromMap > 0;
     coordinates_ =
         baseMap.coordinates(warmStart, LinearScaling::QuarterRange, warm ? kDiagnosisSettings.warmBaseUnit : 1.0);
@@ -64,6 +72,20 @@ CandidateModel::CandidateModel(const VehicleSpec& base, const ParameterMap& base
         }
     }
     vehicle(initialPhysical());  // throws InputError if the extension does not apply
+}
+
+nlohmann::json CandidateModel::recipe() const {
+    nlohmann::json parameters = nlohmann::json::array();
+    for (const BoundParameter& b : baseMap_.parameters())
+        parameters.push_back({{"name", b.name},
+                              {"lower", b.lower},
+                              {"upper", b.upper},
+                              {"scale", b.scale == ParameterScale::Log ? "log" : "linear"}});
+    return {{"base_parameters", parameters},
+            {"warm_start", warmStart_},
+            {"extension", extension_},
+            {"added_from_map", addedFromMap_},
+            {"warm_base", warmBase_}};
 }
 
 std::string CandidateModel::label() const {
@@ -151,6 +173,7 @@ VehicleSpec CandidateModel::vehicle(const std::vector<double>& physical) const {
 
 Evaluation evaluateCandidate(const CandidateModel& model, const DiagnosisData& data,
                              const std::vector<double>& physical, long stepBudget) {
+    if (std::optional<Evaluation> remote = evaluateOnWorkerRank(model, data, physical, stepBudget)) return *remote;
     const Stopwatch clock;
     Evaluation e;
     try {
@@ -186,20 +209,25 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
     long step = 0;
     const std::string label = model.label();
 
-    std::function<PointValue(const std::vector<double>&)> evaluateOne = [&](const std::vector<double>& z) {
+    // A point's row: from history.csv, or simulated (here or on a worker rank). Thread-safe.
+    auto simulateRow = [&](const std::vector<double>& z, long atStep) {
         const std::vector<double> x = model.toPhysical(z);
-        HistoryRow row;
-        if (auto found = history.find(x)) {
-            row = *found;
-            ++fit.reused;
+        std::pair<HistoryRow, bool> found;  // the row, and whether history.csv had it
+        if (auto row = history.find(x)) {
+            found = {*row, true};
         } else {
-            row.stream = 0;
-            row.step = step;
-            row.physical = x;
-            row.evaluation = evaluateCandidate(model, data, x, options.stepBudget);
-            history.append(row);
-            ++fit.simulated;
+            found.first.stream = 0;
+            found.first.step = atStep;
+            found.first.physical = x;
+            found.first.evaluation = evaluateCandidate(model, data, x, options.stepBudget);
+            history.append(found.first);
         }
+        return found;
+    };
+    // The fit's bookkeeping of a row, in the order of the points.
+    auto account = [&](const std::pair<HistoryRow, bool>& found) {
+        const HistoryRow& row = found.first;
+        ++(found.second ? fit.reused : fit.simulated);
         ++step;
         const Evaluation& e = row.evaluation;
         if (!e.ok) ++fit.failed;
@@ -220,6 +248,7 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
         v.objective = e.objective;
         return v;
     };
+    auto evaluateOne = [&](const std::vector<double>& z) { return account(simulateRow(z, step)); };
 
     OptimizerProblem problem;
     const std::vector<double> x0 = model.initialPhysical();
@@ -227,11 +256,32 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
     problem.upper = model.upperBounds();
     // The local fit starts from the best point of the screening (the first of equals).
     double bestScreened = INFINITY;
-    for (const std::vector<double>& z : screeningDesign(model)) {
-        const double objective = evaluateOne(z).objective;
+    // The screening's points are independent: with worker ranks they run at once (a fit of
+    // its own is serial, and a diagnosis has fewer candidates than a cluster has threads);
+    // on this machine's threads the candidates already fill --jobs. Accounted in design
+    // order either way, so the fit is the same.
+    const std::vector<std::vector<double>> design = screeningDesign(model);
+    std::vector<std::pair<HistoryRow, bool>> screened(design.size());
+    const long firstStep = step;
+    // A point the design repeats is simulated once; its repeats read it back, as from
+    // history.csv in a serial run.
+    std::vector<std::size_t> first(design.size());
+    std::vector<std::size_t> distinct;
+    for (std::size_t i = 0; i < design.size(); ++i) {
+        first[i] = static_cast<std::size_t>(std::find(design.begin(), design.end(), design[i]) - design.begin());
+        if (first[i] == i) distinct.push_back(i);
+    }
+    parallelFor(distinct.size(), RemoteWork::active() ? simulationThreads(1) : 1, [&](std::size_t k) {
+        const std::size_t i = distinct[k];
+        screened[i] = simulateRow(design[i], firstStep + static_cast<long>(i));
+    });
+    for (std::size_t i = 0; i < design.size(); ++i)
+        if (first[i] != i) screened[i] = {screened[first[i]].first, true};
+    for (std::size_t i = 0; i < design.size(); ++i) {
+        const double objective = account(screened[i]).objective;
         if (objective < bestScreened) {
             bestScreened = objective;
-            problem.start = z;
+            problem.start = design[i];
         }
     }
     problem.constraintCount = 0;

@@ -14,6 +14,8 @@
 #include "calibration/evaluation_cache.h"
 #include "calibration/parameter_map.h"
 
+#include <nlohmann/json.hpp>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -63,11 +65,18 @@ public:
     /// The extension setting for these values (id empty for the base model).
     ExtensionSetting setting(const std::vector<double>& physical) const;
     const ParameterMap& baseMap() const { return baseMap_; }
+    /// The constructor's arguments but the vehicle, as JSON (the base parameters with their
+    /// bounds as absolute values): a worker rank builds the same model from them and the
+    /// diagnosis's inputs (remote_candidate_evaluation.h).
+    nlohmann::json recipe() const;
 
 private:
     VehicleSpec base_;
     const ParameterMap& baseMap_;
     std::string extension_;
+    std::vector<double> warmStart_;
+    std::size_t addedFromMap_ = 0;
+    bool warmBase_ = false;
     std::vector<DiagnosisParameter> parameters_;
     std::vector<ParameterCoordinate> coordinates_;
 };

@@ -39,6 +39,10 @@ struct DiagnosisData {
     BandSplit heldoutBands;                ///< of the even runs
     std::vector<BandSplit> heldoutRunBands;  ///< of each even run
     int fitRunCount = 0;
+    /// The inputs as JSON (vehicle, test, fast, excitation) when read by readDiagnosisInputs:
+    /// a worker rank reads the same data from them (remote_candidate_evaluation.h). Empty for
+    /// data made in memory, whose evaluations always run in this process.
+    std::string source;
 };
 
 /// @param evalRecord_s  length of the record evaluations simulate; 0: the whole record.

@@ -3,6 +3,7 @@
 #include "diagnosis/diagnosis_base_parameters.h"
 #include "diagnosis/diagnosis_control.h"
 #include "diagnosis/diagnosis_evidence.h"
+#include "diagnosis/diagnosis_inputs.h"
 #include "diagnosis/diagnosis_result.h"
 #include "diagnosis/diagnosis_settings.h"
 #include "diagnosis/diagnosis_verdict.h"
@@ -15,6 +16,7 @@
 #include "common/number_format.h"
 #include "common/output_folder.h"
 #include "common/parallel_for.h"
+#include "common/remote_work.h"
 #include "common/stopwatch.h"
 
 #include <algorithm>
@@ -36,41 +38,6 @@ namespace {
 
 constexpr const DiagnosisSettings& kS = kDiagnosisSettings;
 using Say = std::function<void(const std::string&)>;
-
-/// The vehicle at the diagnosis's accuracy, its file, and the measured data, split.
-struct DiagnosisInputs {
-    VehicleSpec vehicle;
-    nlohmann::json vehicleJson;  ///< keeps the file's accuracy
-    DiagnosisData data;
-    std::optional<SignalFeatures> measured;
-    std::optional<VehicleCalibrationRecord> calibration;  ///< the file's "calibration" section
-};
-
-DiagnosisInputs readInputs(const DiagnosisRunOptions& o, const Say& say) {
-    std::optional<Excitation> excitation;
-    if (!o.excitation.empty()) {
-        excitation = findNamed(o.excitation, {Excitation::Contact, Excitation::Imposed});
-        if (!excitation) throw InputError("--excitation: \"" + o.excitation + "\" (expected contact or imposed)");
-    }
-    VehicleSpec vehicle = readVehicleSpec(o.vehicleFile);
-    vehicle.solver.accuracy = std::min(vehicle.solver.accuracy, kS.evaluationAccuracy);
-    nlohmann::json vehicleJson = readVehicleJsonInlined(o.vehicleFile);
-    if (excitation) {
-        vehicle.excitation = *excitation;
-        vehicleJson["excitation"] = o.excitation;
-    }
-    const MeasuredDataset dataset = readMeasuredDataset(o.testFolder);
-    DiagnosisData data = makeDiagnosisData(dataset, vehicle.wheelbase_m(), o.fast ? kS.fastRecord_s : 0.0,
-                                           kS.windowEndAfterRear_s);
-    std::optional<SignalFeatures> measured;
-    try {
-        measured = extractFeatures(data.average, data.test, vehicle.wheelbase_m());
-    } catch (const ComputationError& e) {
-        say(std::string("measured pitch not identified (") + e.what() + "): pitch left out of the targets");
-    }
-    std::optional<VehicleCalibrationRecord> calibration = readVehicleCalibrationRecord(vehicleJson, o.vehicleFile);
-    return {std::move(vehicle), std::move(vehicleJson), std::move(data), std::move(measured), std::move(calibration)};
-}
 
 /// Every extension of the catalogue that applies to the vehicle and the test and that the
 /// vehicle does not have already, as a model warm-started at `warm`, in catalogue order.
@@ -282,7 +249,7 @@ Controls buildControls(const DiagnosisInputs& in, const CalibrationSpec& spec, c
     const std::vector<double> warm(base.fit.physical.begin(), base.fit.physical.begin() + static_cast<long>(map.size()));
     const double baseMs = evaluateCandidate(*base.model, in.data, base.fit.physical, stepBudget).values.signalResidual;
     say("control: probing " + std::to_string(c.pool.parameters.size()) + " free base terms for the held-out residual");
-    c.ranked = rankPool(in.vehicle, spec, warm, c.pool, in.data, baseMs, stepBudget, o.jobs);
+    c.ranked = rankPool(in.vehicle, spec, warm, c.pool, in.data, baseMs, stepBudget, simulationThreads(o.jobs));
     for (int k : ks) {
         const CalibrationSpec cs = controlSpec(spec, c.pool, c.ranked, k);
         const std::size_t added = cs.parameters.size() - spec.parameters.size();
@@ -309,7 +276,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
         if (o.progress) o.progress(m);
     };
     checkRunLimits(o.jobs, o.maxEvaluations);
-    const DiagnosisInputs in = readInputs(o, say);
+    const DiagnosisInputs in = readDiagnosisInputs(o, say);
     const DiagnosisData& data = in.data;
     // A calibrated vehicle: refit what its calibration found identifiable, from its values.
     const CalibrationSpec spec = in.calibration ? in.calibration->identified : diagnosisBaseParameters(o.fast);
@@ -356,7 +323,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
     // 2. The candidates, fitted in parallel.
     std::vector<Assessment> done = fitCandidates(
         selectCandidates(in.vehicle, data, map, warm, say), data,
-        [&](const std::string& id) { return fitOptions(out / "candidates" / id); }, stepBudget, o.jobs, say);
+        [&](const std::string& id) { return fitOptions(out / "candidates" / id); }, stepBudget, simulationThreads(o.jobs), say);
 
     // 3. The controls: as many free base terms as each contender adds, fitted alike.
     checkSignatures(base, done, data);
@@ -364,7 +331,7 @@ DiagnosisRunSummary runDiagnosis(const DiagnosisRunOptions& o) {
     Controls controls = buildControls(in, spec, map, base, done, stepBudget, o, say);
     controls.models = fitCandidates(
         std::move(controls.models), data,
-        [&](const std::string& id) { return fitOptions(out / "controls" / id); }, stepBudget, o.jobs, say);
+        [&](const std::string& id) { return fitOptions(out / "controls" / id); }, stepBudget, simulationThreads(o.jobs), say);
 
     // 4. Held-out gain, criterion, significance, signature, absorbing, control, verdict.
     const Judgement j = judge(base, done, controls.models, data, nEff, say);

@@ -8,12 +8,17 @@ forkbench_add_test_executable(calibration_tests
     ${CMAKE_CURRENT_LIST_DIR}/least_squares_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/record_objective_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/evaluation_determinism_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/remote_evaluation_test.cpp
   LIBRARIES forkbench_calibration)
 forkbench_add_test_executable(calibration_command_tests
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/calibrate_command_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/determinism_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/mpi_calibrate_test.cpp
   LIBRARIES forkbench_calibration)
+if(FORKBENCH_WITH_MPI)
+  target_compile_definitions(calibration_command_tests PRIVATE FORKBENCH_WITH_MPI FORKBENCH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 # Whole calibrations against data the model made itself (minutes): label "long".
 forkbench_add_test_executable(calibration_long_tests
   LABEL long

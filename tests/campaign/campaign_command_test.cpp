@@ -11,9 +11,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <functional>
 #include <thread>
 #include <fstream>
 #include <sstream>
@@ -199,7 +201,7 @@ TEST_F(CampaignCommand, UnderMpirunTheRanksShareTheCasesAndTheTableIsTheSame) {
                                "' --jobs 2";
     const testing_process::Result r = testing_process::runShellCommand(mpirun);
     ASSERT_EQ(r.code, 0) << r.out;
-    EXPECT_NE(r.out.find("on 2 MPI worker ranks of 2 jobs"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("on 4 threads of 2 MPI worker ranks"), std::string::npos) << r.out;
     // One summary line: only rank 0 reports.
     std::size_t lines = 0;
     for (std::size_t at = r.out.find("campaign: 5 cases"); at != std::string::npos; at = r.out.find("campaign: 5 cases", at + 1))
@@ -216,5 +218,103 @@ TEST_F(CampaignCommand, UnderMpirunTheRanksShareTheCasesAndTheTableIsTheSame) {
         "' campaign --plan '" + bad + "' --out '" + (dir / "bad").string() + "'");
     EXPECT_NE(refused.code, 0);
     EXPECT_FALSE(fs::exists(dir / "bad" / "campaign.csv"));
+#endif
+}
+
+#ifdef FORKBENCH_WITH_MPI
+namespace {
+/// The pid of the forkbench process that is MPI rank `rank` and writes into `outFolder`
+/// (its command line names it), or 0.
+pid_t findRank(int rank, const std::string& outFolder) {
+    const std::string wanted = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
+    for (const auto& entry : fs::directory_iterator("/proc")) {
+        const std::string name = entry.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::string cmdline = testing_files::readFileText(entry.path() / "cmdline");
+        const std::string program = cmdline.substr(0, cmdline.find('\0'));
+        std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+        if (fs::path(program).filename() != "forkbench" || cmdline.find(outFolder) == std::string::npos) continue;
+        std::string environment = testing_files::readFileText(entry.path() / "environ");
+        std::replace(environment.begin(), environment.end(), '\0', '\n');
+        if (("\n" + environment).find("\n" + wanted + "\n") != std::string::npos) return std::stoi(name);
+    }
+    return 0;
+}
+}  // namespace
+#endif
+
+/// Under mpirun, four cases on two worker ranks; once two have finished, `kill` ends the job
+/// (SIGKILL of a rank or of mpirun: no clean-up of any kind); a resumed run under mpirun
+/// simulates only the missing cases, and the table is the uninterrupted run's.
+/// `interrupts`: the kill stops the cases at once. A killed mpirun does not: its orphaned
+/// ranks finish the cases they hold (and may hand out more) before they notice it is gone,
+/// so there may be nothing left to resume.
+void killAndResume(CampaignCommand& t, const std::string& whom, bool interrupts,
+                   const std::function<void(pid_t job, const fs::path& out)>& kill) {
+#ifdef FORKBENCH_WITH_MPI
+    const std::string test = t.shortTest();
+    std::string cases;
+    for (int kmh : {9, 10, 11, 12})
+        cases += (cases.empty() ? "" : ",") +
+                 t.aCase("v" + std::to_string(kmh), R"(, "overrides": {"speed_kmh": )" + std::to_string(kmh) + "}", test);
+    const std::string p = t.plan(cases);
+    const fs::path& dir = t.dir;
+    const auto straight = t.run({"campaign", "--plan", p, "--out", (dir / "straight").string()}, "straight");
+    ASSERT_EQ(straight.code, 0) << straight.err;
+
+    const fs::path killed = dir / ("killed_" + whom);
+    const pid_t job = testing_process::spawnProgram(
+        FORKBENCH_MPIEXEC,
+        {"-np", "3", "--oversubscribe", "--allow-run-as-root", FORKBENCH_EXECUTABLE, "campaign", "--plan", p, "--out",
+         killed.string()},
+        (dir / "killed.out").string(), (dir / "killed.err").string());
+    auto finished = [&] {
+        int n = 0;
+        for (const char* c : {"v9", "v10", "v11", "v12"}) n += fs::exists(killed / "cases" / c / "result.json");
+        return n;
+    };
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (finished() < 2 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    kill(job, killed);
+    EXPECT_NE(testing_process::waitExitCode(job), 0);
+    // No rank outlives the job for long (an orphaned rank notices that its launcher is gone).
+    auto ranksLeft = [&] { return findRank(0, killed.string()) + findRank(1, killed.string()) + findRank(2, killed.string()); };
+    for (int i = 0; i < 300 && ranksLeft(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    ASSERT_EQ(ranksLeft(), 0) << "a rank outlived the killed job by 15 s";
+    const int before = finished();
+    if (interrupts) {
+        ASSERT_LT(before, 4) << "the campaign finished before it was killed: nothing was resumed";
+        EXPECT_FALSE(fs::exists(killed / "campaign.csv"));
+    }
+
+    const testing_process::Result resumed = testing_process::runShellCommand(
+        std::string(FORKBENCH_MPIEXEC) + " -np 3 --oversubscribe --allow-run-as-root '" + FORKBENCH_EXECUTABLE +
+        "' campaign --plan '" + p + "' --out '" + killed.string() + "' --resume");
+    ASSERT_EQ(resumed.code, 0) << resumed.out;
+    EXPECT_NE(resumed.out.find(std::to_string(before) + " finished earlier, " + std::to_string(4 - before) + " to simulate"),
+              std::string::npos)
+        << resumed.out;
+    EXPECT_EQ(testing_files::readFileText(killed / "campaign.csv"), testing_files::readFileText(dir / "straight" / "campaign.csv"));
+#endif
+}
+
+TEST_F(CampaignCommand, UnderMpirunAKilledWorkerRankEndsTheJobAndAResumeCompletesTheTable) {
+#ifndef FORKBENCH_WITH_MPI
+    GTEST_SKIP() << "this forkbench is built without MPI (FORKBENCH_MPI=OFF or no MPI found)";
+#else
+    killAndResume(*this, "rank", true, [&](pid_t, const fs::path& out) {
+        const pid_t worker = findRank(1, out.string());
+        ASSERT_NE(worker, 0) << "no rank 1 found";
+        ::kill(worker, SIGKILL);
+    });
+#endif
+}
+
+TEST_F(CampaignCommand, UnderMpirunAKilledMpirunEndsEveryRankAndAResumeCompletesTheTable) {
+#ifndef FORKBENCH_WITH_MPI
+    GTEST_SKIP() << "this forkbench is built without MPI (FORKBENCH_MPI=OFF or no MPI found)";
+#else
+    killAndResume(*this, "launcher", false, [&](pid_t job, const fs::path&) { ::kill(job, SIGKILL); });
 #endif
 }

@@ -17,6 +17,7 @@ forkbench_add_test_executable(diagnosis_tests
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_command_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_output_folder_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_rpc3_roundtrip_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/remote_candidate_evaluation_test.cpp
   LIBRARIES forkbench_diagnosis forkbench_test_support)
 forkbench_add_test_executable(diagnosis_long_tests
   LABEL long
@@ -25,6 +26,10 @@ forkbench_add_test_executable(diagnosis_long_tests
     ${CMAKE_CURRENT_LIST_DIR}/diagnose_resume_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/refbench_dev_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnose_rpc3_roundtrip_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/mpi_diagnose_test.cpp
   LIBRARIES forkbench_diagnosis forkbench_test_support)
+if(FORKBENCH_WITH_MPI)
+  target_compile_definitions(diagnosis_long_tests PRIVATE FORKBENCH_WITH_MPI FORKBENCH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 add_dependencies(diagnosis_tests forkbench)
 add_dependencies(diagnosis_long_tests forkbench)

@@ -13,9 +13,9 @@
 
 namespace forkbench::testing_process {
 
-/// Starts `forkbench args...` with stdout and stderr sent to the given files; returns its pid.
-inline pid_t spawnForkbench(const std::vector<std::string>& args, const std::string& stdoutFile,
-                            const std::string& stderrFile) {
+/// Starts `program args...` with stdout and stderr sent to the given files; returns its pid.
+inline pid_t spawnProgram(const std::string& program, const std::vector<std::string>& args,
+                          const std::string& stdoutFile, const std::string& stderrFile) {
     const pid_t pid = fork();
     if (pid == 0) {
         const int out = open(stdoutFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -23,7 +23,7 @@ inline pid_t spawnForkbench(const std::vector<std::string>& args, const std::str
         dup2(out, 1);
         dup2(err, 2);
         std::vector<char*> argv;
-        std::string exe = FORKBENCH_EXECUTABLE;
+        std::string exe = program;
         argv.push_back(exe.data());
         std::vector<std::string> copy = args;
         for (auto& a : copy) argv.push_back(a.data());
@@ -32,6 +32,12 @@ inline pid_t spawnForkbench(const std::vector<std::string>& args, const std::str
         _exit(127);
     }
     return pid;
+}
+
+/// Starts `forkbench args...` with stdout and stderr sent to the given files; returns its pid.
+inline pid_t spawnForkbench(const std::vector<std::string>& args, const std::string& stdoutFile,
+                            const std::string& stderrFile) {
+    return spawnProgram(FORKBENCH_EXECUTABLE, args, stdoutFile, stderrFile);
 }
 
 /// Exit code of a finished child (128 + signal when killed).

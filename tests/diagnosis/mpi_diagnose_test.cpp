@@ -1,0 +1,48 @@
+// `diagnose` under mpirun: rank 0 runs the fits, the base model's, the candidates' and their
+// screenings' evaluations go to the worker ranks, and every result file is the threaded
+// run's, byte for byte (minutes: label "long").
+#include "tests/scratch_dir.h"
+#include "tests/support/model_dataset.h"
+#include "tests/support/process.h"
+#include "tests/support/result_files.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace forkbench;
+namespace fs = std::filesystem;
+
+TEST(MpiDiagnose, TheWorkerRanksEvaluateAndEveryFileIsTheThreadedRunsOne) {
+#ifndef FORKBENCH_WITH_MPI
+    GTEST_SKIP() << "this forkbench is built without MPI (FORKBENCH_MPI=OFF or no MPI found)";
+#else
+    const std::string dir = testing_scratch::scratchDir("mpi_diagnose");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::vector<std::string> args = {"diagnose", "--vehicle", synthetic::kBundledVehicle, "--test",
+                                           synthetic::kBundledDataset, "--fast", "--max-evals", "4"};
+    std::vector<std::string> threaded = args;
+    for (const char* a : {"--jobs", "2", "--out"}) threaded.push_back(a);
+    threaded.push_back(dir + "/threads");
+    const testing_process::Result t = testing_process::runForkbench(threaded, dir + "/threads_run");
+    ASSERT_EQ(t.code, 0) << t.err;
+
+    std::string command = std::string(FORKBENCH_MPIEXEC) + " -np 3 --oversubscribe --allow-run-as-root '" +
+                          FORKBENCH_EXECUTABLE + "'";
+    for (const std::string& a : args) command += " '" + a + "'";
+    command += " --jobs 1 --out '" + dir + "/mpi'";
+    const testing_process::Result m = testing_process::runShellCommand(command);
+    ASSERT_EQ(m.code, 0) << m.out;
+
+    const auto a = testing_process::resultFilesExceptTiming(dir + "/threads"),
+               b = testing_process::resultFilesExceptTiming(dir + "/mpi");
+    ASSERT_FALSE(a.empty());
+    ASSERT_EQ(a.size(), b.size());
+    for (const auto& [name, bytes] : a) {
+        ASSERT_TRUE(b.count(name)) << name << " is missing from the MPI run";
+        EXPECT_TRUE(bytes == b.at(name)) << name << " differs between the threaded and the MPI run";
+    }
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+#endif
+}
