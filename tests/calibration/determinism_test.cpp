@@ -20,13 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 void expectIdenticalResults(const std::string& first, const std::string& second) {
-    const auto a = resultFilesExceptTiming(first), b = resultFilesExceptTiming(second);
-    ASSERT_FALSE(a.empty()) << first;
-    std::vector<std::string> namesA, namesB;
-    for (const auto& f : a) namesA.push_back(f.first);
-    for (const auto& f : b) namesB.push_back(f.first);
-    ASSERT_EQ(namesA, namesB);
-    for (const auto& [name, bytes] : a) EXPECT_TRUE(bytes == b.at(name)) << name << " differs between the runs";
+    for (const std::string& d : resultFileDifferences(first, second)) ADD_FAILURE() << d << " between the runs";
 }
 
 struct Determinism : testing::Test {

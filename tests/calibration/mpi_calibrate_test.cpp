@@ -33,10 +33,10 @@ TEST(MpiCalibrate, TheWorkerRanksEvaluateAndEveryFileIsTheThreadedRunsOne) {
     const testing_process::Result t = testing_process::runForkbench(threaded, dir + "/threads_run");
     ASSERT_TRUE(t.code == 0 || t.code == 1) << t.err;  // one iteration need not pass the targets
 
-    std::string command = std::string(FORKBENCH_MPIEXEC) + " -np 3 --oversubscribe --allow-run-as-root '" +
-                          FORKBENCH_EXECUTABLE + "'";
-    for (const std::string& a : args) command += " '" + a + "'";
-    command += " --jobs 1 --out '" + dir + "/mpi'";
+    std::vector<std::string> underMpi = args;
+    for (const char* a : {"--jobs", "1", "--out"}) underMpi.push_back(a);
+    underMpi.push_back(dir + "/mpi");
+    const std::string command = testing_process::mpirunCommand(FORKBENCH_MPIEXEC, 3, underMpi);
     const testing_process::Result m = testing_process::runShellCommand(command);
     EXPECT_EQ(m.code, t.code) << m.out;
     // One summary line: rank 0's.
@@ -45,14 +45,8 @@ TEST(MpiCalibrate, TheWorkerRanksEvaluateAndEveryFileIsTheThreadedRunsOne) {
         ++lines;
     EXPECT_EQ(lines, 1u) << m.out;
 
-    const auto a = testing_process::resultFilesExceptTiming(dir + "/threads"),
-               b = testing_process::resultFilesExceptTiming(dir + "/mpi");
-    ASSERT_FALSE(a.empty());
-    ASSERT_EQ(a.size(), b.size());
-    for (const auto& [name, bytes] : a) {
-        ASSERT_TRUE(b.count(name)) << name << " is missing from the MPI run";
-        EXPECT_TRUE(bytes == b.at(name)) << name << " differs between the threaded and the MPI run";
-    }
+    for (const std::string& d : testing_process::resultFileDifferences(dir + "/threads", dir + "/mpi"))
+        ADD_FAILURE() << d << " (threaded run against the MPI run)";
     if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 #endif
 }

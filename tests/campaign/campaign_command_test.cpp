@@ -52,6 +52,18 @@ struct CampaignCommand : testing::Test {
     testing_process::Result run(const std::vector<std::string>& args, const std::string& name) {
         return testing_process::runForkbench(args, (dir / name).string());
     }
+    /// The cases v9..v12 of the kill tests with their result.json in `out`.
+    static int finishedCases(const fs::path& out) {
+        int n = 0;
+        for (const char* c : {"v9", "v10", "v11", "v12"}) n += fs::exists(out / "cases" / c / "result.json");
+        return n;
+    }
+    /// Waits (at most two minutes) until `count` of them have finished.
+    static void waitForFinishedCases(const fs::path& out, int count) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+        while (finishedCases(out) < count && std::chrono::steady_clock::now() < deadline)
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
 };
 
 }  // namespace
@@ -124,17 +136,10 @@ TEST_F(CampaignCommand, AKilledCampaignResumesToTheSameTableWithEveryCaseOnce) {
     const fs::path killed = dir / "killed";
     const pid_t pid = testing_process::spawnForkbench({"campaign", "--plan", p, "--out", killed.string()},
                                                       (dir / "killed.out").string(), (dir / "killed.err").string());
-    auto finished = [&] {
-        int n = 0;
-        for (const char* c : {"v9", "v10", "v11", "v12"}) n += fs::exists(killed / "cases" / c / "result.json");
-        return n;
-    };
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (finished() < 2 && std::chrono::steady_clock::now() < deadline)
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    CampaignCommand::waitForFinishedCases(killed, 2);
     kill(pid, SIGKILL);
     EXPECT_EQ(testing_process::waitExitCode(pid), 128 + SIGKILL);
-    const int before = finished();
+    const int before = CampaignCommand::finishedCases(killed);
     ASSERT_GE(before, 2) << testing_files::readFileText(dir / "killed.err");
     ASSERT_LT(before, 4) << "the campaign finished before it was killed: nothing was resumed";
     EXPECT_FALSE(fs::exists(killed / "campaign.csv"));  // the table is written at the end only
@@ -268,21 +273,14 @@ void killAndResume(CampaignCommand& t, const std::string& whom, bool interrupts,
         {"-np", "3", "--oversubscribe", "--allow-run-as-root", FORKBENCH_EXECUTABLE, "campaign", "--plan", p, "--out",
          killed.string()},
         (dir / "killed.out").string(), (dir / "killed.err").string());
-    auto finished = [&] {
-        int n = 0;
-        for (const char* c : {"v9", "v10", "v11", "v12"}) n += fs::exists(killed / "cases" / c / "result.json");
-        return n;
-    };
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (finished() < 2 && std::chrono::steady_clock::now() < deadline)
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    CampaignCommand::waitForFinishedCases(killed, 2);
     kill(job, killed);
     EXPECT_NE(testing_process::waitExitCode(job), 0);
     // No rank outlives the job for long (an orphaned rank notices that its launcher is gone).
     auto ranksLeft = [&] { return findRank(0, killed.string()) + findRank(1, killed.string()) + findRank(2, killed.string()); };
     for (int i = 0; i < 300 && ranksLeft(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
     ASSERT_EQ(ranksLeft(), 0) << "a rank outlived the killed job by 15 s";
-    const int before = finished();
+    const int before = CampaignCommand::finishedCases(killed);
     if (interrupts) {
         ASSERT_LT(before, 4) << "the campaign finished before it was killed: nothing was resumed";
         EXPECT_FALSE(fs::exists(killed / "campaign.csv"));

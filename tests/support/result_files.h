@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace forkbench::testing_process {
 
@@ -26,6 +27,32 @@ std::map<std::string, std::string> filesBelow(const std::string& folder, Keep ke
 /// folder's lock file (not a result: it names the process that wrote the folder).
 inline std::map<std::string, std::string> resultFilesExceptTiming(const std::string& folder) {
     return filesBelow(folder, [](const std::string& name) { return name != "timing.json" && name != kOutputLockFile; });
+}
+
+/// What differs between the result files of two output folders (timing.json and the lock
+/// aside): a file only one has, or the same file with other bytes; empty when they agree.
+inline std::vector<std::string> resultFileDifferences(const std::string& first, const std::string& second) {
+    const auto a = resultFilesExceptTiming(first), b = resultFilesExceptTiming(second);
+    std::vector<std::string> differences;
+    if (a.empty()) differences.push_back(first + " holds no result file");
+    for (const auto& [name, bytes] : a) {
+        const auto other = b.find(name);
+        if (other == b.end()) differences.push_back(name + " is missing from " + second);
+        else if (other->second != bytes) differences.push_back(name + " differs");
+    }
+    for (const auto& [name, bytes] : b)
+        if (!a.count(name)) differences.push_back(name + " is missing from " + first);
+    return differences;
+}
+
+/// `mpirun -np <ranks> forkbench args...` as a shell command (arguments quoted), for
+/// runShellCommand: the MPI launcher CMake found, allowed to run as root and on more ranks
+/// than cores.
+inline std::string mpirunCommand(const std::string& mpiexec, int ranks, const std::vector<std::string>& args) {
+    std::string command = mpiexec + " -np " + std::to_string(ranks) + " --oversubscribe --allow-run-as-root '" +
+                          FORKBENCH_EXECUTABLE + "'";
+    for (const std::string& a : args) command += " '" + a + "'";
+    return command;
 }
 
 }  // namespace forkbench::testing_process
