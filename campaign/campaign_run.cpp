@@ -247,15 +247,21 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
 }
 
 std::string runCampaignCaseTask(const std::string& context, const std::string& payload) {
-    static ContextCache<CampaignPlan> plans;
-    const nlohmann::json fields = readRemoteContext(context);
-    const std::shared_ptr<const CampaignPlan> plan = plans.get(context, [&](const std::string&) {
-        return std::make_shared<const CampaignPlan>(readCampaignPlan(fields.at("plan").get<std::string>()));
+    /// The plan a worker reads once, and where its cases' folders go.
+    struct WorkerPlan {
+        CampaignPlan plan;
+        std::string outFolder;
+    };
+    static ContextCache<WorkerPlan> plans;
+    const std::shared_ptr<const WorkerPlan> w = plans.get(context, [](const std::string& text) {
+        const nlohmann::json fields = readRemoteContext(text);
+        return std::make_shared<const WorkerPlan>(
+            WorkerPlan{readCampaignPlan(fields.at("plan").get<std::string>()), fields.at("out").get<std::string>()});
     });
     ByteReader in(payload, "campaign case task");
-    const CampaignCase& c = plan->cases.at(static_cast<std::size_t>(in.get<std::uint64_t>()));
+    const CampaignCase& c = w->plan.cases.at(static_cast<std::size_t>(in.get<std::uint64_t>()));
     try {
-        return rowMessage(runCase(c, plan->file, caseFolder(fields.at("out").get<std::string>(), c)));
+        return rowMessage(runCase(c, w->plan.file, caseFolder(w->outFolder, c)));
     } catch (const std::exception& e) {  // the case folder could not be written
         CaseRow failed;
         failed.message = e.what();

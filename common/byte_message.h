@@ -28,7 +28,6 @@ public:
         bytes_ += text;
         return *this;
     }
-    ByteWriter& put(const char* text) { return put(std::string(text)); }
     ByteWriter& put(const std::vector<double>& values) {
         put(static_cast<std::uint64_t>(values.size()));
         for (double v : values) put(v);
@@ -66,12 +65,6 @@ public:
         std::vector<double> values(n);
         for (double& v : values) v = get<double>();
         return values;
-    }
-    /// The bytes not read yet.
-    std::string rest() {
-        std::string tail = bytes_.substr(at_);
-        at_ = bytes_.size();
-        return tail;
     }
     bool atEnd() const { return at_ == bytes_.size(); }
 

@@ -12,17 +12,21 @@ namespace forkbench {
 namespace {
 
 /// A model as a worker builds it: the inputs it shares with the other models of the
-/// diagnosis, its base parameters' map (the model refers to it) and the model.
+/// diagnosis, its base parameters' map (the model refers to it), the model and the step
+/// budget of its evaluations.
 struct WorkerModel {
     std::shared_ptr<const DiagnosisInputs> inputs;
     ParameterMap map;
     CandidateModel model;
-    WorkerModel(std::shared_ptr<const DiagnosisInputs> in, const CalibrationSpec& spec, const nlohmann::json& recipe)
+    long stepBudget;
+    WorkerModel(std::shared_ptr<const DiagnosisInputs> in, const CalibrationSpec& spec, const nlohmann::json& recipe,
+                long budget)
         : inputs(std::move(in)),
           map(spec, inputs->vehicle),
           model(inputs->vehicle, map, recipe.at("warm_start").get<std::vector<double>>(),
                 recipe.at("extension").get<std::string>(), recipe.at("added_from_map").get<std::size_t>(),
-                recipe.at("warm_base").get<bool>()) {}
+                recipe.at("warm_base").get<bool>()),
+          stepBudget(budget) {}
 };
 
 /// The base parameters of a recipe as a spec with absolute bounds: the same map as rank 0's.
@@ -55,8 +59,8 @@ std::optional<Evaluation> evaluateOnWorkerRank(const CandidateModel& model, cons
 std::string runCandidateEvaluationTask(const std::string& context, const std::string& payload) {
     static ContextCache<DiagnosisInputs> inputs;
     static ContextCache<WorkerModel> models;
-    const nlohmann::json fields = readRemoteContext(context);
-    const std::shared_ptr<const WorkerModel> m = models.get(context, [&](const std::string&) {
+    const std::shared_ptr<const WorkerModel> m = models.get(context, [&](const std::string& text) {
+        const nlohmann::json fields = readRemoteContext(text);
         const nlohmann::json& source = fields.at("inputs");
         const std::shared_ptr<const DiagnosisInputs> in = inputs.get(source.dump(), [&](const std::string&) {
             DiagnosisRunOptions o;
@@ -67,11 +71,10 @@ std::string runCandidateEvaluationTask(const std::string& context, const std::st
             return std::make_shared<const DiagnosisInputs>(readDiagnosisInputs(o, [](const std::string&) {}));
         });
         const nlohmann::json& recipe = fields.at("model");
-        return std::make_shared<const WorkerModel>(in, recipeSpec(recipe), recipe);
+        return std::make_shared<const WorkerModel>(in, recipeSpec(recipe), recipe, fields.at("step_budget").get<long>());
     });
     ByteReader in(payload, "diagnosis evaluation task");
-    return encodeEvaluation(
-        evaluateCandidate(m->model, m->inputs->data, in.getDoubles(), fields.at("step_budget").get<long>()));
+    return encodeEvaluation(evaluateCandidate(m->model, m->inputs->data, in.getDoubles(), m->stepBudget));
 }
 
 }  // namespace forkbench

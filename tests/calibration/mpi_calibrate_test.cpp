@@ -17,14 +17,10 @@ TEST(MpiCalibrate, TheWorkerRanksEvaluateAndEveryFileIsTheThreadedRunsOne) {
 #ifndef FORKBENCH_WITH_MPI
     GTEST_SKIP() << "this forkbench is built without MPI (FORKBENCH_MPI=OFF or no MPI found)";
 #else
-    const std::string dir = testing_scratch::scratchDir("mpi_calibrate");
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const std::string dir = testing_scratch::freshScratchDir("mpi_calibrate", true).string();
     // The record objective on the bundled dataset with two unknowns and one iteration: a
     // Jacobian of two columns, the step, the intervals' and identifiability's runs.
-    writeFileAtomically(dir + "/spec.json", R"({"parameters": [
-        {"name": "contact.front.ground.K", "lower_factor": 0.25, "upper_factor": 4},
-        {"name": "hub.rear.Ctz", "lower_factor": 0.1, "upper_factor": 10}]})");
+    writeFileAtomically(dir + "/spec.json", synthetic::kTwoUnknownSpec);
     const std::vector<std::string> args = {"calibrate", "--vehicle", synthetic::kBundledVehicle, "--test",
                                            synthetic::kBundledDataset, "--spec", dir + "/spec.json", "--max-evals", "3"};
     std::vector<std::string> threaded = args;

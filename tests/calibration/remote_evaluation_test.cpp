@@ -73,12 +73,8 @@ TEST(RemoteEvaluation, ATruncatedOrLongerMessageIsAnError) {
 TEST(RemoteEvaluation, TheWorkersEvaluationOfAPointIsTheLocalOneBitForBit) {
     // The record objective (the default) on the bundled dataset, two unknowns, at a point off
     // the initial values: what a worker rank returns is what rank 0 computes.
-    const std::string dir = testing_scratch::scratchDir("remote_evaluation");
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    writeFileAtomically(dir + "/spec.json", R"({"parameters": [
-        {"name": "contact.front.ground.K", "lower_factor": 0.25, "upper_factor": 4},
-        {"name": "hub.rear.Ctz", "lower_factor": 0.1, "upper_factor": 10}]})");
+    const std::string dir = testing_scratch::freshScratchDir("remote_evaluation", true).string();
+    writeFileAtomically(dir + "/spec.json", synthetic::kTwoUnknownSpec);
     CalibrationRunOptions o;
     o.vehicleFile = synthetic::kBundledVehicle;
     o.testFolder = synthetic::kBundledDataset;
@@ -98,8 +94,7 @@ TEST(RemoteEvaluation, TheWorkersEvaluationOfAPointIsTheLocalOneBitForBit) {
 TEST(RemoteEvaluation, AWorkerInAnotherDirectoryRefusesTheTask) {
     const std::string context = remoteContext({{"vehicle", "vehicle.json"}});
     const fs::path here = fs::current_path();
-    const std::string elsewhere = testing_scratch::scratchDir("remote_evaluation_elsewhere");
-    fs::create_directories(elsewhere);
+    const fs::path elsewhere = testing_scratch::freshScratchDir("remote_evaluation_elsewhere", true);
     fs::current_path(elsewhere);
     try {
         readRemoteContext(context);

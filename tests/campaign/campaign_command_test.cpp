@@ -52,6 +52,16 @@ struct CampaignCommand : testing::Test {
     testing_process::Result run(const std::vector<std::string>& args, const std::string& name) {
         return testing_process::runForkbench(args, (dir / name).string());
     }
+    /// The kill tests' plan: cases v9..v12 at 9..12 km/h (slower would end the pk2 window
+    /// after the 2.6 s record).
+    std::string fourSpeedsPlan() {
+        const std::string test = shortTest();
+        std::string cases;
+        for (int kmh : {9, 10, 11, 12})
+            cases += (cases.empty() ? "" : ",") +
+                     aCase("v" + std::to_string(kmh), R"(, "overrides": {"speed_kmh": )" + std::to_string(kmh) + "}", test);
+        return plan(cases);
+    }
     /// The cases v9..v12 of the kill tests with their result.json in `out`.
     static int finishedCases(const fs::path& out) {
         int n = 0;
@@ -122,13 +132,7 @@ TEST_F(CampaignCommand, ABadOverrideIsABadPlanAndWritesNothing) {
 }
 
 TEST_F(CampaignCommand, AKilledCampaignResumesToTheSameTableWithEveryCaseOnce) {
-    const std::string test = shortTest();
-    std::string cases;
-    for (int kmh : {9, 10, 11, 12}) {  // slower would end the pk2 window after the 2.6 s record
-        const std::string name = "v" + std::to_string(kmh);
-        cases += (cases.empty() ? "" : ",") + aCase(name, R"(, "overrides": {"speed_kmh": )" + std::to_string(kmh) + "}", test);
-    }
-    const std::string p = plan(cases);
+    const std::string p = fourSpeedsPlan();
     const auto straight = run({"campaign", "--plan", p, "--out", (dir / "straight").string()}, "straight");
     ASSERT_EQ(straight.code, 0) << straight.err;
 
@@ -257,12 +261,7 @@ pid_t findRank(int rank, const std::string& outFolder) {
 void killAndResume(CampaignCommand& t, const std::string& whom, bool interrupts,
                    const std::function<void(pid_t job, const fs::path& out)>& kill) {
 #ifdef FORKBENCH_WITH_MPI
-    const std::string test = t.shortTest();
-    std::string cases;
-    for (int kmh : {9, 10, 11, 12})
-        cases += (cases.empty() ? "" : ",") +
-                 t.aCase("v" + std::to_string(kmh), R"(, "overrides": {"speed_kmh": )" + std::to_string(kmh) + "}", test);
-    const std::string p = t.plan(cases);
+    const std::string p = t.fourSpeedsPlan();
     const fs::path& dir = t.dir;
     const auto straight = t.run({"campaign", "--plan", p, "--out", (dir / "straight").string()}, "straight");
     ASSERT_EQ(straight.code, 0) << straight.err;

@@ -17,9 +17,7 @@ TEST(MpiDiagnose, TheWorkerRanksEvaluateAndEveryFileIsTheThreadedRunsOne) {
 #ifndef FORKBENCH_WITH_MPI
     GTEST_SKIP() << "this forkbench is built without MPI (FORKBENCH_MPI=OFF or no MPI found)";
 #else
-    const std::string dir = testing_scratch::scratchDir("mpi_diagnose");
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const std::string dir = testing_scratch::freshScratchDir("mpi_diagnose", true).string();
     const std::vector<std::string> args = {"diagnose", "--vehicle", synthetic::kBundledVehicle, "--test",
                                            synthetic::kBundledDataset, "--fast", "--max-evals", "4"};
     std::vector<std::string> threaded = args;

@@ -16,6 +16,11 @@ namespace forkbench::synthetic {
 
 inline const std::string kBundledDataset = std::string(FORKBENCH_DATA_DIR) + "/tests/traigo80-bump-11kmh";
 inline const std::string kBundledVehicle = std::string(FORKBENCH_DATA_DIR) + "/vehicles/traigo80/vehicle.json";
+/// A calibration spec of two unknowns the bundled record fixes: the front ground-contact
+/// stiffness (the low band) and the rear hub's vertical damping (the high band).
+inline const char* const kTwoUnknownSpec = R"({"parameters": [
+    {"name": "contact.front.ground.K", "lower_factor": 0.25, "upper_factor": 4},
+    {"name": "hub.rear.Ctz", "lower_factor": 0.1, "upper_factor": 10}]})";
 
 /// Writes <folder>/test.json (record_length_s replaced, no runs) and <folder>/average.csv
 /// simulated with `truth`. Returns the features of the simulation.
