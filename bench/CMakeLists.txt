@@ -18,6 +18,7 @@ add_library(forkbench_bench
   bushing.cpp
   drive_motion.cpp
   drive_torque.cpp
+  rolling_start.cpp
   forklift_model.cpp
   coordinates.cpp
   static_equilibrium.cpp

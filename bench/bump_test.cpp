@@ -2,6 +2,7 @@
 
 #include "bench/accelerometers.h"
 #include "bench/interface_loads.h"
+#include "bench/rolling_start.h"
 #include "bench/static_equilibrium.h"
 #include "common/errors.h"
 #include "loads/butterworth.h"
@@ -137,12 +138,15 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     State s = rest;
     model.setDriveTarget(s, V, result.rollingRadius_m);
     s.setTime(0);
+    if (spec.drive.start == DriveStart::Rolling) setRollingStart(model, s, V, result.rollingRadius_m, spec.drive.ramp_s);
+    const double start_s = s.getTime();
     std::unique_ptr<Integrator> integ = makeIntegrator(model.system(), spec.solver);
     TimeStepper stepper(model.system(), *integ);
     stepper.initialize(s);
-    say("run-up to " + std::to_string(V * 3.6).substr(0, 5) + " km/h");
+    const std::string kmh = std::to_string(V * 3.6).substr(0, 5) + " km/h";
+    say(spec.drive.start == DriveStart::Rolling ? "rolling at " + kmh : "run-up to " + kmh);
     // In chunks: CPodes gives up on one report interval after 500 internal steps.
-    for (double t = 0.1; t < tPlace; t += 0.1) advanceTo(stepper, *integ, t, options.maxSteps);
+    for (double t = s.getTime() + 0.1; t < tPlace; t += 0.1) advanceTo(stepper, *integ, t, options.maxSteps);
     advanceTo(stepper, *integ, tPlace, options.maxSteps);
 
     // Place the obstacle where the front axle will be x_position_m short of it at t0.
@@ -237,7 +241,7 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     result.loads = window(rawLoads, first, n, fs);
     result.recordStart_s = recordStart;
     result.frontContact_s = contact;
-    result.simulatedTime_s = tEnd;
+    result.simulatedTime_s = tEnd - start_s;
     result.steps = integ->getNumStepsTaken();
     return result;
 }

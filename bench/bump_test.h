@@ -1,8 +1,9 @@
 #pragma once
 /// The study's test sequence on one truck and one test definition:
 /// (1) static equilibrium, (2) the dynamic run from equilibrium: driven wheels brought
-/// from rest to the test speed by the cubic law, transients left to decay, then the
-/// obstacle. The obstacle is placed from `x_position_m` once the truck's position at the
+/// from rest to the test speed by the cubic law, or the equilibrium set rolling at the
+/// test speed at the ramp's end (the vehicle file's drive.start), transients left to
+/// decay, then the obstacle. The obstacle is placed from `x_position_m` once the truck's position at the
 /// record start is known; the output window is aligned on the simulation's own first
 /// front-tyre contact with the obstacle at `front_impact_time_s`, as the rig's runs are
 /// aligned on the detected impact. Channels are conditioned like the rig's: sampled at its
@@ -50,7 +51,7 @@ struct BumpTestResult {
     double rollingRadius_m = 0;       ///< loaded radius of the driven tyres at rest
     double recordStart_s = 0;         ///< simulation time of record time 0
     double frontContact_s = 0;        ///< simulation time of the first front obstacle contact
-    double simulatedTime_s = 0;       ///< whole simulated span (run-up and record)
+    double simulatedTime_s = 0;       ///< span integrated (run-up or rolling start to the record's end)
     long steps = 0;                   ///< integrator steps taken
 };
 

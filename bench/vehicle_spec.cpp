@@ -30,6 +30,14 @@ std::string toString(DriveControl control) {
     throw std::logic_error("DriveControl out of range");
 }
 
+std::string toString(DriveStart start) {
+    switch (start) {
+    case DriveStart::Rest: return "rest";
+    case DriveStart::Rolling: return "rolling";
+    }
+    throw std::logic_error("DriveStart out of range");
+}
+
 std::string toString(Excitation excitation) {
     switch (excitation) {
     case Excitation::Contact: return "contact";
@@ -161,6 +169,8 @@ VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path)
     if (const auto drive = root.findObject("drive")) {
         spec.drive.ramp_s = drive->getNumber("ramp_s", 0.05, 60.0);
         spec.drive.settle_s = drive->getNumber("settle_s", 0.0, 60.0);
+        spec.drive.start =
+            getNamedChoice(*drive, "start", {DriveStart::Rolling, DriveStart::Rest}, DriveStart::Rolling);
         spec.drive.control = getNamedChoice(*drive, "control",
                                             {DriveControl::SpeedController, DriveControl::PrescribedSpin},
                                             DriveControl::SpeedController);

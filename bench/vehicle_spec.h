@@ -183,11 +183,19 @@ struct SensorSpec {
 enum class DriveControl { SpeedController, PrescribedSpin };
 std::string toString(DriveControl control);
 
+/// How the dynamic run begins, by the name in the vehicle file: "rest" (the study's run-up:
+/// from standstill along the ramp law) or "rolling" (at the ramp's end, already at speed,
+/// from the static equilibrium carried forward: rolling_start.h).
+enum class DriveStart { Rest, Rolling };
+std::string toString(DriveStart start);
+
 /// Run-up before the record: driven wheels follow v(t) = V (3 s^2 - 2 s^3), s = t/ramp,
-/// then the speed is held for `settle_s` so transients decay.
+/// then the speed is held for `settle_s` so transients decay. A rolling start skips the
+/// ramp (the record still starts at ramp_s + settle_s).
 struct DriveSpec {
     double ramp_s = 2.0;
     double settle_s = 0.5;
+    DriveStart start = DriveStart::Rolling;
     DriveControl control = DriveControl::SpeedController;
     double speed_bandwidth_hz = 1.0;    ///< speed loop bandwidth of the speed controller
     /// Wheel-angle hold of the speed controller between hub and wheel, per driven wheel

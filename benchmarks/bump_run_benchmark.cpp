@@ -1,5 +1,6 @@
-// One bump run of a bundled test, timed: wall seconds per simulated second (the whole
-// span: run-up and record) as the median of N runs, and the pk1 difference to a
+// One bump run of a bundled test, timed: wall seconds per simulated second (the span
+// integrated: run-up or rolling start, approach and record) and wall seconds per run, as
+// medians of N runs, and the pk1 difference to a
 // tight-tolerance reference run (accuracy 1e-6, maximum step 0.25 ms).
 //
 //   ./build/benchmarks/bump_run_benchmark [vehicle.json] [test folder] [runs] [--no-reference]
@@ -25,18 +26,22 @@ int main(int argc, char** argv) {
     SimulationOptions options;
     options.computeModes = false;  // the dynamic run alone
 
-    std::vector<double> ratios;
+    std::vector<double> ratios, walls;
     SimulationOutcome last;
     for (int i = 0; i < runs; ++i) {
         const Stopwatch stopwatch;
         last = simulateBumpTest(vehicle, test, options);
         const double wall = stopwatch.elapsed_s();
         ratios.push_back(wall / last.run.simulatedTime_s);
+        walls.push_back(wall);
         std::printf("run %d: %.3f s wall for %.2f s simulated (%.3f s/s), %ld steps\n", i + 1, wall,
                     last.run.simulatedTime_s, ratios.back(), last.run.steps);
     }
     std::sort(ratios.begin(), ratios.end());
     const double median = ratios[ratios.size() / 2];
+    std::sort(walls.begin(), walls.end());
+    std::printf("median %.3f s wall per run (drive start \"%s\")\n", walls[walls.size() / 2],
+                toString(vehicle.drive.start).c_str());
 
     if (!withReference) {
         std::printf("median %.3f s wall per simulated second (goal 0.1); pk1 %.4f, pk2 %.4f m/s^2 (no reference run)\n",

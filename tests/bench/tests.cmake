@@ -14,6 +14,7 @@ forkbench_add_test_executable(bench_tests
     ${CMAKE_CURRENT_LIST_DIR}/drive_linearisation_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/traigo80_drive_spring_hand_check_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/bump_run_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/rolling_start_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/obstacle_section_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/tyre_law_bump_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/vehicle_file_errors_test.cpp
