@@ -12,6 +12,7 @@ add_library(forkbench_bench
   vehicle_file.cpp
   contact_law.cpp
   lugre_friction.cpp
+  tmeasy_longitudinal.cpp
   road_profile.cpp
   obstacle_section.cpp
   tyre_contact_force.cpp

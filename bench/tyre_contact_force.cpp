@@ -1,9 +1,12 @@
 #include "bench/tyre_contact_force.h"
 
 #include "bench/lugre_friction.h"
+#include "bench/tmeasy_longitudinal.h"
 #include "bench/tmeasy_vertical.h"
 
+#include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace forkbench {
 
@@ -29,6 +32,23 @@ double imposedDamping_N_s_per_m(const ContactLawSpec& ground) {
     throw std::logic_error("NormalLaw out of range");
 }
 
+/// How many Z states a contact's friction law keeps: LuGre's bristle (tangent, lateral),
+/// TMeasy's tread deflection.
+int frictionStateCount(const ContactLawSpec& law) {
+    switch (law.friction_law) {
+    case FrictionLaw::Coulomb: return 0;
+    case FrictionLaw::Lugre: return 2;
+    case FrictionLaw::Tmeasy: return 1;
+    }
+    throw std::logic_error("FrictionLaw out of range");
+}
+
+/// The smooth Coulomb force along one direction of slip speed v [N] (TMeasy's side slip).
+double coulombAlong(const ContactLawSpec& law, double v, double pressing) {
+    if (std::abs(v) <= 1e-12) return 0.0;
+    return -calcFrictionCoefficient(law, std::abs(v)) * pressing * (v > 0 ? 1.0 : -1.0);
+}
+
 }  // namespace
 
 TyreContactForce::TyreContactForce(const SimbodyMatterSubsystem& matter, const GeneralForceSubsystem& forces,
@@ -42,10 +62,9 @@ void TyreContactForce::realizeTopology(State& state) const {
     groundBristles_.assign(tyres_.size(), ZIndex());
     obstacleBristles_.assign(tyres_.size(), ZIndex());
     for (std::size_t i = 0; i < tyres_.size(); ++i) {
-        if (tyres_[i].ground.friction_law == FrictionLaw::Lugre)
-            groundBristles_[i] = state.allocateZ(subsystem_, Vector(2, 0.0));
-        if (tyres_[i].obstacle.friction_law == FrictionLaw::Lugre && !tyres_[i].imposed)
-            obstacleBristles_[i] = state.allocateZ(subsystem_, Vector(2, 0.0));
+        if (const int n = frictionStateCount(tyres_[i].ground)) groundBristles_[i] = state.allocateZ(subsystem_, Vector(n, 0.0));
+        if (const int n = frictionStateCount(tyres_[i].obstacle); n > 0 && !tyres_[i].imposed)
+            obstacleBristles_[i] = state.allocateZ(subsystem_, Vector(n, 0.0));
     }
 }
 
@@ -56,9 +75,14 @@ void TyreContactForce::realizeDynamics(const State& state) const {
     const std::vector<TyreContactSample> contacts = calcContacts(state);
     Vector& zdot = state.updZDot(subsystem_);
     for (std::size_t i = 0; i < tyres_.size(); ++i) {
-        for (const auto& [index, sample] : {std::pair(groundBristles_[i], &contacts[i].ground),
-                                            std::pair(obstacleBristles_[i], &contacts[i].obstacle)}) {
+        const TyreGeometry& tyre = tyres_[i];
+        for (const auto& [index, sample, law] : {std::tuple(groundBristles_[i], &contacts[i].ground, &tyre.ground),
+                                                 std::tuple(obstacleBristles_[i], &contacts[i].obstacle, &tyre.obstacle)}) {
             if (!index.isValid()) continue;
+            if (law->friction_law == FrictionLaw::Tmeasy) {
+                zdot[index] = sample->treadRate_mps;
+                continue;
+            }
             zdot[index] = sample->bristleRate_mps[0];
             zdot[index + 1] = sample->bristleRate_mps[1];
         }
@@ -66,9 +90,21 @@ void TyreContactForce::realizeDynamics(const State& state) const {
 }
 
 void TyreContactForce::addFriction(const ContactLawSpec& law, const Vec3& slip, const Vec3& t, double pressing,
-                                   ZIndex bristles, const State& state, ContactSample& c) const {
+                                   double rolling, ZIndex bristles, const State& state, ContactSample& c) const {
     Vec3 friction(0);
     switch (law.friction_law) {
+    case FrictionLaw::Tmeasy: {
+        c.tread_m = state.getZ(subsystem_)[bristles];
+        if (pressing > 0) {
+            const TmeasyTread tread =
+                calcTmeasyTread(law.tmeasy_longitudinal, pressing, c.tread_m, dot(slip, t), rolling);
+            c.treadRate_mps = tread.rate_mps;
+            friction = tread.force_N * t + Vec3(0, coulombAlong(law, slip[1], pressing), 0);
+        } else {
+            c.treadRate_mps = -c.tread_m / kLugreRelaxationTime_s;  // off contact the tread springs back
+        }
+        break;
+    }
     case FrictionLaw::Lugre: {
         const Vector& z = state.getZ(subsystem_);
         c.bristle_m = Vec2(z[bristles], z[bristles + 1]);
@@ -111,7 +147,7 @@ ContactSample TyreContactForce::evaluate(const WheelKinematics& wheel, const Vec
     const Vec3 n(g.normal.x, 0, g.normal.z);
     const Vec3 t(g.normal.z, 0, -g.normal.x);  // in-plane tangent, forward on flat ground
     if (g.penetration_m <= 0) {
-        addFriction(law, Vec3(0), t, 0.0, bristles, state, c);  // LuGre bristles relax
+        addFriction(law, Vec3(0), t, 0.0, 0.0, bristles, state, c);  // bristles and treads relax
         return c;
     }
     // Velocity of the wheel's material point now at the contact point (includes spin).
@@ -120,7 +156,9 @@ ContactSample TyreContactForce::evaluate(const WheelKinematics& wheel, const Vec
     const double penetrationRate = -dot(centreVelocity_G, n);
     c.normalForce_N = calcNormalForce(law, g.penetration_m, penetrationRate);
     c.force_G = c.normalForce_N * n;
-    addFriction(law, v - dot(v, n) * n, t, c.normalForce_N, bristles, state, c);
+    // The spin's share of the point's velocity along the road: r Omega.
+    const double rolling = std::abs(dot(v - centreVelocity_G, t));
+    addFriction(law, v - dot(v, n) * n, t, c.normalForce_N, rolling, bristles, state, c);
     return c;
 }
 
@@ -144,7 +182,8 @@ ContactSample TyreContactForce::evaluateImposed(const WheelKinematics& wheel, co
                       imposedDamping_N_s_per_m(tyre.ground) * rate;
     const Vec3 v = wheel.pointVelocity(c.point_G);
     c.force_G = Vec3(0, 0, c.normalForce_N);
-    addFriction(tyre.ground, Vec3(v[0], v[1], 0), Vec3(1, 0, 0), std::max(0.0, c.normalForce_N), bristles, state, c);
+    addFriction(tyre.ground, Vec3(v[0], v[1], 0), Vec3(1, 0, 0), std::max(0.0, c.normalForce_N), std::abs(v[0] - cv_G[0]),
+                bristles, state, c);
     return c;
 }
 

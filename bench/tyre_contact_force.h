@@ -45,6 +45,9 @@ struct ContactSample {
     /// LuGre only: the bristle deflection and its rate in (tangent, lateral) [m], [m/s].
     SimTK::Vec2 bristle_m{0};
     SimTK::Vec2 bristleRate_mps{0};
+    /// TMeasy only: the tread's longitudinal deflection x_e and its rate [m], [m/s].
+    double tread_m = 0;
+    double treadRate_mps = 0;
 };
 
 struct TyreContactSample {
@@ -74,7 +77,7 @@ public:
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
     bool dependsOnlyOnPositions() const override { return false; }
     void realizeTopology(SimTK::State& state) const override;
-    /// Sets the bristle rates of the LuGre contacts.
+    /// Sets the friction states' rates (LuGre bristles, TMeasy treads).
     void realizeDynamics(const SimTK::State& state) const override;
 
 private:
@@ -97,17 +100,18 @@ private:
                            const ProfileContact& geometry, const ContactLawSpec& law, double y_G,
                            SimTK::ZIndex bristles, const SimTK::State& state) const;
     /// Friction of a pressed contact from the slip velocity of the tread (in the tangent
-    /// plane spanned by t and ground y), filling force_G and the tangential components.
+    /// plane spanned by t and ground y) and the rolling speed r |Omega| (TMeasy's slip
+    /// reference), filling force_G and the tangential components.
     void addFriction(const ContactLawSpec& law, const SimTK::Vec3& slip_G, const SimTK::Vec3& t_G, double pressing_N,
-                     SimTK::ZIndex bristles, const SimTK::State& state, ContactSample& c) const;
+                     double rolling_mps, SimTK::ZIndex states, const SimTK::State& state, ContactSample& c) const;
 
     const SimTK::SimbodyMatterSubsystem& matter_;
     std::vector<TyreGeometry> tyres_;
     ObstacleProfile obstacle_;
     // Set once in realizeTopology (Simbody's pattern for state-variable indices).
     mutable SimTK::DiscreteVariableIndex offsetIndex_;
-    /// First of the two bristle states of each tyre's ground / obstacle contact (invalid
-    /// when that contact's friction is not LuGre).
+    /// First friction state of each tyre's ground / obstacle contact: LuGre's two bristle
+    /// components or TMeasy's tread deflection (invalid with smooth Coulomb friction).
     mutable std::vector<SimTK::ZIndex> groundBristles_, obstacleBristles_;
     SimTK::SubsystemIndex subsystem_;
 };

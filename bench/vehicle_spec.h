@@ -117,14 +117,31 @@ struct LugreFrictionSpec {
     double stribeck_exponent = 0.5;     ///< delta: exp(-|v/v_s|^delta) (0.5 as the forklift study)
 };
 
+/// TMeasy's longitudinal force-slip characteristic (Rill, TMeasy) at two loads, the payload
+/// Fz_N and twice it, with the tread's first-order dynamics (bench/tmeasy_longitudinal.h).
+/// Index 0: at Fz_N, index 1: at 2 Fz_N.
+struct TmeasyLongitudinalSpec {
+    double payload_N = 0;                  ///< Fz_N
+    double initial_slope_N[2] = {0, 0};    ///< dF0: dF/ds at s = 0 [N per unit slip]
+    double max_force_N[2] = {0, 0};        ///< F_M, reached at s_M
+    double max_slip[2] = {0, 0};           ///< s_M
+    double sliding_force_N[2] = {0, 0};    ///< F_S, from s_S on
+    double sliding_slip[2] = {0, 0};       ///< s_S
+    double stiffness_N_per_m = 0;          ///< c_x: the tread's longitudinal stiffness
+    double damping_N_s_per_m = 0;          ///< d_x: its damping
+    double numerical_velocity_mps = 0.01;  ///< v_N: regularises the slip near standstill
+};
+
 /// A contact's normal law, by its name in the vehicle file: "impact" (the study's law,
 /// ContactLawSpec's K, m, Cmax, dmax) or "tmeasy" (`tmeasy`; K, m, dmax unused).
 enum class NormalLaw { Impact, Tmeasy };
 std::string toString(NormalLaw law);
 
 /// A contact's friction law, by its name in the vehicle file: "coulomb" (Adams' smooth
-/// Coulomb curve: ContactLawSpec's v_s, v_d) or "lugre" (`lugre`).
-enum class FrictionLaw { Coulomb, Lugre };
+/// Coulomb curve: ContactLawSpec's v_s, v_d), "lugre" (`lugre`) or "tmeasy" (TMeasy's
+/// longitudinal characteristic with tread dynamics, `tmeasy_longitudinal`; the side
+/// slip on the smooth Coulomb curve).
+enum class FrictionLaw { Coulomb, Lugre, Tmeasy };
 std::string toString(FrictionLaw law);
 
 /// The normal law (IMPACT or TMeasy) and the friction law (smooth Coulomb or LuGre) of
@@ -142,6 +159,7 @@ struct ContactLawSpec {
     double stiction_velocity_mps = 0;   ///< v_s
     double friction_velocity_mps = 0;   ///< v_d
     LugreFrictionSpec lugre;
+    TmeasyLongitudinalSpec tmeasy_longitudinal;
 };
 
 struct AxleContactSpec {

@@ -1,6 +1,7 @@
 // The vehicle file's force laws: the bushings' and the tyre contacts' (normal and friction).
 #include "bench/vehicle_spec_readers.h"
 
+#include "bench/tmeasy_longitudinal.h"
 #include "bench/tmeasy_vertical.h"
 #include "common/errors.h"
 #include "common/named_choice.h"
@@ -31,6 +32,7 @@ std::string toString(FrictionLaw law) {
     switch (law) {
     case FrictionLaw::Coulomb: return "coulomb";
     case FrictionLaw::Lugre: return "lugre";
+    case FrictionLaw::Tmeasy: return "tmeasy";
     }
     throw std::logic_error("FrictionLaw out of range");
 }
@@ -58,6 +60,33 @@ LugreFrictionSpec readLugreFriction(const JsonObject& o) {
     o.allow("source");
     o.rejectUnknownKeys();
     return l;
+}
+
+/// A figure of TMeasy's characteristic at the payload and at twice it: a pair [Y_N, Y_2N].
+void readLoadPair(const JsonObject& o, const std::string& key, double (&out)[2]) {
+    const std::vector<double> v = o.getNumberArray(key);
+    if (v.size() != 2)
+        throw InputError(o.where(key) + ": needs two values, at the payload and at twice the payload (got " +
+                         std::to_string(v.size()) + ")");
+    out[0] = v[0];
+    out[1] = v[1];
+}
+
+TmeasyLongitudinalSpec readTmeasyLongitudinal(const JsonObject& o) {
+    TmeasyLongitudinalSpec t;
+    t.payload_N = o.getPositive("payload_N");
+    readLoadPair(o, "initial_slope_N", t.initial_slope_N);
+    readLoadPair(o, "max_force_N", t.max_force_N);
+    readLoadPair(o, "max_slip", t.max_slip);
+    readLoadPair(o, "sliding_force_N", t.sliding_force_N);
+    readLoadPair(o, "sliding_slip", t.sliding_slip);
+    t.stiffness_N_per_m = o.getNumber("stiffness_N_per_m", 1e3, 1e10);
+    t.damping_N_s_per_m = o.getNumber("damping_N_s_per_m", 0.0, 1e8);
+    t.numerical_velocity_mps = o.getNumber("numerical_velocity_mps", 0.01, 1e-5, 1.0);
+    validateTmeasyLongitudinal(t, o.where());
+    o.allow("source");
+    o.rejectUnknownKeys();
+    return t;
 }
 
 /// The IMPACT law's K, m, Cmax and dmax from the contact object itself.
@@ -137,8 +166,12 @@ ContactLawSpec readContactLaw(const JsonObject& o) {
         throw InputError(o.where("mu_dynamic") + ": dynamic friction " + std::to_string(c.mu_dynamic) +
                          " is greater than static friction " + std::to_string(c.mu_static));
     c.friction_law =
-        getNamedChoice(o, "friction_law", {FrictionLaw::Coulomb, FrictionLaw::Lugre}, FrictionLaw::Coulomb);
+        getNamedChoice(o, "friction_law", {FrictionLaw::Coulomb, FrictionLaw::Lugre, FrictionLaw::Tmeasy},
+                       FrictionLaw::Coulomb);
     switch (c.friction_law) {
+    case FrictionLaw::Tmeasy:
+        c.tmeasy_longitudinal = readTmeasyLongitudinal(o.getObject("tmeasy_longitudinal"));
+        [[fallthrough]];  // the side slip on the smooth Coulomb curve
     case FrictionLaw::Coulomb:
         c.stiction_velocity_mps = o.getPositive("stiction_velocity_mps");
         c.friction_velocity_mps = o.getPositive("friction_velocity_mps");

@@ -199,7 +199,9 @@ TEST(Extensions, EverySignatureIsDeclaredFromPhysics) {
         EXPECT_FALSE(s.windows.empty()) << e->id();
         EXPECT_FALSE(s.why.empty()) << e->id();
         EXPECT_GE(s.low_hz, 0.0) << e->id();
-        if (s.high_hz > 0) EXPECT_GT(s.high_hz, s.low_hz) << e->id();
+        if (s.high_hz > 0) {
+            EXPECT_GT(s.high_hz, s.low_hz) << e->id();
+        }
         std::set<std::string> keys;
         for (const auto& p : e->parameters()) keys.insert(p.name);
         for (const auto& p : s.effectParameters) EXPECT_TRUE(keys.count(p)) << e->id() << ": " << p;

@@ -47,7 +47,7 @@ void expectSteadyRolling(const VehicleSpec& spec) {
         // anything a sensor would see (a thousandth of g, a thousandth of a rad/s^2).
         const SpatialVec a = body.getBodyAcceleration(s);
         EXPECT_LT(a[1].norm(), 1e-3 * g) << "body " << int(b);
-        if (!model.isPrescribed(b)) EXPECT_LT(a[0].norm(), 1e-3) << "body " << int(b);
+        EXPECT_LT(a[0].norm(), 1e-3) << "body " << int(b);
     }
     // The tyres roll without slip: no fore-aft force beyond a thousandth of the load.
     for (const TyreContactSample& c : model.contacts().calcContacts(s)) {
