@@ -5,6 +5,8 @@
 #include "common/test_definition.h"
 #include "reports/simulation_outputs.h"
 
+#include <cmath>
+#include <functional>
 #include <iostream>
 #include <memory>
 
@@ -17,6 +19,25 @@ struct SimulateArgs {
     std::string excitation;
 };
 
+int runBrakingSimulation(const SimulateArgs& a, const VehicleSpec& vehicle, const TestDefinition& test,
+                         const std::function<void(const std::string&)>& progress) {
+    BrakingTestOptions options;
+    options.progress = progress;
+    const BrakingOutcome o = simulateBrakingTest(vehicle, test, options);
+    writeBrakingOutputs(a.out, vehicle, test, o);
+    const BrakingFeatures& f = o.features;
+    std::cout << "simulate: " << vehicle.name << " on " << test.name << " (braking from "
+              << f.speedAtBrake_mps * 3.6 << " km/h): ";
+    if (std::isfinite(f.stopTime_s))
+        std::cout << "stops at " << f.stopTime_s << " s after " << f.stoppingDistance_m << " m, mean deceleration "
+                  << f.meanDeceleration_mps2 << " m/s^2";
+    else
+        std::cout << "no stop within the record (" << f.stoppingDistance_m << " m braked)";
+    std::cout << ", peak " << f.peakDeceleration_mps2 << " m/s^2; " << o.run.simulatedTime_s << " s simulated in "
+              << o.wallTime_s << " s -> " << a.out << "\n";
+    return 0;
+}
+
 int runSimulate(const SimulateArgs& a) {
     VehicleSpec vehicle = readVehicleSpec(a.vehicle);
     if (!a.excitation.empty()) vehicle.excitation = parseExcitation(a.excitation);
@@ -26,8 +47,10 @@ int runSimulate(const SimulateArgs& a) {
     const TestDefinition test = readTestDefinition(a.test);
     const OutputFolderLock lock(a.out, "simulate");
     removeSimulationOutputs(a.out);
+    const auto progress = [](const std::string& m) { std::cerr << "simulate: " << m << "\n"; };
+    if (test.kind == TestKind::Braking) return runBrakingSimulation(a, vehicle, test, progress);
     SimulationOptions options;
-    options.bump.progress = [](const std::string& m) { std::cerr << "simulate: " << m << "\n"; };
+    options.bump.progress = progress;
     const SimulationOutcome o = simulateBumpTest(vehicle, test, options);
     writeSimulationOutputs(a.out, vehicle, test, o);
     std::cout << "simulate: " << vehicle.name << " on " << test.name << ": pk1 " << o.pk1.value_mps2 << " m/s^2 at "
@@ -42,9 +65,10 @@ void addSimulateCommand(CLI::App& root, CommandAction& action) {
     auto args = std::make_shared<SimulateArgs>();
     CLI::App* cmd = root.add_subcommand(
         "simulate",
-        "Run the bump test of a measured dataset's test.json on a vehicle: static equilibrium, linearised modes, "
-        "run-up and the recorded crossing. Writes channels.csv (the rig's layout and conditioning), loads.csv, "
-        "summary.json and timing.json. The pitch_signal_hz feature is the measured-data estimator (band-pass "
+        "Run the test of a test.json on a vehicle. A bump test (kind \"bump\"): static equilibrium, linearised "
+        "modes, run-up and the recorded crossing. A braking test (kind \"braking\"): static equilibrium, run-up "
+        "and the braking record, with motion.csv (speed, distance, deceleration). Writes channels.csv (the rig's "
+        "layout and conditioning), loads.csv, summary.json and timing.json. The pitch_signal_hz feature is the measured-data estimator (band-pass "
         "phase classification, damped-sine fit) applied to the simulated hub signals.");
     addVehicleOption(*cmd, args->vehicle);
     addTestOption(*cmd, args->test, Presence::required, DatasetUse::testJsonOnly);

@@ -19,6 +19,7 @@ add_library(forkbench_bench
   bushing.cpp
   drive_motion.cpp
   drive_torque.cpp
+  brake_torque.cpp
   rolling_start.cpp
   forklift_model.cpp
   coordinates.cpp
@@ -36,7 +37,11 @@ add_library(forkbench_bench
   modal_eigen.cpp
   interface_loads.cpp
   accelerometers.cpp
+  run_integration.cpp
+  run_start.cpp
   bump_test.cpp
+  braking_test.cpp
+  payload.cpp
 )
 target_include_directories(forkbench_bench PUBLIC ${PROJECT_SOURCE_DIR} ${Simbody_INCLUDE_DIR})
 target_link_libraries(forkbench_bench PUBLIC forkbench_loads forkbench_common ${Simbody_LIBRARIES} Eigen3::Eigen)

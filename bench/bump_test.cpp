@@ -2,8 +2,8 @@
 
 #include "bench/accelerometers.h"
 #include "bench/interface_loads.h"
-#include "bench/rolling_start.h"
-#include "bench/static_equilibrium.h"
+#include "bench/run_integration.h"
+#include "bench/run_start.h"
 #include "common/errors.h"
 #include "loads/butterworth.h"
 
@@ -16,64 +16,6 @@ namespace forkbench {
 using namespace SimTK;
 
 namespace {
-
-std::unique_ptr<Integrator> makeIntegrator(const MultibodySystem& system, const SolverSpec& solver) {
-    std::unique_ptr<Integrator> integ;
-    if (solver.integrator == "cpodes") integ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
-    else if (solver.integrator == "rkmerson") integ = std::make_unique<RungeKuttaMersonIntegrator>(system);
-    else integ = std::make_unique<RungeKutta3Integrator>(system);
-    integ->setAccuracy(solver.accuracy);
-    integ->setMaximumStepSize(solver.max_step_s);
-    integ->setReturnEveryInternalStep(false);
-    integ->setAllowInterpolation(true);
-    return integ;
-}
-
-/// Steps to `t`, or throws with the simulated time and the integrator's reason, or when
-/// the run has taken more than `maxSteps` integrator steps (0: no limit).
-void advanceTo(TimeStepper& stepper, Integrator& integ, double t, long maxSteps) {
-    Integrator::SuccessfulStepStatus status;
-    try {
-        status = stepper.stepTo(t);
-    } catch (const std::exception& e) {
-        std::ostringstream msg;
-        msg << "integration failed at t = " << integ.getTime() << " s: " << e.what();
-        throw ComputationError(msg.str());
-    }
-    if (status == Integrator::EndOfSimulation || integ.isSimulationOver()) {
-        std::ostringstream msg;
-        msg << "integration stopped at t = " << integ.getTime() << " s: "
-            << Integrator::getTerminationReasonString(integ.getTerminationReason());
-        throw ComputationError(msg.str());
-    }
-    if (maxSteps > 0 && integ.getNumStepsTaken() > maxSteps) {
-        std::ostringstream msg;
-        msg << "step budget exhausted at t = " << integ.getTime() << " s: " << integ.getNumStepsTaken()
-            << " integrator steps, the budget is " << maxSteps;
-        throw ComputationError(msg.str());
-    }
-}
-
-/// Diverged states are caught at every sample: NaN/inf anywhere, or a tyre pushed deeper
-/// into a surface than a third of its radius (no solid tyre survives that).
-void checkSane(const ForkliftModel& model, const State& s, const std::vector<TyreContactSample>& contacts) {
-    for (int i = 0; i < s.getNY(); ++i)
-        if (!std::isfinite(s.getY()[i])) {
-            std::ostringstream msg;
-            msg << "simulation diverged at t = " << s.getTime() << " s: state entry " << i << " is not finite";
-            throw ComputationError(msg.str());
-        }
-    for (std::size_t i = 0; i < contacts.size(); ++i) {
-        const TyreGeometry& tyre = model.contacts().tyres()[i];
-        for (const ContactSample* c : {&contacts[i].ground, &contacts[i].obstacle})
-            if (c->penetration_m > tyre.radius_m / 3) {
-                std::ostringstream msg;
-                msg << "simulation diverged at t = " << s.getTime() << " s: tyre " << tyre.name << " penetrates "
-                    << c->penetration_m * 1000 << " mm (more than a third of its radius)";
-                throw ComputationError(msg.str());
-            }
-    }
-}
 
 double frontAxleX(const ForkliftModel& model, const State& s) {
     double x = 0;
@@ -97,17 +39,6 @@ double frontObstaclePenetration(const ForkliftModel& model, const State& s) {
     return deepest;
 }
 
-TimeHistory window(const TimeHistory& full, std::size_t first, std::size_t count, double fs) {
-    TimeHistory out;
-    for (std::size_t k = 0; k < count; ++k) out.time_s.push_back(static_cast<double>(k) / fs);
-    for (const auto& c : full.channels) {
-        Channel w{c.name, c.unit, {}};
-        w.values.assign(c.values.begin() + first, c.values.begin() + first + count);
-        out.channels.push_back(std::move(w));
-    }
-    return out;
-}
-
 }  // namespace
 
 BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& test, const BumpTestOptions& options) {
@@ -115,42 +46,23 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     BumpTestResult result;
     const VehicleSpec& spec = model.spec();
 
-    say("static equilibrium");
-    const EquilibriumResult eq = calcStaticEquilibrium(model);
-    State rest = eq.state;
-    model.system().realize(rest, Stage::Acceleration);
-    result.equilibrium = rest;
-    const InterfaceLoads loads(model);
-    const std::vector<TyreContactSample> restContacts = model.contacts().calcContacts(rest);
-    for (const auto& st : model.stations()) {
-        StationStatics st0{st.spec->name, loads.calcHubLoad(rest, st).force_G.norm(), 0.0};
-        for (int i : st.tyreIndices) st0.tyreLoad_N += restContacts[i].ground.normalForce_N;
-        result.statics.push_back(st0);
-    }
-    result.rollingRadius_m = model.calcRollingRadius(rest);
-    if (result.rollingRadius_m == 0) throw InputError(spec.file + ": wheel_stations: no station is driven");
-
-    // Run-up: from rest to the test speed, then hold it. The record starts at t0.
+    // The record starts at t0; the obstacle is placed margin_s before it.
     const double V = test.speed_mps();
     const double fs = test.sample_rate_hz;
     const double t0 = spec.drive.ramp_s + spec.drive.settle_s;
     const double tPlace = std::max(spec.drive.ramp_s, t0 - options.margin_s);
-    State s = rest;
-    model.setDriveTarget(s, V, result.rollingRadius_m);
-    s.setTime(0);
-    if (spec.drive.start == DriveStart::Rolling) setRollingStart(model, s, V, result.rollingRadius_m, spec.drive.ramp_s);
-    const double start_s = s.getTime();
-    std::unique_ptr<Integrator> integ = makeIntegrator(model.system(), spec.solver);
-    TimeStepper stepper(model.system(), *integ);
-    stepper.initialize(s);
-    const std::string kmh = std::to_string(V * 3.6).substr(0, 5) + " km/h";
-    say(spec.drive.start == DriveStart::Rolling ? "rolling at " + kmh : "run-up to " + kmh);
-    // In chunks: CPodes gives up on one report interval after 500 internal steps.
-    for (double t = s.getTime() + 0.1; t < tPlace; t += 0.1) advanceTo(stepper, *integ, t, options.maxSteps);
-    advanceTo(stepper, *integ, tPlace, options.maxSteps);
+    RunStart start = startRunAtSpeed(model, V, tPlace, options.maxSteps, say);
+    result.equilibrium = start.equilibrium;
+    result.statics = start.statics;
+    result.rollingRadius_m = start.rollingRadius_m;
+    const double start_s = start.start_s;
+    Integrator& integ = *start.integrator;
+    TimeStepper& stepper = *start.stepper;
+    const State& rest = result.equilibrium;
+    const InterfaceLoads loads(model);
 
     // Place the obstacle where the front axle will be x_position_m short of it at t0.
-    State placed = integ->getState();
+    State placed = integ.getState();
     model.system().realize(placed, Stage::Position);
     const double axleAtT0 = frontAxleX(model, placed) + V * (t0 - tPlace);
     model.contacts().setObstacleOffset(placed, axleAtT0 + test.obstacle.x_position_m);
@@ -185,8 +97,8 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
             throw ComputationError("the front tyres did not touch the obstacle by t = " + std::to_string(latest) +
                                    " s (expected near " + std::to_string(t0 + test.front_impact_time_s) +
                                    " s): check obstacle.x_position_m and front_impact_time_s");
-        advanceTo(stepper, *integ, t, options.maxSteps);
-        const State& sample = integ->getState();
+        advanceTo(stepper, integ, t, options.maxSteps);
+        const State& sample = integ.getState();
         model.system().realize(sample, Stage::Position);
         const double gap = -frontObstaclePenetration(model, sample);
         if (gap <= 0) contact = t - (t - tPrevious) * (-gap) / (previousGap - gap);  // linear in the gap
@@ -222,8 +134,8 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     say("record");
     for (long k = 0; k < total; ++k) {
         const double t = recordStart + static_cast<double>(k - pad) * dt;
-        advanceTo(stepper, *integ, t, options.maxSteps);
-        const State& sample = integ->getState();  // realized in place: a copy costs as much as a step
+        advanceTo(stepper, integ, t, options.maxSteps);
+        const State& sample = integ.getState();  // realized in place: a copy costs as much as a step
         model.system().realize(sample, Stage::Acceleration);
         const std::vector<TyreContactSample> contacts = model.contacts().calcContacts(sample);
         checkSane(model, sample, contacts);
@@ -242,7 +154,7 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     result.recordStart_s = recordStart;
     result.frontContact_s = contact;
     result.simulatedTime_s = tEnd - start_s;
-    result.steps = integ->getNumStepsTaken();
+    result.steps = integ.getNumStepsTaken();
     return result;
 }
 

@@ -9,6 +9,7 @@
 /// aligned on the detected impact. Channels are conditioned like the rig's: sampled at its
 /// rate, zero-phase low-passed at its cut-off, gravity removed.
 #include "bench/forklift_model.h"
+#include "bench/run_start.h"
 #include "common/test_definition.h"
 #include "loads/time_history.h"
 
@@ -35,12 +36,6 @@ struct BumpTestOptions {
     std::function<void(const std::string&)> progress;
     /// Called with every record sample's state, realized to Acceleration (tests, probes).
     std::function<void(const SimTK::State&)> onSample;
-};
-
-struct StationStatics {
-    std::string station;
-    double hubForce_N = 0;            ///< |F| of the hub interface at rest
-    double tyreLoad_N = 0;            ///< sum of the station's tyre normal forces at rest
 };
 
 struct BumpTestResult {

@@ -14,6 +14,11 @@ DriveTorque::DriveTorque(const SimbodyMatterSubsystem& matter, const GeneralForc
 void DriveTorque::realizeTopology(State& state) const {
     speedIndex_ = state.allocateDiscreteVariable(subsystem_, Stage::Instance, new Value<Real>(0.0));
     radiusIndex_ = state.allocateDiscreteVariable(subsystem_, Stage::Instance, new Value<Real>(1.0));
+    releaseIndex_ = state.allocateDiscreteVariable(subsystem_, Stage::Instance, new Value<Real>(Infinity));
+}
+
+void DriveTorque::setRelease(State& state, double time) const {
+    Value<Real>::updDowncast(state.updDiscreteVariable(subsystem_, releaseIndex_)) = time;
 }
 
 void DriveTorque::setTarget(State& state, double speed, double radius) const {
@@ -25,6 +30,7 @@ double DriveTorque::calcTorque(const State& state, MobilizedBodyIndex wheel) con
     const double r = Value<Real>::downcast(state.getDiscreteVariable(subsystem_, radiusIndex_));
     const DriveLaw law{Value<Real>::downcast(state.getDiscreteVariable(subsystem_, speedIndex_)), ramp_s_};
     const double t = state.getTime();
+    if (t >= Value<Real>::downcast(state.getDiscreteVariable(subsystem_, releaseIndex_))) return 0.0;
     const double J = massPerWheel_kg_ * r * r;
     const double c = 2 * Pi * bandwidth_hz_ * J;
     const MobilizedBody& body = matter_.getMobilizedBody(wheel);

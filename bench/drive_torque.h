@@ -27,6 +27,8 @@ public:
                 double bandwidth_hz, double torsionalStiffness_N_m_per_rad = 0.0);
 
     void setTarget(SimTK::State& state, double speed_mps, double rollingRadius_m) const;
+    /// From `time_s` on the drive gives no torque (the driver has left the accelerator).
+    void setRelease(SimTK::State& state, double time_s) const;
     /// The torque on each driven wheel [N m].
     double calcTorque(const SimTK::State& state, SimTK::MobilizedBodyIndex wheel) const;
     /// Whether the wheel angle is held (k > 0): the spin angle then has a restoring force.
@@ -46,7 +48,7 @@ private:
     double ramp_s_;
     double bandwidth_hz_;
     double torsionalStiffness_;
-    mutable SimTK::DiscreteVariableIndex speedIndex_, radiusIndex_;
+    mutable SimTK::DiscreteVariableIndex speedIndex_, radiusIndex_, releaseIndex_;
 };
 
 }  // namespace forkbench

@@ -181,6 +181,18 @@ const DriveTorque* addDrive(const VehicleSpec& spec, SimbodyMatterSubsystem& mat
     throw std::logic_error("DriveControl out of range");
 }
 
+/// The service brakes on the stations of their axle, or nullptr without brakes.
+const BrakeTorque* addBrakes(const VehicleSpec& spec, const SimbodyMatterSubsystem& matter,
+                             GeneralForceSubsystem& forces, const std::vector<ModelStation>& stations) {
+    if (spec.brakes.axle.empty()) return nullptr;
+    std::vector<MobilizedBodyIndex> wheels;
+    for (const auto& st : stations)
+        if (st.spec->axle == spec.brakes.axle) wheels.push_back(st.wheel);
+    auto* brakes = new BrakeTorque(matter, forces, wheels, spec.brakes);
+    Force::Custom(forces, brakes);
+    return brakes;
+}
+
 /// Every tyre's ground and obstacle contact as one force. The obstacle starts at x = 0
 /// and is moved into place through the state.
 const TyreContactForce* addTyreContacts(const SimbodyMatterSubsystem& matter, GeneralForceSubsystem& forces,
@@ -215,6 +227,7 @@ ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacl
     std::vector<TyreGeometry> tyres;
     stations_ = makeWheelStations(spec_, tree, tyres);
     driveTorque_ = addDrive(spec_, matter_, forces_, stations_);
+    brakes_ = addBrakes(spec_, matter_, forces_, stations_);
     contacts_ = addTyreContacts(matter_, forces_, tyres, obstacle, spec_.obstacle_edge_radius_m);
     sensors_ = locateSensors(spec_, tree);
 

@@ -3,6 +3,7 @@
 /// body (its frame at its joint location, axes aligned with the vehicle frame), gravity,
 /// the bushings, the tyre contacts and the drive. The model knows its parts by the names
 /// of the spec, so sensors, loads and analyses address them by name.
+#include "bench/brake_torque.h"
 #include "bench/bushing.h"
 #include "bench/drive_motion.h"
 #include "bench/drive_torque.h"
@@ -69,6 +70,8 @@ public:
 
     /// The root body (the one on a free joint to ground): the chassis.
     SimTK::MobilizedBodyIndex rootBody() const { return root_; }
+    /// The service brakes, or nullptr when the vehicle has none.
+    const BrakeTorque* brakes() const { return brakes_; }
     /// Sets the drive target of every driven station.
     void setDriveTarget(SimTK::State& state, double speed_mps, double rollingRadius_m) const;
     /// Whether a mobilizer's u is prescribed (the driven wheels' spin).
@@ -93,6 +96,7 @@ private:
     std::vector<ModelStation> stations_;
     const TyreContactForce* contacts_ = nullptr;
     const DriveTorque* driveTorque_ = nullptr;
+    const BrakeTorque* brakes_ = nullptr;
     SimTK::MobilizedBodyIndex root_;
     SimTK::State defaultState_;
 };

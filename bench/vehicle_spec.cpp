@@ -184,6 +184,17 @@ VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path)
                              ": needs control \"speed_controller\" (a prescribed spin has no angle to hold)");
         drive->rejectUnknownKeys();
     }
+    if (const auto brakes = root.findObject("brakes")) {
+        spec.brakes.axle = brakes->getString("axle");
+        bool onAStation = false;
+        for (const auto& st : spec.stations) onAStation = onAStation || st.axle == spec.brakes.axle;
+        if (!onAStation)
+            throw InputError(brakes->where("axle") + ": no wheel station is on axle " + quoteForMessage(spec.brakes.axle));
+        spec.brakes.max_torque_N_m = brakes->getNumber("max_torque_N_m", 1.0, 1e7);
+        spec.brakes.lock_speed_rad_s = brakes->getNumber("lock_speed_rad_s", 0.2, 1e-3, 10.0);
+        brakes->allow("source");
+        brakes->rejectUnknownKeys();
+    }
     spec.excitation =
         getNamedChoice(root, "excitation", {Excitation::Contact, Excitation::Imposed}, Excitation::Contact);
     spec.obstacle_edge_radius_m = root.getNumber("obstacle_edge_radius_m", 0.0, 0.0, 0.1);

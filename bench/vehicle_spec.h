@@ -221,6 +221,16 @@ struct DriveSpec {
     double torsional_stiffness_N_m_per_rad = 0.0;
 };
 
+/// The service brakes (optional; a braking test needs them): a torque between hub and
+/// wheel on every station of `axle`, up to `max_torque_N_m` each at full demand, opposing
+/// the wheel's spin through tanh(omega / lock_speed_rad_s): a disc brake's dry friction,
+/// smoothed below the lock speed so a locked wheel is a stiff damper, not a switch.
+struct BrakeSpec {
+    std::string axle;                  ///< empty: the vehicle has no brakes
+    double max_torque_N_m = 0;
+    double lock_speed_rad_s = 0.2;
+};
+
 struct SolverSpec {
     std::string integrator = "cpodes";  ///< "cpodes" (implicit BDF), "rkmerson", "rk3"
     double accuracy = 1e-3;
@@ -257,6 +267,7 @@ struct VehicleSpec {
     std::map<std::string, AxleContactSpec> contacts;
     std::vector<SensorSpec> sensors;
     DriveSpec drive;
+    BrakeSpec brakes;
     SolverSpec solver;
     Excitation excitation = Excitation::Contact;
     /// Rounding radius of the obstacle's edges (0: sharp trapezoid) [m].

@@ -24,6 +24,21 @@ std::string toString(ObstacleShape shape) {
     throw std::logic_error("ObstacleShape out of range");
 }
 
+std::string toString(TestKind kind) {
+    switch (kind) {
+    case TestKind::Bump: return "bump";
+    case TestKind::Braking: return "braking";
+    }
+    throw std::logic_error("TestKind out of range");
+}
+
+void requireBumpTest(const TestDefinition& test, const std::string& what) {
+    if (test.kind == TestKind::Bump) return;
+    throw InputError((test.folder.empty() ? std::string("test.json") : test.folder + "/test.json") + ": kind: \"" +
+                     toString(test.kind) + "\" is not a bump test, and " + what +
+                     " is defined on the bump test only (expected kind \"bump\")");
+}
+
 std::size_t TestDefinition::sampleCount() const {
     return static_cast<std::size_t>(std::llround(record_length_s * sample_rate_hz));
 }
@@ -224,6 +239,45 @@ ObstacleDefinition readObstacle(const JsonObject& root) {
     return obstacle;
 }
 
+/// The braking block: when the brakes come on, how far and how fast.
+BrakingDefinition readBraking(const JsonObject& root, double recordLength_s) {
+    const JsonObject o = root.getObject("braking");
+    BrakingDefinition b;
+    b.start_s = o.getNumber("start_s", 0.0, 1e300);
+    if (!(b.start_s < recordLength_s)) {
+        std::ostringstream msg;
+        msg << o.where("start_s") << ": value " << b.start_s << " s is not within the record [0, " << recordLength_s
+            << ") s";
+        throw InputError(msg.str());
+    }
+    b.demand = o.getNumber("demand", 1.0, 1e-3, 1.0);
+    b.rise_time_s = o.getNumber("rise_time_s", 0.2, 1e-3, 10.0);
+    o.allow("description");
+    o.rejectUnknownKeys();
+    return b;
+}
+
+/// The payload block: a rigid load on a body (the forks by default).
+PayloadDefinition readPayload(const JsonObject& root) {
+    const JsonObject o = root.getObject("payload");
+    PayloadDefinition p;
+    p.mass_kg = o.getNumber("mass_kg", 1e-3, 1e6);
+    p.com_m = o.getVec3("com_m");
+    p.inertia_kgm2 = o.getVec3("inertia_kgm2", {0, 0, 0});
+    for (int i = 0; i < 3; ++i)
+        if (!(p.inertia_kgm2[i] >= 0))
+            throw InputError(o.where("inertia_kgm2") + "[" + std::to_string(i) + "]: value " +
+                             std::to_string(p.inertia_kgm2[i]) + " must not be negative");
+    const auto& I = p.inertia_kgm2;
+    if (I[0] + I[1] < I[2] || I[1] + I[2] < I[0] || I[0] + I[2] < I[1])
+        throw InputError(o.where("inertia_kgm2") +
+                         ": violates the triangle inequality of principal moments (each at most the sum of the others)");
+    p.body = o.getString("body", "forks");
+    o.allow("description");
+    o.rejectUnknownKeys();
+    return p;
+}
+
 std::string testFile(const std::string& folder) {
     return (std::filesystem::path(folder) / "test.json").string();
 }
@@ -316,8 +370,9 @@ TestDefinition parseTestDefinition(const nlohmann::json& json, const std::string
             << " Hz (half of sample_rate_hz " << test.sample_rate_hz << ")";
         throw InputError(msg.str());
     }
+    test.kind = getNamedChoice(root, "kind", {TestKind::Bump, TestKind::Braking}, TestKind::Bump);
     test.speed_kmh = root.getPositive("speed_kmh");
-    test.obstacle = readObstacle(root);
+    if (test.kind == TestKind::Bump) test.obstacle = readObstacle(root);
     test.record_length_s = root.getPositive("record_length_s");
     if (std::round(test.record_length_s * test.sample_rate_hz) < 2) {  // in doubles: no overflow
         std::ostringstream msg;
@@ -325,13 +380,26 @@ TestDefinition parseTestDefinition(const nlohmann::json& json, const std::string
             << " s holds fewer than two samples at " << test.sample_rate_hz << " Hz";
         throw InputError(msg.str());
     }
-    test.front_impact_time_s = root.getNumber("front_impact_time_s");
-    if (!(test.front_impact_time_s >= 0 && test.front_impact_time_s < test.record_length_s)) {
-        std::ostringstream msg;
-        msg << root.where("front_impact_time_s") << ": value " << test.front_impact_time_s
-            << " s is not within the record [0, " << test.record_length_s << ") s";
-        throw InputError(msg.str());
+    switch (test.kind) {
+    case TestKind::Bump:
+        test.front_impact_time_s = root.getNumber("front_impact_time_s");
+        if (!(test.front_impact_time_s >= 0 && test.front_impact_time_s < test.record_length_s)) {
+            std::ostringstream msg;
+            msg << root.where("front_impact_time_s") << ": value " << test.front_impact_time_s
+                << " s is not within the record [0, " << test.record_length_s << ") s";
+            throw InputError(msg.str());
+        }
+        if (root.has("braking"))
+            throw InputError(root.where("braking") + ": a bump test has no braking manoeuvre (give \"kind\": \"braking\")");
+        break;
+    case TestKind::Braking:
+        test.braking = readBraking(root, test.record_length_s);
+        for (const char* bumpOnly : {"obstacle", "front_impact_time_s"})
+            if (root.has(bumpOnly))
+                throw InputError(root.where(bumpOnly) + ": a braking test crosses no obstacle (this field belongs to kind \"bump\")");
+        break;
     }
+    if (root.has("payload")) test.payload = readPayload(root);
     test.sensors = readSensors(root);
 
     if (root.has("runs")) test.runs = root.getInteger("runs", 1, 100000);

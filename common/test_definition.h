@@ -1,6 +1,7 @@
 #pragma once
 /// What was tested and how it was recorded: the `test.json` of a measured dataset folder
 /// (docs/data-format.md). `simulate` reads only this; the features read it too.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,31 @@ struct ObstacleDefinition {
     double x_position_m = 0;
 };
 
+/// What a test does, by its name in test.json's "kind": "bump" (default: the study's
+/// obstacle crossing at constant speed) or "braking" (straight-line braking from the test
+/// speed on flat ground).
+enum class TestKind { Bump, Braking };
+std::string toString(TestKind kind);
+
+/// The braking manoeuvre of a "braking" test: at record time `start_s` the driver leaves
+/// the accelerator (the drive's torque ends) and the service brakes rise to `demand` of
+/// the vehicle's brake torque (its "brakes" section) along a smooth step over `rise_time_s`.
+struct BrakingDefinition {
+    double start_s = 0;
+    double demand = 1.0;         ///< fraction of the brakes' full torque, (0, 1]
+    double rise_time_s = 0.2;
+};
+
+/// A load on the forks, rigidly carried (the mast is welded unless the vehicle says
+/// otherwise): its mass, its centre of mass in the vehicle frame at rest, and its inertia
+/// about that centre along the vehicle's axes.
+struct PayloadDefinition {
+    double mass_kg = 0;                              ///< 0: no payload
+    std::array<double, 3> com_m{0, 0, 0};
+    std::array<double, 3> inertia_kgm2{0, 0, 0};    ///< Ixx, Iyy, Izz
+    std::string body = "forks";                      ///< the vehicle body carrying it
+};
+
 /// The most memory one record may take: the time column and every channel, one double per
 /// sample. The average and every run are each one record in memory, and a simulation holds
 /// its own; a test.json asking for more is refused before anything is read or simulated.
@@ -34,11 +60,14 @@ inline constexpr double kRecordMemoryBudget_bytes = 1024.0 * 1024.0 * 1024.0;  /
 struct TestDefinition {
     std::string name;             ///< optional; the folder name when absent
     std::string folder;           ///< the dataset folder this was read from
+    TestKind kind = TestKind::Bump;
     double sample_rate_hz = 0;
     double lowpass_hz = 0;
     double speed_kmh = 0;
-    ObstacleDefinition obstacle;
-    double front_impact_time_s = 0;
+    ObstacleDefinition obstacle;        ///< bump tests only
+    double front_impact_time_s = 0;     ///< bump tests only
+    BrakingDefinition braking;          ///< braking tests only
+    PayloadDefinition payload;          ///< any kind; mass 0 without "payload"
     double record_length_s = 0;
     std::vector<std::string> sensors;   ///< e.g. FL, FR, RL, RR, CH, SE
     int runs = -1;                      ///< -1 when test.json does not say
@@ -69,6 +98,10 @@ struct TestDefinition {
     /// round(record_length_s * sample_rate_hz)
     std::size_t sampleCount() const;
 };
+
+/// @throws InputError naming `<folder>/test.json`'s kind when the test is not a bump test:
+/// `what` (e.g. "the calibration") is defined on the bump test only.
+void requireBumpTest(const TestDefinition& test, const std::string& what);
 
 /// A section from the leading bottom edge over the obstacle and back to the ground: at
 /// least three points, x starting at 0 and never decreasing, z >= 0, starting and ending on

@@ -199,6 +199,7 @@ TimeHistory readMeasuredRun(const std::string& path, const TestDefinition& test)
 MeasuredDataset readMeasuredDataset(const std::string& folder) {
     MeasuredDataset data;
     data.test = readTestDefinition(folder);
+    requireBumpTest(data.test, "reading measured runs (features, calibration, diagnosis)");
     data.average = readMeasuredCsv((fs::path(folder) / "average.csv").string(), data.test);
     data.runFiles = findRunFiles(folder, data.test);
     for (const auto& file : data.runFiles) {

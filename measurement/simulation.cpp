@@ -1,6 +1,7 @@
 #include "measurement/simulation.h"
 
 #include "bench/forklift_model.h"
+#include "bench/payload.h"
 #include "measurement/obstacle_clearance.h"
 #include "bench/static_equilibrium.h"
 #include "common/errors.h"
@@ -22,8 +23,10 @@ double pitchOf(const std::vector<Mode>& modes) {
 SimulationOutcome simulateBumpTest(const VehicleSpec& vehicle, const TestDefinition& test,
                                    const SimulationOptions& options) {
     const Stopwatch stopwatch;
+    requireBumpTest(test, "the bump simulation");
     checkObstacleBelowTyreRadii(vehicle, test);
-    const ForkliftModel model(vehicle, test.obstacle);
+    const VehicleSpec loaded = withPayload(vehicle, test.payload, test.folder + "/test.json: payload");
+    const ForkliftModel model(loaded, test.obstacle);
     SimulationOutcome out;
     out.run = runBumpTest(model, test, options.bump);
     if (options.computeModes) {

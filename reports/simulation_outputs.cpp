@@ -26,12 +26,27 @@ json makeModesJson(const std::vector<Mode>& modes, bool withShapes) {
     return list;
 }
 
-json makeSimulationSummary(const VehicleSpec& vehicle, const TestDefinition& test, const SimulationOutcome& o) {
-    json hub = json::object(), tyre = json::object(), liftoff = json::object();
-    for (const auto& st : o.run.statics) {
+namespace {
+/// The statics of either kind of run: hub force and tyre load per station, their sum, and
+/// the weight of truck and payload.
+void addStatics(json& summary, const VehicleSpec& vehicle, const TestDefinition& test,
+                const std::vector<StationStatics>& statics) {
+    json hub = json::object(), tyre = json::object();
+    double weight = 0;
+    for (const auto& st : statics) {
         hub[st.station] = st.hubForce_N;
         tyre[st.station] = st.tyreLoad_N;
+        weight += st.tyreLoad_N;
     }
+    summary["static_hub_force_N"] = hub;
+    summary["static_tyre_load_N"] = tyre;
+    summary["static_total_tyre_load_N"] = weight;
+    summary["weight_N"] = (vehicle.totalMass_kg() + test.payload.mass_kg) * vehicle.gravity_mps2;  // with the payload
+}
+}  // namespace
+
+json makeSimulationSummary(const VehicleSpec& vehicle, const TestDefinition& test, const SimulationOutcome& o) {
+    json liftoff = json::object();
     for (const auto& station : vehicle.stations) {
         json intervals = json::array();
         for (const auto& [a, b] : findLiftoffIntervals(o.run.loads, station)) intervals.push_back({a, b});
@@ -49,25 +64,51 @@ json makeSimulationSummary(const VehicleSpec& vehicle, const TestDefinition& tes
     if (!o.pitchSignal) features["pitch_signal_error"] = o.pitchSignalError;
     json freeFall = json::array();
     for (const auto& p : o.freeFall) freeFall.push_back({p.begin_s, p.end_s});
-    double weight = 0;
-    for (const auto& st : o.run.statics) weight += st.tyreLoad_N;
-    return {{"vehicle", vehicle.name},
-            {"test", test.name},
-            {"static_hub_force_N", hub},
-            {"static_tyre_load_N", tyre},
-            {"static_total_tyre_load_N", weight},
-            {"weight_N", vehicle.totalMass_kg() * vehicle.gravity_mps2},
-            {"rolling_radius_m", o.run.rollingRadius_m},
+    json summary = {{"vehicle", vehicle.name}, {"test", test.name}, {"kind", toString(test.kind)}};
+    addStatics(summary, vehicle, test, o.run.statics);
+    summary.update(json{{"rolling_radius_m", o.run.rollingRadius_m},
             {"modes", makeModesJson(o.modes, false)},
             {"features", features},
             {"free_fall_plateaus_s", freeFall},
             {"liftoff_intervals_s", liftoff},
             {"record_start_sim_s", o.run.recordStart_s},
-            {"sim_time_s", o.run.simulatedTime_s}};
+            {"sim_time_s", o.run.simulatedTime_s}});
+    return summary;
+}
+
+json makeBrakingSummary(const VehicleSpec& vehicle, const TestDefinition& test, const BrakingOutcome& o) {
+    const BrakingFeatures& f = o.features;
+    json summary = {{"vehicle", vehicle.name}, {"test", test.name}, {"kind", toString(test.kind)}};
+    addStatics(summary, vehicle, test, o.run.statics);
+    summary["payload_kg"] = test.payload.mass_kg;
+    summary["rolling_radius_m"] = o.run.rollingRadius_m;
+    summary["braking"] = {{"start_s", test.braking.start_s},
+                          {"demand", test.braking.demand},
+                          {"speed_at_brake_mps", f.speedAtBrake_mps},
+                          {"stop_time_s", numberOrNull(f.stopTime_s)},
+                          {"stopping_distance_m", f.stoppingDistance_m},
+                          {"mean_deceleration_mps2", numberOrNull(f.meanDeceleration_mps2)},
+                          {"peak_deceleration_mps2", f.peakDeceleration_mps2},
+                          {"peak_hub_Fx_N", f.peakHubFx_N},
+                          {"peak_hub_Fz_N", f.peakHubFz_N}};
+    summary["record_start_sim_s"] = o.run.recordStart_s;
+    summary["sim_time_s"] = o.run.simulatedTime_s;
+    return summary;
+}
+
+void writeBrakingOutputs(const std::string& outDir, const VehicleSpec& vehicle, const TestDefinition& test,
+                         const BrakingOutcome& o) {
+    makeDirectories(outDir);
+    writeTimeHistoryCsv(outDir + "/channels.csv", o.run.channels, false);
+    writeTimeHistoryCsv(outDir + "/loads.csv", o.run.loads, true);
+    writeTimeHistoryCsv(outDir + "/motion.csv", o.run.motion, true);
+    writeJsonFile(outDir + "/summary.json", makeBrakingSummary(vehicle, test, o));
+    writeJsonFile(outDir + "/timing.json",
+                  json{{"wall_time_s", o.wallTime_s}, {"steps", o.run.steps}, {"evaluations", 1}});
 }
 
 void removeSimulationOutputs(const std::string& outDir) {
-    removeEarlierResults(outDir, {"channels.csv", "loads.csv", "summary.json", "timing.json"});
+    removeEarlierResults(outDir, {"channels.csv", "loads.csv", "motion.csv", "summary.json", "timing.json"});
 }
 
 void writeSimulationOutputs(const std::string& outDir, const VehicleSpec& vehicle, const TestDefinition& test,

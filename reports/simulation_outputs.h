@@ -3,6 +3,7 @@
 /// layout, loads.csv, summary.json, timing.json and modes.json. Every result file is
 /// written atomically; wall-clock figures go to timing.json only, so results are
 /// byte-identical for the same inputs.
+#include "measurement/braking_simulation.h"
 #include "measurement/simulation.h"
 
 #include <nlohmann/json.hpp>
@@ -19,5 +20,12 @@ void removeSimulationOutputs(const std::string& outDir);
 /// Writes channels.csv, loads.csv, summary.json, timing.json into `outDir`.
 void writeSimulationOutputs(const std::string& outDir, const VehicleSpec& vehicle, const TestDefinition& test,
                             const SimulationOutcome& outcome);
+
+/// summary.json of a braking test: statics, the braking figures, no bump features.
+nlohmann::json makeBrakingSummary(const VehicleSpec& vehicle, const TestDefinition& test, const BrakingOutcome& outcome);
+/// Writes channels.csv, loads.csv, motion.csv (the truck's speed, distance and
+/// deceleration), summary.json and timing.json of a braking test into `outDir`.
+void writeBrakingOutputs(const std::string& outDir, const VehicleSpec& vehicle, const TestDefinition& test,
+                         const BrakingOutcome& outcome);
 
 }  // namespace forkbench

@@ -272,3 +272,71 @@ TEST(TestDefinitionRoles, UnknownOrUnfilledRolesAreInputErrors) {
     }
     EXPECT_EQ(resolveChannelRole("RL_az", t, "spec"), "RL_az");
 }
+
+namespace {
+
+/// kValidJson as a braking test: the obstacle and the impact time replaced by the manoeuvre.
+std::string brakingJson(const std::string& braking = R"("braking": {"start_s": 0.5, "demand": 0.8, "rise_time_s": 0.25})") {
+    std::string text = replaced(kValidJson, R"("front_impact_time_s": 0.75,)", R"("kind": "braking",)" + braking + ",");
+    const auto a = text.find(R"("obstacle")"), b = text.find(R"("kind")");
+    return text.erase(a, b - a);
+}
+
+}  // namespace
+
+TEST(TestKinds, ABumpTestIsTheDefault) {
+    const TestDefinition t = readTestDefinition(writeTestFolder("kind_default", kValidJson));
+    EXPECT_EQ(t.kind, TestKind::Bump);
+    EXPECT_EQ(t.payload.mass_kg, 0.0);
+    EXPECT_NO_THROW(requireBumpTest(t, "x"));
+}
+
+TEST(TestKinds, ABrakingTestReadsItsManoeuvreAndNeedsNoObstacle) {
+    const TestDefinition t = readTestDefinition(writeTestFolder("kind_braking", brakingJson()));
+    EXPECT_EQ(t.kind, TestKind::Braking);
+    EXPECT_DOUBLE_EQ(t.braking.start_s, 0.5);
+    EXPECT_DOUBLE_EQ(t.braking.demand, 0.8);
+    EXPECT_DOUBLE_EQ(t.braking.rise_time_s, 0.25);
+    try {
+        requireBumpTest(t, "the calibration");
+        FAIL();
+    } catch (const InputError& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("test.json: kind"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("the calibration"), std::string::npos) << msg;
+    }
+}
+
+TEST(TestKinds, EachKindRejectsTheOthersFields) {
+    std::string msg = readError(writeTestFolder("kind_mixed1", replaced(kValidJson, R"("runs": 15)",
+                                                                         R"("runs": 15, "braking": {"start_s": 1})")));
+    EXPECT_NE(msg.find("braking"), std::string::npos) << msg;
+    msg = readError(writeTestFolder("kind_mixed2", replaced(brakingJson(), R"("kind")", R"("front_impact_time_s": 0.7, "kind")")));
+    EXPECT_NE(msg.find("front_impact_time_s"), std::string::npos) << msg;
+    msg = readError(writeTestFolder("kind_unknown", replaced(kValidJson, R"("runs": 15)", R"("runs": 15, "kind": "lift")")));
+    EXPECT_NE(msg.find("kind"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("braking"), std::string::npos) << msg;  // the expected names are listed
+}
+
+TEST(TestKinds, BrakingFieldsOutOfRangeNameTheField) {
+    std::string msg = readError(writeTestFolder("brake_late", brakingJson(R"("braking": {"start_s": 5.0})")));
+    EXPECT_NE(msg.find("braking.start_s"), std::string::npos) << msg;
+    msg = readError(writeTestFolder("brake_demand", brakingJson(R"("braking": {"start_s": 1, "demand": 1.5})")));
+    EXPECT_NE(msg.find("braking.demand"), std::string::npos) << msg;
+    msg = readError(writeTestFolder("brake_none", brakingJson(R"("braking_typo": {})")));
+    EXPECT_NE(msg.find("braking"), std::string::npos) << msg;
+}
+
+TEST(TestKinds, APayloadNeedsAPhysicalInertia) {
+    const std::string good = R"("runs": 15, "payload": {"mass_kg": 1000, "com_m": [1.3, 0, 1.5], "inertia_kgm2": [100, 120, 90]})";
+    const TestDefinition t = readTestDefinition(writeTestFolder("payload_ok", replaced(kValidJson, R"("runs": 15)", good)));
+    EXPECT_DOUBLE_EQ(t.payload.mass_kg, 1000);
+    EXPECT_DOUBLE_EQ(t.payload.com_m[2], 1.5);
+    EXPECT_EQ(t.payload.body, "forks");
+    std::string msg = readError(writeTestFolder(
+        "payload_neg", replaced(kValidJson, R"("runs": 15)", R"("runs": 15, "payload": {"mass_kg": 1000, "com_m": [1, 0, 1], "inertia_kgm2": [-1, 1, 1]})")));
+    EXPECT_NE(msg.find("payload.inertia_kgm2[0]"), std::string::npos) << msg;
+    msg = readError(writeTestFolder(
+        "payload_tri", replaced(kValidJson, R"("runs": 15)", R"("runs": 15, "payload": {"mass_kg": 1000, "com_m": [1, 0, 1], "inertia_kgm2": [1, 1, 10]})")));
+    EXPECT_NE(msg.find("triangle"), std::string::npos) << msg;
+}

@@ -13,9 +13,11 @@ forkbench_add_test_executable(measurement_tests
     ${CMAKE_CURRENT_LIST_DIR}/band_split_residual_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/simulation_determinism_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/sensor_roles_simulation_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/braking_simulation_test.cpp
   LIBRARIES forkbench_measurement)
 forkbench_add_test_executable(measurement_command_tests
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/obstacle_clearance_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/braking_command_test.cpp
   LIBRARIES forkbench_measurement)
 add_dependencies(measurement_command_tests forkbench)

@@ -1,0 +1,103 @@
+#include "bench/braking_test.h"
+
+#include "bench/accelerometers.h"
+#include "bench/interface_loads.h"
+#include "bench/run_integration.h"
+#include "common/errors.h"
+#include "loads/butterworth.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace forkbench {
+
+using namespace SimTK;
+
+namespace {
+
+void checkBrakingSetup(const ForkliftModel& model, const BrakingTestOptions& options) {
+    const VehicleSpec& spec = model.spec();
+    if (!model.brakes())
+        throw InputError(spec.file + ": brakes: a braking test needs the vehicle's service brakes (a \"brakes\" section "
+                                     "with the braked axle and its torque)");
+    if (!model.driveTorque())
+        throw InputError(spec.file + ": drive.control: a braking test needs \"speed_controller\" (a prescribed spin "
+                                     "cannot be braked)");
+    if (spec.drive.settle_s < options.padding_s) {
+        std::ostringstream msg;
+        msg << spec.file << ": drive.settle_s: value " << spec.drive.settle_s << " s is shorter than the "
+            << options.padding_s << " s simulated before a braking record (expected at least that)";
+        throw InputError(msg.str());
+    }
+}
+
+}  // namespace
+
+BrakingTestResult runBrakingTest(const ForkliftModel& model, const TestDefinition& test,
+                                 const BrakingTestOptions& options) {
+    auto say = [&](const std::string& m) { if (options.progress) options.progress(m); };
+    checkBrakingSetup(model, options);
+    const VehicleSpec& spec = model.spec();
+    const double V = test.speed_mps(), fs = test.sample_rate_hz, dt = 1.0 / fs;
+    const double t0 = spec.drive.ramp_s + spec.drive.settle_s;
+    const long pad = std::lround(options.padding_s * fs);
+    const double firstSample = t0 - static_cast<double>(pad) * dt;
+
+    RunStart start = startRunAtSpeed(model, V, firstSample, options.maxSteps, say);
+    BrakingTestResult result;
+    result.equilibrium = start.equilibrium;
+    result.statics = start.statics;
+    result.rollingRadius_m = start.rollingRadius_m;
+    result.recordStart_s = t0;
+    Integrator& integ = *start.integrator;
+    TimeStepper& stepper = *start.stepper;
+
+    // The driver leaves the accelerator and brakes at once.
+    State s = integ.getState();
+    const double brakeOn = t0 + test.braking.start_s;
+    model.driveTorque()->setRelease(s, brakeOn);
+    model.brakes()->setApplication(s, brakeOn, test.braking.demand, test.braking.rise_time_s);
+    model.system().realize(s, Stage::Position);
+    stepper.initialize(s);
+
+    const std::size_t n = test.sampleCount();
+    const long total = static_cast<long>(n) + 2 * pad;
+    const Accelerometers sensors(model, result.equilibrium);
+    const InterfaceLoads loads(model);
+    TimeHistory rawChannels, rawLoads;
+    sensors.addChannels(rawChannels);
+    loads.addChannels(rawLoads);
+    Channel speed{"speed_mps", "m/s", {}}, distance{"distance_m", "m", {}}, deceleration{"deceleration_mps2", "m/s^2", {}};
+    double x0 = 0;
+    say("record (brakes on at " + std::to_string(test.braking.start_s).substr(0, 5) + " s)");
+    for (long k = 0; k < total; ++k) {
+        const double t = firstSample + static_cast<double>(k) * dt;
+        advanceTo(stepper, integ, t, options.maxSteps);
+        const State& sample = integ.getState();
+        model.system().realize(sample, Stage::Acceleration);
+        const std::vector<TyreContactSample> contacts = model.contacts().calcContacts(sample);
+        checkSane(model, sample, contacts);
+        rawChannels.time_s.push_back(t);
+        rawLoads.time_s.push_back(t);
+        sensors.appendSample(sample, rawChannels);
+        loads.appendSample(sample, contacts, rawLoads);
+        if (k >= pad && k < pad + static_cast<long>(n)) {
+            const double x = model.matter().calcSystemMassCenterLocationInGround(sample)[0];
+            if (k == pad) x0 = x;
+            speed.values.push_back(model.matter().calcSystemMassCenterVelocityInGround(sample)[0]);
+            distance.values.push_back(x - x0);
+            deceleration.values.push_back(-model.matter().calcSystemMassCenterAccelerationInGround(sample)[0]);
+        }
+        if (k % static_cast<long>(fs / 2) == 0) say("recorded " + std::to_string(static_cast<int>(100.0 * k / total)) + " %");
+    }
+    const std::size_t first = static_cast<std::size_t>(pad);
+    result.channels = window(lowpassZeroPhase(rawChannels, test.lowpass_hz, options.lowpassOrder), first, n, fs);
+    result.loads = window(rawLoads, first, n, fs);
+    result.motion.time_s = result.channels.time_s;
+    result.motion.channels = {speed, distance, deceleration};
+    result.simulatedTime_s = rawChannels.time_s.back() - start.start_s;
+    result.steps = integ.getNumStepsTaken();
+    return result;
+}
+
+}  // namespace forkbench
