@@ -20,6 +20,7 @@ add_library(forkbench_bench
   drive_motion.cpp
   drive_torque.cpp
   brake_torque.cpp
+  hydraulic_cylinder.cpp
   rolling_start.cpp
   forklift_model.cpp
   coordinates.cpp
@@ -39,6 +40,7 @@ add_library(forkbench_bench
   accelerometers.cpp
   run_integration.cpp
   run_start.cpp
+  record_sampler.cpp
   bump_test.cpp
   braking_test.cpp
   payload.cpp

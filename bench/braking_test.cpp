@@ -1,10 +1,8 @@
 #include "bench/braking_test.h"
 
-#include "bench/accelerometers.h"
-#include "bench/interface_loads.h"
+#include "bench/record_sampler.h"
 #include "bench/run_integration.h"
 #include "common/errors.h"
-#include "loads/butterworth.h"
 
 #include <cmath>
 #include <sstream>
@@ -62,40 +60,28 @@ BrakingTestResult runBrakingTest(const ForkliftModel& model, const TestDefinitio
 
     const std::size_t n = test.sampleCount();
     const long total = static_cast<long>(n) + 2 * pad;
-    const Accelerometers sensors(model, result.equilibrium);
-    const InterfaceLoads loads(model);
-    TimeHistory rawChannels, rawLoads;
-    sensors.addChannels(rawChannels);
-    loads.addChannels(rawLoads);
+    RecordSampler record(model, result.equilibrium, static_cast<std::size_t>(total));
     Channel speed{"speed_mps", "m/s", {}}, distance{"distance_m", "m", {}}, deceleration{"deceleration_mps2", "m/s^2", {}};
     double x0 = 0;
     say("record (brakes on at " + std::to_string(test.braking.start_s).substr(0, 5) + " s)");
     for (long k = 0; k < total; ++k) {
         const double t = firstSample + static_cast<double>(k) * dt;
-        advanceTo(stepper, integ, t, options.maxSteps);
-        const State& sample = integ.getState();
-        model.system().realize(sample, Stage::Acceleration);
-        const std::vector<TyreContactSample> contacts = model.contacts().calcContacts(sample);
-        checkSane(model, sample, contacts);
-        rawChannels.time_s.push_back(t);
-        rawLoads.time_s.push_back(t);
-        sensors.appendSample(sample, rawChannels);
-        loads.appendSample(sample, contacts, rawLoads);
+        const State& sample = record.sampleAt(stepper, integ, t, options.maxSteps);
         if (k >= pad && k < pad + static_cast<long>(n)) {
-            const double x = model.matter().calcSystemMassCenterLocationInGround(sample)[0];
+            const SimbodyMatterSubsystem& matter = model.matter();
+            const double x = matter.calcSystemMassCenterLocationInGround(sample)[0];
             if (k == pad) x0 = x;
-            speed.values.push_back(model.matter().calcSystemMassCenterVelocityInGround(sample)[0]);
+            speed.values.push_back(matter.calcSystemMassCenterVelocityInGround(sample)[0]);
             distance.values.push_back(x - x0);
-            deceleration.values.push_back(-model.matter().calcSystemMassCenterAccelerationInGround(sample)[0]);
+            deceleration.values.push_back(-matter.calcSystemMassCenterAccelerationInGround(sample)[0]);
         }
         if (k % static_cast<long>(fs / 2) == 0) say("recorded " + std::to_string(static_cast<int>(100.0 * k / total)) + " %");
     }
-    const std::size_t first = static_cast<std::size_t>(pad);
-    result.channels = window(lowpassZeroPhase(rawChannels, test.lowpass_hz, options.lowpassOrder), first, n, fs);
-    result.loads = window(rawLoads, first, n, fs);
+    record.finish(static_cast<std::size_t>(pad), n, fs, test.lowpass_hz, options.lowpassOrder, result.channels,
+                  result.loads);
     result.motion.time_s = result.channels.time_s;
     result.motion.channels = {speed, distance, deceleration};
-    result.simulatedTime_s = rawChannels.time_s.back() - start.start_s;
+    result.simulatedTime_s = record.lastTime() - start.start_s;
     result.steps = integ.getNumStepsTaken();
     return result;
 }

@@ -1,11 +1,9 @@
 #include "bench/bump_test.h"
 
-#include "bench/accelerometers.h"
-#include "bench/interface_loads.h"
+#include "bench/record_sampler.h"
 #include "bench/run_integration.h"
 #include "bench/run_start.h"
 #include "common/errors.h"
-#include "loads/butterworth.h"
 
 #include <cmath>
 #include <memory>
@@ -59,7 +57,6 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     Integrator& integ = *start.integrator;
     TimeStepper& stepper = *start.stepper;
     const State& rest = result.equilibrium;
-    const InterfaceLoads loads(model);
 
     // Place the obstacle where the front axle will be x_position_m short of it at t0.
     State placed = integ.getState();
@@ -123,34 +120,18 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     const std::size_t n = test.sampleCount();
     const long pad = std::lround(options.padding_s * fs);
     const long total = static_cast<long>(n) + 2 * pad;
-    const Accelerometers sensors(model, rest);
-    TimeHistory rawChannels, rawLoads;
-    sensors.addChannels(rawChannels);
-    loads.addChannels(rawLoads);
-    for (TimeHistory* h : {&rawChannels, &rawLoads}) {  // no reallocation while recording
-        h->time_s.reserve(static_cast<std::size_t>(total));
-        for (Channel& c : h->channels) c.values.reserve(static_cast<std::size_t>(total));
-    }
+    RecordSampler record(model, rest, static_cast<std::size_t>(total));
     say("record");
     for (long k = 0; k < total; ++k) {
         const double t = recordStart + static_cast<double>(k - pad) * dt;
-        advanceTo(stepper, integ, t, options.maxSteps);
-        const State& sample = integ.getState();  // realized in place: a copy costs as much as a step
-        model.system().realize(sample, Stage::Acceleration);
-        const std::vector<TyreContactSample> contacts = model.contacts().calcContacts(sample);
-        checkSane(model, sample, contacts);
-        rawChannels.time_s.push_back(t);
-        rawLoads.time_s.push_back(t);
-        sensors.appendSample(sample, rawChannels);
-        loads.appendSample(sample, contacts, rawLoads);
+        const State& sample = record.sampleAt(stepper, integ, t, options.maxSteps);
         if (options.onSample) options.onSample(sample);
         if (k % static_cast<long>(fs / 2) == 0)
             say("recorded " + std::to_string(static_cast<int>(100.0 * k / total)) + " %");
     }
-    const std::size_t first = static_cast<std::size_t>(pad);
-    const double tEnd = rawChannels.time_s.back();
-    result.channels = window(lowpassZeroPhase(rawChannels, test.lowpass_hz, options.lowpassOrder), first, n, fs);
-    result.loads = window(rawLoads, first, n, fs);
+    const double tEnd = record.lastTime();
+    record.finish(static_cast<std::size_t>(pad), n, fs, test.lowpass_hz, options.lowpassOrder, result.channels,
+                  result.loads);
     result.recordStart_s = recordStart;
     result.frontContact_s = contact;
     result.simulatedTime_s = tEnd - start_s;

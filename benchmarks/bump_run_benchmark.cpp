@@ -1,12 +1,14 @@
 // One bump run of a bundled test, timed: wall seconds per simulated second (the span
 // integrated: run-up or rolling start, approach and record) and wall seconds per run, as
-// medians of N runs, and the pk1 difference to a
-// tight-tolerance reference run (accuracy 1e-6, maximum step 0.25 ms).
+// medians of N runs, and the pk1 difference to a tight-tolerance reference run (accuracy
+// 1e-6, maximum step 0.25 ms). Given a braking test.json, one braking run the same way,
+// with its stopping distance and mean deceleration against the tight run.
 //
 //   ./build/benchmarks/bump_run_benchmark [vehicle.json] [test folder] [runs] [--no-reference]
 //
 // --no-reference skips the tight run (for profiling the timed runs alone, e.g. under
 // valgrind --tool=callgrind with runs = 1).
+#include "measurement/braking_simulation.h"
 #include "measurement/simulation.h"
 #include "common/stopwatch.h"
 
@@ -14,6 +16,55 @@
 #include <cstdio>
 #include <string>
 #include <vector>
+
+namespace {
+
+/// Medians over `runs` timed calls of `simulate` (returning an outcome with `run`).
+struct Timing {
+    double wallPerRun_s = 0, wallPerSimulated = 0;
+};
+
+template <class Outcome, class Simulate>
+Timing timeRuns(int runs, const Simulate& simulate, Outcome& last) {
+    std::vector<double> ratios, walls;
+    for (int i = 0; i < runs; ++i) {
+        const forkbench::Stopwatch stopwatch;
+        last = simulate();
+        const double wall = stopwatch.elapsed_s();
+        ratios.push_back(wall / last.run.simulatedTime_s);
+        walls.push_back(wall);
+        std::printf("run %d: %.3f s wall for %.2f s simulated (%.3f s/s), %ld steps\n", i + 1, wall,
+                    last.run.simulatedTime_s, ratios.back(), last.run.steps);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    std::sort(walls.begin(), walls.end());
+    return {walls[walls.size() / 2], ratios[ratios.size() / 2]};
+}
+
+/// A braking test.json: the same timing, and the stopping distance and mean deceleration
+/// against the tight-tolerance run.
+int benchmarkBraking(const forkbench::VehicleSpec& vehicle, const forkbench::TestDefinition& test, int runs,
+                     bool withReference) {
+    using namespace forkbench;
+    BrakingOutcome last;
+    const Timing t = timeRuns(runs, [&] { return simulateBrakingTest(vehicle, test); }, last);
+    std::printf("median %.3f s wall per run, %.3f s wall per simulated second (braking test)\n", t.wallPerRun_s,
+                t.wallPerSimulated);
+    if (!withReference) return 0;
+    VehicleSpec tight = vehicle;
+    tight.solver.accuracy = 1e-6;
+    tight.solver.max_step_s = 2.5e-4;
+    const BrakingOutcome reference = simulateBrakingTest(tight, test);
+    const BrakingFeatures &f = last.features, &r = reference.features;
+    std::printf("stopping distance %.4f vs reference %.4f m (%+.3f %%); mean deceleration %.4f vs %.4f m/s^2 (%+.3f %%)\n",
+                f.stoppingDistance_m, r.stoppingDistance_m,
+                100.0 * (f.stoppingDistance_m - r.stoppingDistance_m) / r.stoppingDistance_m, f.meanDeceleration_mps2,
+                r.meanDeceleration_mps2,
+                100.0 * (f.meanDeceleration_mps2 - r.meanDeceleration_mps2) / r.meanDeceleration_mps2);
+    return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace forkbench;
@@ -23,24 +74,14 @@ int main(int argc, char** argv) {
     const bool withReference = !(argc > 4 && std::string(argv[4]) == "--no-reference");
     const VehicleSpec vehicle = readVehicleSpec(vehicleFile);
     const TestDefinition test = readTestDefinition(testDir);
+    if (test.kind == TestKind::Braking) return benchmarkBraking(vehicle, test, runs, withReference);
     SimulationOptions options;
     options.computeModes = false;  // the dynamic run alone
 
-    std::vector<double> ratios, walls;
     SimulationOutcome last;
-    for (int i = 0; i < runs; ++i) {
-        const Stopwatch stopwatch;
-        last = simulateBumpTest(vehicle, test, options);
-        const double wall = stopwatch.elapsed_s();
-        ratios.push_back(wall / last.run.simulatedTime_s);
-        walls.push_back(wall);
-        std::printf("run %d: %.3f s wall for %.2f s simulated (%.3f s/s), %ld steps\n", i + 1, wall,
-                    last.run.simulatedTime_s, ratios.back(), last.run.steps);
-    }
-    std::sort(ratios.begin(), ratios.end());
-    const double median = ratios[ratios.size() / 2];
-    std::sort(walls.begin(), walls.end());
-    std::printf("median %.3f s wall per run (drive start \"%s\")\n", walls[walls.size() / 2],
+    const Timing timing = timeRuns(runs, [&] { return simulateBumpTest(vehicle, test, options); }, last);
+    const double median = timing.wallPerSimulated;
+    std::printf("median %.3f s wall per run (drive start \"%s\")\n", timing.wallPerRun_s,
                 toString(vehicle.drive.start).c_str());
 
     if (!withReference) {

@@ -3,14 +3,20 @@
 // inertia, the stopping distance follows from it and the brake's rise, and the front axle
 // takes the load transfer (m a h + sum J a / r) / L, with h the height of the centre of
 // mass at rest (the wheels' spin slowing down is angular momentum the ground's normal
-// forces must take away too).
+// forces must take away too). On TMeasy tyres a locked wheel slides at the curve's sliding
+// force.
 #include "bench/forklift_model.h"
+#include "bench/tmeasy_longitudinal.h"
+#include "common/file_output.h"
+#include "common/json_input.h"
+#include "tests/scratch_dir.h"
 #include "common/errors.h"
 #include "measurement/braking_simulation.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 using namespace forkbench;
 
@@ -131,4 +137,41 @@ TEST(BrakingSimulation, NeedsTheVehiclesBrakes) {
 TEST(BrakingSimulation, ABumpTestIsNoBrakingTest) {
     const TestDefinition bump = readTestDefinition(std::string(FORKBENCH_DATA_DIR) + "/tests/traigo80-bump-11kmh");
     EXPECT_THROW(simulateBrakingTest(readVehicleSpec(kVehicle), bump), InputError);
+}
+
+TEST(BrakingSimulation, LockedWheelsSlideAtTMeasysSlidingForce) {
+    // The Traigo 80 on its TMeasy tyres, with brakes strong enough to lock the front wheels.
+    const auto dir = std::filesystem::path(testing_scratch::scratchDir("braking_tmeasy"));
+    std::filesystem::remove_all(dir);
+    std::filesystem::copy(std::filesystem::path(kVehicle).parent_path(), dir, std::filesystem::copy_options::recursive);
+    nlohmann::json vehicle = readJsonFile(kVehicle);
+    vehicle["tyre_contacts"] = "tyre-contacts-tmeasy.json";
+    vehicle["brakes"]["max_torque_N_m"] = 40e3;
+    writeJsonFile((dir / "vehicle.json").string(), vehicle);
+    const VehicleSpec v = readVehicleSpec((dir / "vehicle.json").string());
+    TestDefinition t = halfBrakingFrom11();
+    t.braking.demand = 1.0;
+    const BrakingOutcome o = simulateBrakingTest(v, t);
+    ASSERT_TRUE(std::isfinite(o.features.stopTime_s));
+    // While sliding (after the rise, before the last of the speed), each front tyre's
+    // fore-aft force is the sliding force of TMeasy's curve at its load of the moment.
+    const double a0 = t.braking.start_s + t.braking.rise_time_s + 0.2, a1 = o.features.stopTime_s - 0.2;
+    ASSERT_GT(a1, a0);
+    int checked = 0;
+    for (const auto& st : v.stations) {
+        if (st.axle != "front") continue;
+        const TmeasyLongitudinalSpec& law = v.contacts.at("front").ground.tmeasy_longitudinal;
+        for (const auto& tyre : st.tyres) {
+            const Channel& fn = o.run.loads.get("tyre_" + tyre.name + "_ground_Fn");
+            const Channel& ft = o.run.loads.get("tyre_" + tyre.name + "_ground_Ft");
+            for (std::size_t k = 0; k < o.run.loads.sampleCount(); ++k) {
+                if (o.run.loads.time_s[k] < a0 || o.run.loads.time_s[k] > a1) continue;
+                const double sliding = calcTmeasyCurve(law, fn.values[k]).slidingForce_N;
+                EXPECT_NEAR(-ft.values[k], sliding, 0.01 * sliding) << tyre.name << " at " << o.run.loads.time_s[k];
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 1000);
+    std::filesystem::remove_all(dir);
 }

@@ -1,0 +1,83 @@
+#include "bench/hydraulic_cylinder.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace forkbench {
+
+using namespace SimTK;
+
+namespace {
+/// Below zero gauge the column does not pull; this stiffness of the floor (per Pa of
+/// suction, in units of the column's own beta / V) brings the pressure back within
+/// microseconds, far quicker than anything the truck does.
+constexpr double kCavitationRate_per_s = 1e4;
+}  // namespace
+
+double ValveCommand::at(double t) const {
+    if (time_s.empty() || t < time_s.front()) return 0.0;
+    if (t >= time_s.back()) return command.back();
+    const auto it = std::upper_bound(time_s.begin(), time_s.end(), t);
+    const std::size_t k = static_cast<std::size_t>(it - time_s.begin());
+    const double w = (t - time_s[k - 1]) / (time_s[k] - time_s[k - 1]);
+    return command[k - 1] + w * (command[k] - command[k - 1]);
+}
+
+double calcValveFlow(const HydraulicCylinderSpec& s, double u, double p) {
+    double q = 0;
+    if (u > 0) q = u * s.valve_flow_m3_per_s * std::sqrt(std::max(0.0, s.supply_pressure_Pa - p) / s.valve_nominal_drop_Pa);
+    if (u < 0) q = u * s.valve_flow_m3_per_s * std::sqrt(std::max(0.0, p) / s.valve_nominal_drop_Pa);
+    if (p > s.relief_pressure_Pa) q -= s.relief_gain_m3_per_s_Pa * (p - s.relief_pressure_Pa);
+    return q;
+}
+
+HydraulicCylinder::HydraulicCylinder(const GeneralForceSubsystem& forces, const MobilizedBody& body1, const Vec3& s1_B,
+                                     const MobilizedBody& body2, const Vec3& s2_B, HydraulicCylinderSpec spec,
+                                     ValveCommand command)
+    : subsystem_(forces.getMySubsystemIndex()), body1_(body1), body2_(body2), s1_B_(s1_B), s2_B_(s2_B),
+      spec_(spec), command_(std::move(command)) {}
+
+void HydraulicCylinder::realizeTopology(State& state) const {
+    pressureIndex_ = state.allocateZ(subsystem_, Vector(1, 0.0));
+}
+
+void HydraulicCylinder::setPressure(State& state, double p) const { state.updZ(subsystem_)[pressureIndex_] = p; }
+
+double HydraulicCylinder::getPressure(const State& state) const { return state.getZ(subsystem_)[pressureIndex_]; }
+
+double HydraulicCylinder::calcExtension(const State& state) const {
+    const Vec3 d = body2_.findStationLocationInGround(state, s2_B_) - body1_.findStationLocationInGround(state, s1_B_);
+    return d.norm() - spec_.retracted_length_m;
+}
+
+double HydraulicCylinder::calcExtensionRate(const State& state) const {
+    const Vec3 d = body2_.findStationLocationInGround(state, s2_B_) - body1_.findStationLocationInGround(state, s1_B_);
+    const Vec3 v = body2_.findStationVelocityInGround(state, s2_B_) - body1_.findStationVelocityInGround(state, s1_B_);
+    return dot(v, d) / d.norm();
+}
+
+double HydraulicCylinder::calcForce(const State& state) const {
+    // The column pushes, it never pulls (a slight suction is refilled, realizeDynamics).
+    return spec_.piston_area_m2 * std::max(0.0, getPressure(state)) -
+           spec_.seal_damping_N_s_per_m * calcExtensionRate(state);
+}
+
+void HydraulicCylinder::calcForce(const State& state, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const {
+    const Vec3 p1 = body1_.findStationLocationInGround(state, s1_B_), p2 = body2_.findStationLocationInGround(state, s2_B_);
+    const Vec3 e = (p2 - p1) / (p2 - p1).norm();
+    const Vec3 f = calcForce(state) * e;  // on body 2, away from body 1
+    body2_.applyForceToBodyPoint(state, s2_B_, f, bodyForces);
+    body1_.applyForceToBodyPoint(state, s1_B_, -f, bodyForces);
+}
+
+void HydraulicCylinder::realizeDynamics(const State& state) const {
+    const double p = getPressure(state);
+    const double volume = spec_.dead_volume_m3 + spec_.piston_area_m2 * calcExtension(state);
+    const double stiffness = spec_.bulk_modulus_Pa / volume;  // dp per m^3
+    double rate = stiffness * (calcValveFlow(spec_, command_.at(state.getTime()), p) -
+                               spec_.piston_area_m2 * calcExtensionRate(state));
+    if (p < 0) rate += -kCavitationRate_per_s * p;  // the column refills instead of pulling
+    state.updZDot(subsystem_)[pressureIndex_] = rate;
+}
+
+}  // namespace forkbench

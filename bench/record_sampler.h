@@ -1,0 +1,39 @@
+#pragma once
+/// The rig's record of a dynamic run, shared by the bump and the braking test: at each
+/// sample the integrator steps there, the state is realized in place (a copy costs as much
+/// as a step), checked for divergence, and the sensor channels and interface loads are
+/// appended; at the end the channels get the rig's zero-phase low-pass and both are cut
+/// to the record window inside the padding.
+#include "bench/accelerometers.h"
+#include "bench/forklift_model.h"
+#include "bench/interface_loads.h"
+#include "loads/time_history.h"
+
+namespace forkbench {
+
+class RecordSampler {
+public:
+    /// `atRest`: the equilibrium the accelerometers measure from; `samples`: padding included.
+    RecordSampler(const ForkliftModel& model, const SimTK::State& atRest, std::size_t samples);
+
+    /// Steps to `t` and records the sample there. Returns the state, realized to
+    /// Acceleration, valid until the next step.
+    /// @throws ComputationError when the integration fails or the state diverges.
+    const SimTK::State& sampleAt(SimTK::TimeStepper& stepper, SimTK::Integrator& integ, double t, long maxSteps);
+
+    /// The recorded time of the last sample [s].
+    double lastTime() const { return rawChannels_.time_s.back(); }
+
+    /// Channels low-passed zero-phase at `lowpass_hz` (single-pass order `order`), then both
+    /// histories cut to `count` samples from sample `first` on, time from 0.
+    void finish(std::size_t first, std::size_t count, double fs, double lowpass_hz, int order, TimeHistory& channels,
+                TimeHistory& loads) const;
+
+private:
+    const ForkliftModel& model_;
+    const Accelerometers sensors_;
+    const InterfaceLoads loads_;
+    TimeHistory rawChannels_, rawLoads_;
+};
+
+}  // namespace forkbench
