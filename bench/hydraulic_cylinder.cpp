@@ -45,37 +45,39 @@ void HydraulicCylinder::setPressure(State& state, double p) const { state.updZ(s
 
 double HydraulicCylinder::getPressure(const State& state) const { return state.getZ(subsystem_)[pressureIndex_]; }
 
-double HydraulicCylinder::calcExtension(const State& state) const {
-    const Vec3 d = body2_.findStationLocationInGround(state, s2_B_) - body1_.findStationLocationInGround(state, s1_B_);
-    return d.norm() - spec_.retracted_length_m;
-}
-
-double HydraulicCylinder::calcExtensionRate(const State& state) const {
+HydraulicCylinder::Line HydraulicCylinder::calcLine(const State& state) const {
     const Vec3 d = body2_.findStationLocationInGround(state, s2_B_) - body1_.findStationLocationInGround(state, s1_B_);
     const Vec3 v = body2_.findStationVelocityInGround(state, s2_B_) - body1_.findStationVelocityInGround(state, s1_B_);
-    return dot(v, d) / d.norm();
+    const double length = d.norm();
+    const UnitVec3 e(d / length, true);
+    return {e, length - spec_.retracted_length_m, dot(v, e)};
 }
 
-double HydraulicCylinder::calcForce(const State& state) const {
+double HydraulicCylinder::calcExtension(const State& state) const { return calcLine(state).extension_m; }
+
+double HydraulicCylinder::calcExtensionRate(const State& state) const { return calcLine(state).rate_mps; }
+
+double HydraulicCylinder::calcPush(const State& state, const Line& line) const {
     // The column pushes, it never pulls (a slight suction is refilled, realizeDynamics).
-    return spec_.piston_area_m2 * std::max(0.0, getPressure(state)) -
-           spec_.seal_damping_N_s_per_m * calcExtensionRate(state);
+    return spec_.piston_area_m2 * std::max(0.0, getPressure(state)) - spec_.seal_damping_N_s_per_m * line.rate_mps;
 }
+
+double HydraulicCylinder::calcForce(const State& state) const { return calcPush(state, calcLine(state)); }
 
 void HydraulicCylinder::calcForce(const State& state, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const {
-    const Vec3 p1 = body1_.findStationLocationInGround(state, s1_B_), p2 = body2_.findStationLocationInGround(state, s2_B_);
-    const Vec3 e = (p2 - p1) / (p2 - p1).norm();
-    const Vec3 f = calcForce(state) * e;  // on body 2, away from body 1
+    const Line line = calcLine(state);
+    const Vec3 f = calcPush(state, line) * line.direction_G;  // on body 2, away from body 1
     body2_.applyForceToBodyPoint(state, s2_B_, f, bodyForces);
     body1_.applyForceToBodyPoint(state, s1_B_, -f, bodyForces);
 }
 
 void HydraulicCylinder::realizeDynamics(const State& state) const {
     const double p = getPressure(state);
-    const double volume = spec_.dead_volume_m3 + spec_.piston_area_m2 * calcExtension(state);
+    const Line line = calcLine(state);
+    const double volume = spec_.dead_volume_m3 + spec_.piston_area_m2 * line.extension_m;
     const double stiffness = spec_.bulk_modulus_Pa / volume;  // dp per m^3
     double rate = stiffness * (calcValveFlow(spec_, command_.at(state.getTime()), p) -
-                               spec_.piston_area_m2 * calcExtensionRate(state));
+                               spec_.piston_area_m2 * line.rate_mps);
     if (p < 0) rate += -kCavitationRate_per_s * p;  // the column refills instead of pulling
     state.updZDot(subsystem_)[pressureIndex_] = rate;
 }

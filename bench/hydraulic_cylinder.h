@@ -70,6 +70,14 @@ public:
     void realizeDynamics(const SimTK::State& state) const override;
 
 private:
+    /// The line between the attachments: its direction (1 to 2), the extension and its rate.
+    struct Line {
+        SimTK::UnitVec3 direction_G;
+        double extension_m, rate_mps;
+    };
+    Line calcLine(const SimTK::State& state) const;
+    double calcPush(const SimTK::State& state, const Line& line) const;
+
     SimTK::SubsystemIndex subsystem_;
     const SimTK::MobilizedBody& body1_;
     const SimTK::MobilizedBody& body2_;

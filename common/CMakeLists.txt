@@ -8,6 +8,7 @@ add_library(forkbench_common
   mpi_session.cpp
   remote_work.cpp
   test_definition.cpp
+  test_definition_sections.cpp
   bundled_data.cpp
 )
 target_include_directories(forkbench_common PUBLIC ${PROJECT_SOURCE_DIR})

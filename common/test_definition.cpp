@@ -1,4 +1,5 @@
 #include "common/test_definition.h"
+#include "common/test_definition_sections.h"
 
 #include "common/errors.h"
 #include "common/json_input.h"
@@ -32,11 +33,12 @@ std::string toString(TestKind kind) {
     throw std::logic_error("TestKind out of range");
 }
 
-void requireBumpTest(const TestDefinition& test, const std::string& what) {
-    if (test.kind == TestKind::Bump) return;
+void requireTestKind(const TestDefinition& test, TestKind kind, const std::string& what) {
+    if (test.kind == kind) return;
+    const std::string name = toString(kind);
     throw InputError((test.folder.empty() ? std::string("test.json") : test.folder + "/test.json") + ": kind: \"" +
-                     toString(test.kind) + "\" is not a bump test, and " + what +
-                     " is defined on the bump test only (expected kind \"bump\")");
+                     toString(test.kind) + "\" is not a " + name + " test, and " + what + " is defined on the " + name +
+                     " test only (expected kind \"" + name + "\")");
 }
 
 std::size_t TestDefinition::sampleCount() const {
@@ -149,8 +151,6 @@ std::vector<std::string> readChannels(const JsonObject& root, const std::vector<
     return channels;
 }
 
-ObstacleDefinition readObstacle(const JsonObject& root);
-
 /// round(record_length_s x sample_rate_hz) samples of the time column and the channels (the
 /// declared ones, else the x and z every sensor must have) must fit kRecordMemoryBudget_bytes.
 /// Computed in doubles: the product may be far beyond any integer type.
@@ -168,114 +168,6 @@ void checkRecordMemory(const JsonObject& root, const TestDefinition& test) {
         << " bytes (1 GiB); expected record_length_s x sample_rate_hz at most "
         << static_cast<long long>(kRecordMemoryBudget_bytes / ((channels + 1) * sizeof(double))) << " samples";
     throw InputError(msg.str());
-}
-
-}  // namespace
-
-void checkObstacleSection(const std::vector<double>& x, const std::vector<double>& z, const std::string& where) {
-    auto fail = [&](std::size_t i, const std::string& what) {
-        std::ostringstream msg;
-        msg << where << ": point " << i << " (x " << x[i] << " m, z " << z[i] << " m): " << what;
-        throw InputError(msg.str());
-    };
-    if (x.size() != z.size())
-        throw InputError(where + ": x_m has " + std::to_string(x.size()) + " values, z_m " + std::to_string(z.size()) +
-                         " (expected one z per x)");
-    if (x.size() < 3) throw InputError(where + ": " + std::to_string(x.size()) + " points (expected at least 3)");
-    if (std::abs(x.front()) > 1e-9 || std::abs(z.front()) > 1e-9)
-        fail(0, "the section starts at its leading bottom edge (expected x = 0, z = 0)");
-    if (std::abs(z.back()) > 1e-9) fail(x.size() - 1, "the section ends on the ground (expected z = 0)");
-    double top = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        if (i > 0 && x[i] < x[i - 1]) fail(i, "x decreases (expected x never to decrease along the section)");
-        if (z[i] < 0) fail(i, "below the ground (expected z >= 0)");
-        top = std::max(top, z[i]);
-    }
-    if (!(top > 0)) throw InputError(where + ": the section never rises above the ground");
-}
-
-namespace {
-
-/// A measured section: its points, its height their highest (a declared height_m must agree).
-void readProfileObstacle(const JsonObject& o, ObstacleDefinition& obstacle) {
-    const JsonObject s = o.getObject("section");
-    obstacle.section_x_m = s.getNumberArray("x_m");
-    obstacle.section_z_m = s.getNumberArray("z_m");
-    checkObstacleSection(obstacle.section_x_m, obstacle.section_z_m, s.where());
-    obstacle.height_m = *std::max_element(obstacle.section_z_m.begin(), obstacle.section_z_m.end());
-    if (o.has("height_m") && std::abs(o.getPositive("height_m") - obstacle.height_m) > 1e-3)
-        throw InputError(o.where("height_m") + ": value " + std::to_string(o.getPositive("height_m")) +
-                         " m does not match the section's highest point " + std::to_string(obstacle.height_m) + " m");
-}
-
-/// A CAD mesh of the obstacle: the file beside test.json, its unit, the declared height.
-void readMeshObstacle(const JsonObject& root, const JsonObject& o, ObstacleDefinition& obstacle) {
-    obstacle.height_m = o.getPositive("height_m");
-    obstacle.mesh_file = (std::filesystem::path(root.file()).parent_path() / o.getString("mesh_file")).string();
-    obstacle.mesh_unit = o.getChoice("mesh_unit", {"m", "mm"}, "m");
-}
-
-/// The rig's trapezoid: height, flat top and ramps, not all of zero length.
-void readTrapezoidObstacle(const JsonObject& o, ObstacleDefinition& obstacle) {
-    obstacle.height_m = o.getPositive("height_m");
-    obstacle.top_width_m = o.getNumber("top_width_m", 0.0, 1e300);
-    obstacle.ramp_width_m = o.getNumber("ramp_width_m", 0.0, 1e300);
-    if (!(obstacle.top_width_m + 2 * obstacle.ramp_width_m > 0))
-        throw InputError(o.where("top_width_m") +
-                         ": the obstacle has zero length (top_width_m and ramp_width_m are both 0)");
-}
-
-ObstacleDefinition readObstacle(const JsonObject& root) {
-    const JsonObject o = root.getObject("obstacle");
-    ObstacleDefinition obstacle;
-    obstacle.shape =
-        getNamedChoice(o, "shape", {ObstacleShape::Trapezoid, ObstacleShape::Profile, ObstacleShape::Mesh});
-    obstacle.x_position_m = o.getPositive("x_position_m");
-    switch (obstacle.shape) {
-    case ObstacleShape::Trapezoid: readTrapezoidObstacle(o, obstacle); break;
-    case ObstacleShape::Profile: readProfileObstacle(o, obstacle); break;
-    case ObstacleShape::Mesh: readMeshObstacle(root, o, obstacle); break;
-    }
-    return obstacle;
-}
-
-/// The braking block: when the brakes come on, how far and how fast.
-BrakingDefinition readBraking(const JsonObject& root, double recordLength_s) {
-    const JsonObject o = root.getObject("braking");
-    BrakingDefinition b;
-    b.start_s = o.getNumber("start_s", 0.0, 1e300);
-    if (!(b.start_s < recordLength_s)) {
-        std::ostringstream msg;
-        msg << o.where("start_s") << ": value " << b.start_s << " s is not within the record [0, " << recordLength_s
-            << ") s";
-        throw InputError(msg.str());
-    }
-    b.demand = o.getNumber("demand", 1.0, 1e-3, 1.0);
-    b.rise_time_s = o.getNumber("rise_time_s", 0.2, 1e-3, 10.0);
-    o.allow("description");
-    o.rejectUnknownKeys();
-    return b;
-}
-
-/// The payload block: a rigid load on a body (the forks by default).
-PayloadDefinition readPayload(const JsonObject& root) {
-    const JsonObject o = root.getObject("payload");
-    PayloadDefinition p;
-    p.mass_kg = o.getNumber("mass_kg", 1e-3, 1e6);
-    p.com_m = o.getVec3("com_m");
-    p.inertia_kgm2 = o.getVec3("inertia_kgm2", {0, 0, 0});
-    for (int i = 0; i < 3; ++i)
-        if (!(p.inertia_kgm2[i] >= 0))
-            throw InputError(o.where("inertia_kgm2") + "[" + std::to_string(i) + "]: value " +
-                             std::to_string(p.inertia_kgm2[i]) + " must not be negative");
-    const auto& I = p.inertia_kgm2;
-    if (I[0] + I[1] < I[2] || I[1] + I[2] < I[0] || I[0] + I[2] < I[1])
-        throw InputError(o.where("inertia_kgm2") +
-                         ": violates the triangle inequality of principal moments (each at most the sum of the others)");
-    p.body = o.getString("body", "forks");
-    o.allow("description");
-    o.rejectUnknownKeys();
-    return p;
 }
 
 std::string testFile(const std::string& folder) {
@@ -383,12 +275,7 @@ TestDefinition parseTestDefinition(const nlohmann::json& json, const std::string
     switch (test.kind) {
     case TestKind::Bump:
         test.front_impact_time_s = root.getNumber("front_impact_time_s");
-        if (!(test.front_impact_time_s >= 0 && test.front_impact_time_s < test.record_length_s)) {
-            std::ostringstream msg;
-            msg << root.where("front_impact_time_s") << ": value " << test.front_impact_time_s
-                << " s is not within the record [0, " << test.record_length_s << ") s";
-            throw InputError(msg.str());
-        }
+        checkWithinRecord(root, "front_impact_time_s", test.front_impact_time_s, test.record_length_s);
         if (root.has("braking"))
             throw InputError(root.where("braking") + ": a bump test has no braking manoeuvre (give \"kind\": \"braking\")");
         break;

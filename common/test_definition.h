@@ -99,9 +99,12 @@ struct TestDefinition {
     std::size_t sampleCount() const;
 };
 
-/// @throws InputError naming `<folder>/test.json`'s kind when the test is not a bump test:
-/// `what` (e.g. "the calibration") is defined on the bump test only.
-void requireBumpTest(const TestDefinition& test, const std::string& what);
+/// @throws InputError naming `<folder>/test.json`'s kind when the test is not of `kind`:
+/// `what` (e.g. "the calibration") is defined on that kind of test only.
+void requireTestKind(const TestDefinition& test, TestKind kind, const std::string& what);
+inline void requireBumpTest(const TestDefinition& test, const std::string& what) {
+    requireTestKind(test, TestKind::Bump, what);
+}
 
 /// A section from the leading bottom edge over the obstacle and back to the ground: at
 /// least three points, x starting at 0 and never decreasing, z >= 0, starting and ending on

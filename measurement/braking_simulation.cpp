@@ -62,15 +62,13 @@ BrakingFeatures calcBrakingFeatures(const BrakingTestResult& run, const TestDefi
 
 BrakingOutcome simulateBrakingTest(const VehicleSpec& vehicle, const TestDefinition& test,
                                    const BrakingTestOptions& options) {
-    if (test.kind != TestKind::Braking)
-        throw InputError(test.folder + "/test.json: kind: \"" + toString(test.kind) +
-                         "\" is not a braking test (expected kind \"braking\")");
+    requireTestKind(test, TestKind::Braking, "the braking simulation");
     const Stopwatch stopwatch;
-    const VehicleSpec loaded = withPayload(vehicle, test.payload, test.folder + "/test.json: payload");
-    const ForkliftModel model(loaded, ObstacleDefinition{});
+    const ForkliftModel model(withPayload(vehicle, test.payload, test.folder + "/test.json: payload"),
+                              ObstacleDefinition{});
     BrakingOutcome out;
     out.run = runBrakingTest(model, test, options);
-    out.features = calcBrakingFeatures(out.run, test, loaded);
+    out.features = calcBrakingFeatures(out.run, test, model.spec());
     out.wallTime_s = stopwatch.elapsed_s();
     return out;
 }

@@ -25,8 +25,7 @@ SimulationOutcome simulateBumpTest(const VehicleSpec& vehicle, const TestDefinit
     const Stopwatch stopwatch;
     requireBumpTest(test, "the bump simulation");
     checkObstacleBelowTyreRadii(vehicle, test);
-    const VehicleSpec loaded = withPayload(vehicle, test.payload, test.folder + "/test.json: payload");
-    const ForkliftModel model(loaded, test.obstacle);
+    const ForkliftModel model(withPayload(vehicle, test.payload, test.folder + "/test.json: payload"), test.obstacle);
     SimulationOutcome out;
     out.run = runBumpTest(model, test, options.bump);
     if (options.computeModes) {

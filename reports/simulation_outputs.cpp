@@ -96,15 +96,22 @@ json makeBrakingSummary(const VehicleSpec& vehicle, const TestDefinition& test, 
     return summary;
 }
 
+namespace {
+/// The files of either kind of run: channels.csv, loads.csv, summary.json, timing.json.
+void writeRunFiles(const std::string& outDir, const TimeHistory& channels, const TimeHistory& loads,
+                   const json& summary, double wallTime_s, long steps) {
+    makeDirectories(outDir);
+    writeTimeHistoryCsv(outDir + "/channels.csv", channels, false);
+    writeTimeHistoryCsv(outDir + "/loads.csv", loads, true);
+    writeJsonFile(outDir + "/summary.json", summary);
+    writeJsonFile(outDir + "/timing.json", json{{"wall_time_s", wallTime_s}, {"steps", steps}, {"evaluations", 1}});
+}
+}  // namespace
+
 void writeBrakingOutputs(const std::string& outDir, const VehicleSpec& vehicle, const TestDefinition& test,
                          const BrakingOutcome& o) {
-    makeDirectories(outDir);
-    writeTimeHistoryCsv(outDir + "/channels.csv", o.run.channels, false);
-    writeTimeHistoryCsv(outDir + "/loads.csv", o.run.loads, true);
+    writeRunFiles(outDir, o.run.channels, o.run.loads, makeBrakingSummary(vehicle, test, o), o.wallTime_s, o.run.steps);
     writeTimeHistoryCsv(outDir + "/motion.csv", o.run.motion, true);
-    writeJsonFile(outDir + "/summary.json", makeBrakingSummary(vehicle, test, o));
-    writeJsonFile(outDir + "/timing.json",
-                  json{{"wall_time_s", o.wallTime_s}, {"steps", o.run.steps}, {"evaluations", 1}});
 }
 
 void removeSimulationOutputs(const std::string& outDir) {
@@ -113,12 +120,8 @@ void removeSimulationOutputs(const std::string& outDir) {
 
 void writeSimulationOutputs(const std::string& outDir, const VehicleSpec& vehicle, const TestDefinition& test,
                             const SimulationOutcome& o) {
-    makeDirectories(outDir);
-    writeTimeHistoryCsv(outDir + "/channels.csv", o.run.channels, false);
-    writeTimeHistoryCsv(outDir + "/loads.csv", o.run.loads, true);
-    writeJsonFile(outDir + "/summary.json", makeSimulationSummary(vehicle, test, o));
-    writeJsonFile(outDir + "/timing.json",
-                  json{{"wall_time_s", o.wallTime_s}, {"steps", o.run.steps}, {"evaluations", 1}});
+    writeRunFiles(outDir, o.run.channels, o.run.loads, makeSimulationSummary(vehicle, test, o), o.wallTime_s,
+                  o.run.steps);
 }
 
 }  // namespace forkbench
