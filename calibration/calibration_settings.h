@@ -134,7 +134,18 @@ struct CalibrationSettings {
     /// tests it on every accepted step, and after a run of rejected ones the first accepted
     /// step from a freshly shrunk trust region can gain that little far from the optimum
     /// (seen: a stop at a cost of 0.187 that 15 more iterations took to 0.142).
-    int lmMaxIterations = 25;
+    ///
+    /// Secant Jacobians (calibration/least_squares.h): after the finite differences at the
+    /// start, each Jacobian is a Broyden update from the points evaluated since (1000: in
+    /// effect until the search converges), and a convergence on a secant Jacobian is
+    /// confirmed by finite differences there. Measured on the bundled Traigo 80 record
+    /// calibration (21 unknowns, 2 jobs): finite differences for every Jacobian took 446
+    /// runs and 223 s and stopped at 25 iterations at a cost of 0.133; refreshed after every
+    /// 3 secants 153 runs, 83 s, cost 0.111 (25 iterations); secants throughout, 60 iterations
+    /// allowed, 114 runs, 67 s, converged at 0.110. An iteration now costs one simulation,
+    /// so 60 iterations are allowed.
+    int lmMaxIterations = 60;
+    int lmBroydenUpdates = 1000;
     double lmFunctionTolerance = 1e-4;
     double lmParameterTolerance = 1e-3;
     double lmGradientTolerance = 1e-10;

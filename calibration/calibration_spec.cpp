@@ -197,6 +197,7 @@ CalibrationSpec parseCalibrationSpec(const nlohmann::json& doc, const std::strin
         s.highBandStep_s = o->getNumber("high_band_step_s", s.highBandStep_s, 1e-4, 1.0);
         if (o->has("high_band_fore_aft")) s.highBandForeAft = o->getBool("high_band_fore_aft");
         if (o->has("max_iterations")) s.maxIterations = o->getInteger("max_iterations", 1, 10000);
+        if (o->has("broyden_updates")) s.broydenUpdates = o->getInteger("broyden_updates", 0, 1000);
         s.functionTolerance = o->getNumber("function_tolerance", s.functionTolerance, 1e-12, 1.0);
         s.parameterTolerance = o->getNumber("parameter_tolerance", s.parameterTolerance, 1e-12, 1.0);
         o->rejectUnknownKeys();

@@ -109,6 +109,7 @@ struct RecordObjectiveSpec {
     double highBandStep_s = kCalibrationSettings.highBandStep_s;
     bool highBandForeAft = kCalibrationSettings.highBandForeAft;  ///< add the sensors' _ax channels
     int maxIterations = kCalibrationSettings.lmMaxIterations;
+    int broydenUpdates = kCalibrationSettings.lmBroydenUpdates;  ///< secant Jacobians per finite-difference one
     double functionTolerance = kCalibrationSettings.lmFunctionTolerance;
     double parameterTolerance = kCalibrationSettings.lmParameterTolerance;
 };

@@ -109,6 +109,7 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
     st.functionTolerance = rs.functionTolerance;
     st.parameterTolerance = rs.parameterTolerance;
     st.gradientTolerance = kCalibrationSettings.lmGradientTolerance;
+    st.broydenUpdates = rs.broydenUpdates;
     st.progress = say;
     say("Levenberg-Marquardt on the record objective: " + std::to_string(n) + " parameters, " +
         std::to_string(lsq.residualCount) + " residuals (" + std::to_string(targets->channels.size()) + " channels x " +
@@ -116,10 +117,11 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
         std::to_string(targets->highBand.channels.size()) + " channels x " +
         std::to_string(highBandEdges(targets->highBand.split).size() * !targets->highBand.samples.empty()) + " octaves x " +
         std::to_string(targets->highBand.samples.size()) + " envelope samples + 4 features), at most " +
-        std::to_string(st.maxIterations) + " iterations of " + std::to_string(n) +
-        " parallel finite-difference runs, " + std::to_string(o.jobs) + " jobs");
+        std::to_string(st.maxIterations) + " iterations, Jacobians by " + std::to_string(n) +
+        " parallel finite-difference runs" +
+        (st.broydenUpdates > 0 ? " followed by " + std::to_string(st.broydenUpdates) + " secant updates each" : "") +
+        ", " + std::to_string(o.jobs) + " jobs");
     const LeastSquaresOutcome solved = solveLeastSquares(lsq, st);
-    history.rewriteSorted();
     say("least squares: " + solved.status);
     const std::vector<double> chosen = map.toPhysical(solved.best);
 
@@ -131,6 +133,7 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
         say("finite differences at the solution for the confidence intervals");
         jacobian = finiteDifferenceJacobian(lsq, solved.best, atBest.residuals, st.finiteDifferenceStep, &failedColumns);
     }
+    history.rewriteSorted();  // the rows in step order, whatever order the runs finished in
     ConfidenceSettings cs;
     cs.quantile = kCalibrationSettings.confidenceQuantile;
     cs.relativeSingularValue = spec.identifiability.relativeSingularValue;
@@ -195,11 +198,17 @@ CalibrationRunSummary runRecordCalibration(const CalibrationRunOptions& o) {
                    "runs' average; the even runs are held out"}}},
         {"solver",
          {{"method", "Levenberg-Marquardt trust region (Ceres Solver), bounds by projection, forward differences of " +
-                         formatNumber(st.finiteDifferenceStep) + " in optimiser coordinates, columns in parallel"},
+                         formatNumber(st.finiteDifferenceStep) + " in optimiser coordinates, columns in parallel" +
+                         (st.broydenUpdates > 0 ? ", each followed by up to " + std::to_string(st.broydenUpdates) +
+                                                      " Broyden secant updates (a convergence on one confirmed by finite differences)"
+                                                : "")},
           {"status", solved.status},
           {"iterations", solved.iterations},
           {"successful_steps", solved.successfulSteps},
           {"jacobians", solved.jacobians},
+          {"secant_jacobians", solved.secantJacobians},
+          {"broyden_updates", st.broydenUpdates},
+          {"confirming_restarts", solved.restarts},
           {"initial_cost", solved.initialCost},
           {"final_cost", solved.finalCost},
           {"max_iterations", st.maxIterations},

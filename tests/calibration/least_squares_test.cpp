@@ -60,6 +60,29 @@ TEST(LeastSquares, ConvergesToTheExactFitWithFiniteDifferenceColumnsAsOneBatch) 
     EXPECT_EQ(o.jacobianAtBest.size(), 21u * 2u);
 }
 
+TEST(LeastSquares, SecantJacobiansReachTheSameFitWithFewerEvaluationsAndAFiniteDifferenceJacobianThere) {
+    LeastSquaresSettings s;
+    s.finiteDifferenceStep = 1e-6;
+    s.functionTolerance = 1e-12;
+    s.parameterTolerance = 1e-10;
+    s.maxIterations = 200;
+    Decay full, secant;
+    const LeastSquaresOutcome f = solveLeastSquares(decayProblem(full, {0, 0}, {5, 5}), s);
+    s.broydenUpdates = 1000;  // finite differences only at the start and to confirm the end
+    const LeastSquaresOutcome b = solveLeastSquares(decayProblem(secant, {0, 0}, {5, 5}), s);
+    EXPECT_TRUE(b.converged) << b.status;
+    EXPECT_NEAR(b.best[0], 2.0, 1e-5);
+    EXPECT_NEAR(b.best[1], 1.5, 1e-5);
+    EXPECT_GT(b.secantJacobians, 0);
+    // The start's Jacobian and the confirming one at the end, no others.
+    EXPECT_EQ(b.jacobians, 1 + b.restarts);
+    EXPECT_GE(b.restarts, 1);
+    EXPECT_EQ(b.jacobianAtBest.size(), 21u * 2u);  // the intervals get finite differences, not a secant
+    EXPECT_LT(secant.points.load(), full.points.load());
+    // Every point is a simulation: the secant Jacobians cost none.
+    EXPECT_EQ(secant.points.load(), b.jacobians * 2 + (secant.batches.load() - b.jacobians));
+}
+
 TEST(LeastSquares, KeepsTheBoundsAndStopsOnTheBoundWhenTheOptimumLiesOutside) {
     Decay d;
     LeastSquaresSettings s;
