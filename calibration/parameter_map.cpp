@@ -217,6 +217,11 @@ ParameterMap::ParameterMap(const CalibrationSpec& spec, const VehicleSpec& vehic
             msg << where << ".lower: " << b.lower << " must be positive for log scaling of \"" << b.name << "\"";
             throw InputError(msg.str());
         }
+        // A value a calibration left on its bound comes back from the file a rounding away
+        // from it (a part's centre is written as its shifted position): it is on the bound.
+        const double roundOff = 1e-12 * std::max({1.0, std::abs(b.lower), std::abs(b.upper)});
+        if (b.initial < b.lower && b.initial >= b.lower - roundOff) b.initial = b.lower;
+        if (b.initial > b.upper && b.initial <= b.upper + roundOff) b.initial = b.upper;
         if (b.initial < b.lower || b.initial > b.upper) {
             msg << where << ": the initial value " << b.initial << " of \"" << b.name << "\" (from " << vehicle.file
                 << ") is outside the bounds [" << b.lower << ", " << b.upper << "]";

@@ -3,6 +3,7 @@
 #include "common/errors.h"
 #include "common/file_output.h"
 #include "common/json_input.h"
+#include "common/number_format.h"
 #include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -107,6 +108,21 @@ TEST(ParameterMap, VehicleMismatchesNameSpecFileAndField) {
     EXPECT_NE(e.find("outside the bounds"), std::string::npos) << e;
     e = errorOf(R"({"name": "hub.front.Kry", "lower_factor": 0.1, "upper_factor": 10})", v);  // 0 in the file
     EXPECT_NE(e.find("log scaling"), std::string::npos) << e;
+}
+
+TEST(ParameterMap, AValueARoundingOffItsBoundIsOnTheBoundAndAnyMoreIsRefused) {
+    // A calibration that ends on a bound writes the value back a rounding away from it
+    // (0.6999999999999998 for a part's centre at 0.7): the next run must accept the file.
+    VehicleSpec v = readVehicleSpec(kVehicle);
+    const double k = v.bushing("hub_FL").law.stiffness_translation_N_per_m[2];
+    v.updBushing("hub_FL").law.stiffness_translation_N_per_m[2] = k * (1 - 2e-16);
+    v.updBushing("hub_FR").law.stiffness_translation_N_per_m[2] = k * (1 - 2e-16);
+    const std::string spec = R"({"name": "hub.front.Ktz", "lower": )" + formatNumber(k) + R"(, "upper": 1e9})";
+    const ParameterMap map(specOf(spec), v);
+    EXPECT_EQ(map.initialPhysical().at(0), k);
+    v.updBushing("hub_FL").law.stiffness_translation_N_per_m[2] = k * (1 - 1e-9);
+    v.updBushing("hub_FR").law.stiffness_translation_N_per_m[2] = k * (1 - 1e-9);
+    EXPECT_NE(errorOf(spec, v).find("outside the bounds"), std::string::npos);
 }
 
 TEST(ParameterMap, EveryTermOfTheTablesReachesOneFieldAlikeInTheSpecAndInTheFile) {
