@@ -23,7 +23,10 @@ int runModes(const ModesArgs& a) {
     std::cout << "modes: " << vehicle.name << ":";
     for (const auto& m : modes)
         if (m.label != "other") std::cout << " " << m.label << " " << m.frequency_hz << " Hz";
-    std::cout << " (" << modes.size() << " modes below 30 Hz) -> " << a.out << "/modes.json\n";
+    std::size_t below = 0;
+    for (const auto& m : modes) below += m.frequency_hz < 30.0;
+    std::cout << " (" << below << " modes below 30 Hz" << (below < modes.size() ? ", and the mast's tilt" : "") << ") -> "
+              << a.out << "/modes.json\n";
     return 0;
 }
 }  // namespace
@@ -31,9 +34,10 @@ int runModes(const ModesArgs& a) {
 void addModesCommand(CLI::App& root, CommandAction& action) {
     auto args = std::make_shared<ModesArgs>();
     CLI::App* cmd = root.add_subcommand(
-        "modes", "Static equilibrium and linearised modes below 30 Hz: damped and undamped frequency, damping "
-                 "ratio, shape (hub vertical motion, chassis heave, roll, pitch) and label (bounce, pitch, roll, "
-                 "other). Writes modes.json.");
+        "modes", "Static equilibrium and linearised modes below 30 Hz (and a tilting mast's tilt mode wherever it "
+                 "lies): damped and undamped frequency, damping ratio, shape (hub vertical motion, chassis heave, "
+                 "roll, pitch, a tilting mast's tilt) and label (bounce, pitch, roll, mast_tilt, other). Writes "
+                 "modes.json.");
     addVehicleOption(*cmd, args->vehicle);
     addOutFolderOption(*cmd, args->out);
     cmd->callback([args, &action] { action = [args] { return runModes(*args); }; });

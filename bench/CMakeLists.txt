@@ -12,6 +12,7 @@ add_library(forkbench_bench
   vehicle_file.cpp
   contact_law.cpp
   lugre_friction.cpp
+  tilting_mast.cpp
   tmeasy_longitudinal.cpp
   road_profile.cpp
   obstacle_section.cpp
@@ -20,7 +21,10 @@ add_library(forkbench_bench
   drive_motion.cpp
   drive_torque.cpp
   brake_torque.cpp
+  held_cylinder.cpp
+  held_cylinder_law.cpp
   hydraulic_cylinder.cpp
+  mast_spec.cpp
   rolling_start.cpp
   forklift_model.cpp
   coordinates.cpp

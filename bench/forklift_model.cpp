@@ -224,6 +224,7 @@ ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacl
     joints_ = tree.joints;
     root_ = tree.root;
     bushings_ = addBushings(spec_, matter_, forces_, tree);
+    cylinders_ = addTiltCylinders(spec_, matter_, forces_, tree.bodies, tree.origins);
     std::vector<TyreGeometry> tyres;
     stations_ = makeWheelStations(spec_, tree, tyres);
     driveTorque_ = addDrive(spec_, matter_, forces_, stations_);

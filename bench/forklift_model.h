@@ -8,6 +8,7 @@
 #include "bench/drive_motion.h"
 #include "bench/drive_torque.h"
 #include "bench/simbody.h"
+#include "bench/tilting_mast.h"
 #include "bench/tyre_contact_force.h"
 #include "bench/vehicle_spec.h"
 #include "common/test_definition.h"
@@ -66,6 +67,8 @@ public:
     const std::vector<ModelJoint>& joints() const { return joints_; }
     const std::vector<ModelSensor>& sensors() const { return sensors_; }
     const std::vector<ModelStation>& stations() const { return stations_; }
+    /// The tilt cylinders of a tilting mast (empty for a rigid one).
+    const std::vector<ModelCylinder>& cylinders() const { return cylinders_; }
     const ModelSensor& sensor(const std::string& name) const;
 
     /// The root body (the one on a free joint to ground): the chassis.
@@ -94,6 +97,7 @@ private:
     std::vector<ModelJoint> joints_;
     std::vector<ModelSensor> sensors_;
     std::vector<ModelStation> stations_;
+    std::vector<ModelCylinder> cylinders_;
     const TyreContactForce* contacts_ = nullptr;
     const DriveTorque* driveTorque_ = nullptr;
     const BrakeTorque* brakes_ = nullptr;

@@ -82,6 +82,12 @@ void InterfaceLoads::addChannels(TimeHistory& h) const {
         if (!b.spec->load_name.empty()) addSix(h, b.spec->load_name);
     for (const auto& j : model_.joints())
         if (!j.spec->load_name.empty()) addSix(h, j.spec->load_name);
+    for (const auto& c : model_.cylinders()) {
+        h.add(c.spec->name + "_F", "N");
+        h.add(c.spec->name + "_p_cap", "Pa");
+        h.add(c.spec->name + "_p_rod", "Pa");
+        h.add(c.spec->name + "_x", "m");
+    }
     for (const auto& t : model_.contacts().tyres())
         for (const char* surface : {"ground", "obstacle"}) {
             h.add("tyre_" + t.name + "_" + surface + "_Fn", "N");
@@ -106,11 +112,19 @@ void InterfaceLoads::appendSample(const State& s, const std::vector<TyreContactS
         return f.norm();
     };
     // The same order as addChannels: hub loads in the child frame, then parent-frame
-    // bushing loads, then joints (the bushing entries of `loads` come first, in order).
+    // bushing loads, then joints (the bushing entries of `loads` come first, in order),
+    // then the tilt cylinders.
     for (const auto& l : loads)
         if (!l.childFrameName.empty()) put(putIn(l.child, l));
     for (const auto& l : loads)
         if (!l.name.empty()) putIn(l.parent, l);
+    for (const auto& c : model_.cylinders()) {
+        const HeldCylinder::Reading r = c.force->read(s);
+        put(r.force_N);
+        put(r.column.capPressure_Pa);
+        put(r.column.rodPressure_Pa);
+        put(r.extension_m);
+    }
     for (const auto& c : contacts)
         for (const ContactSample* k : {&c.ground, &c.obstacle}) {
             put(k->normalForce_N);

@@ -9,6 +9,8 @@
 /// mobilizer reaction. Moments are about the bushing or joint location.
 ///   <load_name>_{Fx,Fy,Fz,Mx,My,Mz}  force on the parent, parent frame (chassis interfaces)
 ///   <child_frame_load_name>_{...}, _Fmag  the same load in the child's frame (hub loads)
+///   <tilt cylinder>_{F,p_cap,p_rod,x}  a tilting mast's cylinder: its push (N, tension
+///       negative), the cap and rod chambers' gauge pressures (Pa) and its extension (m)
 ///   tyre_<tyre>_{ground,obstacle}_{Fn,Ft}  normal and tangential contact force on the tyre
 #include "bench/forklift_model.h"
 #include "loads/time_history.h"

@@ -12,7 +12,11 @@
 /// counted only where the rigid plane fitted through the hubs moves the same way as the
 /// chassis: a light local mode (rear axle swing, hub hop) barely moves the chassis, and a
 /// chassis bending mode pitches the chassis against its hubs, so neither can take a
-/// body-mode label.
+/// body-mode label. A tilting mast adds the output "mast_tilt" (its pivot angle) and the
+/// label "mast_tilt": the mode, at any frequency, in which the mast's rotation about its pivot
+/// holds the largest share of the kinetic energy, if that share is at least half (its
+/// subtree inertia about the pin, M_uu of the pin's mobility, times the tilt amplitude
+/// squared at unit modal mass).
 #include <map>
 #include <string>
 #include <vector>
@@ -26,7 +30,7 @@ namespace forkbench {
 class ForkliftModel;
 
 struct Mode {
-    std::string label;                  ///< "bounce", "pitch", "roll" or "other"
+    std::string label;                  ///< "bounce", "pitch", "roll", "mast_tilt" or "other"
     double frequency_hz = 0;            ///< damped: |Im(lambda)| / 2 pi
     double undamped_hz = 0;             ///< |lambda| / 2 pi
     double damping_ratio = 0;           ///< -Re(lambda) / |lambda|
@@ -50,13 +54,17 @@ struct LinearisedModel {
     /// The chassis' (root body's) mass and roll/pitch inertia about its COM, to weigh its
     /// heave, roll and pitch in a mode: {kg, kg m^2, kg m^2}.
     double chassisInertia[3] = {0, 0, 0};
+    /// A tilting mast: the index of its "mast_tilt" output (-1: none) and the inertia about
+    /// its pin of everything it carries [kg m^2].
+    int mastTiltOutput = -1;
+    double mastTiltInertia = 0;
 };
 
 /// @param state the static equilibrium (realized or not).
 LinearisedModel linearise(const ForkliftModel& model, const SimTK::State& equilibrium);
 
-/// Eigen-decomposition and labelling; modes sorted by frequency, those with
-/// frequency_hz below `maxFrequency_hz` and an oscillating pair only.
+/// Eigen-decomposition and labelling; modes sorted by frequency, oscillating pairs only:
+/// those with frequency_hz below `maxFrequency_hz`, and a mast_tilt mode above it.
 std::vector<Mode> calcModes(const LinearisedModel& linear, double maxFrequency_hz = 30.0);
 
 }  // namespace forkbench

@@ -16,6 +16,7 @@ using cd = std::complex<double>;
 struct Candidate {
     Mode mode;
     double score[3] = {0, 0, 0};  ///< bounce, pitch, roll pattern strength
+    double mastShare = 0;         ///< the mast tilt's share of the kinetic energy
 };
 
 /// Rigid plane z = h + theta_x y - theta_y x through the hub displacements (least squares).
@@ -80,7 +81,7 @@ std::vector<Mode> calcModes(const LinearisedModel& lin, double maxFrequency_hz) 
         const cd l = lambda[k];
         if (l.imag() <= 1e-9 * std::abs(l)) continue;  // keep one of each oscillating pair
         const double fd = l.imag() / (2 * M_PI);
-        if (fd >= maxFrequency_hz) continue;
+        if (fd >= maxFrequency_hz && lin.mastTiltOutput < 0) continue;
         Eigen::VectorXcd x = vectors.col(k);
         // Unit modal mass from the velocity part: u = lambda q, T = u^H M u / |lambda|^2.
         const Eigen::VectorXcd u = x.tail(nv);
@@ -98,7 +99,8 @@ std::vector<Mode> calcModes(const LinearisedModel& lin, double maxFrequency_hz) 
         c.mode.undamped_hz = std::abs(l) / (2 * M_PI);
         c.mode.damping_ratio = -l.real() / std::abs(l);
         c.mode.label = "other";
-        scoreShape(lin, y, c);
+        if (fd < maxFrequency_hz) scoreShape(lin, y, c);
+        if (lin.mastTiltOutput >= 0) c.mastShare = lin.mastTiltInertia * std::norm(y[lin.mastTiltOutput]);
         const double scale = std::abs(y[big]) > 0 ? 1.0 / std::abs(y[big]) : 1.0;
         for (int i = 0; i < nOut; ++i) c.mode.shape[lin.outputNames[i]] = y[i].real() * scale;
         candidates.push_back(c);
@@ -122,11 +124,17 @@ std::vector<Mode> calcModes(const LinearisedModel& lin, double maxFrequency_hz) 
                 }
             }
     const char* labels[3] = {"bounce", "pitch", "roll"};
-    for (int i = 0; i < 3; ++i)
-        if (choice[i] >= 0) candidates[choice[i]].mode.label = labels[i];
+    for (int i = 0; i < 3; ++i)  // a label no mode shows at all (a chassis held fixed) stays unused
+        if (choice[i] >= 0 && candidates[choice[i]].score[i] > 0) candidates[choice[i]].mode.label = labels[i];
+    // The mast's tilt: the unlabelled mode it dominates most, at least half its energy.
+    Candidate* mast = nullptr;
+    for (auto& c : candidates)
+        if (c.mode.label == "other" && c.mastShare >= 0.5 && (!mast || c.mastShare > mast->mastShare)) mast = &c;
+    if (mast) mast->mode.label = "mast_tilt";
 
     std::vector<Mode> modes;
-    for (const auto& c : candidates) modes.push_back(c.mode);
+    for (const auto& c : candidates)
+        if (c.mode.frequency_hz < maxFrequency_hz || c.mode.label != "other") modes.push_back(c.mode);
     std::sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) { return a.frequency_hz < b.frequency_hz; });
     return modes;
 }

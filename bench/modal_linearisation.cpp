@@ -26,6 +26,7 @@ std::vector<double> calcOutputs(const ForkliftModel& model, const State& s, cons
     y.push_back(X.p()[2]);
     y.push_back(angles[0]);
     y.push_back(angles[1]);
+    if (!model.cylinders().empty()) y.push_back(model.body(model.spec().mast.body).getOneQ(s, 0));
     return y;
 }
 
@@ -65,6 +66,10 @@ LinearisedModel linearise(const ForkliftModel& model, const State& equilibrium) 
             }
     lin.outputNames = lin.hubOutputs;
     for (const char* n : {"chassis_z", "chassis_roll", "chassis_pitch"}) lin.outputNames.push_back(n);
+    if (!model.cylinders().empty()) {
+        lin.mastTiltOutput = static_cast<int>(lin.outputNames.size());
+        lin.outputNames.push_back("mast_tilt");
+    }
     const int nOut = static_cast<int>(lin.outputNames.size());
 
     const int n = lin.size;
@@ -102,6 +107,10 @@ LinearisedModel linearise(const ForkliftModel& model, const State& equilibrium) 
     lin.massMatrix.assign(std::size_t(nu) * nu, 0.0);
     for (int i = 0; i < nu; ++i)
         for (int j = 0; j < nu; ++j) lin.massMatrix[std::size_t(i) * nu + j] = M(c.uFree[i], c.uFree[j]);
+    if (lin.mastTiltOutput >= 0) {
+        const int u = model.body(model.spec().mast.body).getFirstUIndex(s);
+        lin.mastTiltInertia = M(u, u);  // the pin's mobility: the carried subtree about the axis
+    }
     return lin;
 }
 

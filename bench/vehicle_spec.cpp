@@ -7,6 +7,7 @@
 #include "bench/extensions/model_extension.h"
 #include "bench/mass_balance.h"
 #include "bench/vehicle_file.h"
+#include "bench/mast_spec.h"
 #include "bench/vehicle_spec_readers.h"
 #include "common/errors.h"
 #include "common/message_text.h"
@@ -184,6 +185,7 @@ VehicleSpec parseVehicleSpec(const nlohmann::json& doc, const std::string& path)
                              ": needs control \"speed_controller\" (a prescribed spin has no angle to hold)");
         drive->rejectUnknownKeys();
     }
+    if (const auto mast = root.findObject("mast")) readMastSpec(*mast, spec);
     if (const auto brakes = root.findObject("brakes")) {
         spec.brakes.axle = brakes->getString("axle");
         bool onAStation = false;

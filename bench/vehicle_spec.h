@@ -3,6 +3,7 @@
 /// `data/vehicles/<truck>/vehicle.json`. All positions are in the vehicle frame at the
 /// design position (x forward, y left, z up; origin on the ground below the front-axle
 /// centre; tyres undeformed and touching the ground). SI units; JSON keys carry them.
+#include "bench/held_cylinder_law.h"
 #include "bench/mass_properties.h"
 
 #include <array>
@@ -254,6 +255,26 @@ std::string toString(Excitation excitation);
 /// @throws InputError for a name that is no excitation.
 Excitation parseExcitation(const std::string& name);
 
+/// The mast's mechanism ("mast" in the vehicle file, data-format.md 2.10). Rigid: the mast
+/// body hangs on its joint as the joints list says (the study's strapped mast). Tilting: that
+/// joint is a pin about y at the pivot, held by the tilt cylinders between the joint's
+/// parent (the chassis) and the mast, their valve closed on the static load.
+enum class MastModel { Rigid, Tilting };
+
+struct TiltCylinderSpec {
+    std::string name;                   ///< its loads.csv prefix, e.g. "tilt_L"
+    Vec3d parent_point_m{0, 0, 0};      ///< on the mast joint's parent, vehicle frame
+    Vec3d mast_point_m{0, 0, 0};        ///< on the mast body, vehicle frame
+};
+
+struct MastSpec {
+    MastModel model = MastModel::Rigid;
+    std::string body = "mast";
+    Vec3d pivot_m{0, 0, 0};
+    std::vector<TiltCylinderSpec> tilt_cylinders;
+    HeldCylinderSpec cylinder;          ///< every tilt cylinder's
+};
+
 struct VehicleSpec {
     std::string name;
     std::string file;                   ///< the entry file it was read from
@@ -268,6 +289,7 @@ struct VehicleSpec {
     std::vector<SensorSpec> sensors;
     DriveSpec drive;
     BrakeSpec brakes;
+    MastSpec mast;
     SolverSpec solver;
     Excitation excitation = Excitation::Contact;
     /// Rounding radius of the obstacle's edges (0: sharp trapezoid) [m].
