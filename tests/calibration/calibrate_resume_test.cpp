@@ -85,7 +85,9 @@ TEST(CalibrateResume, KilledRunResumesWithoutRepeatingAnEvaluationAndMatchesAnUn
     std::vector<std::string> resumeArgs = args("killed", "2");
     resumeArgs.push_back("--resume");
     const Result resumed = runForkbench(resumeArgs, dir + "/resumed");
-    ASSERT_EQ(resumed.code, 0) << resumed.err;
+    // Nine evaluations need not reach a point feasible on the whole record (exit 1, the
+    // result in calibration.infeasible.json): what is under test is the resume.
+    ASSERT_TRUE(resumed.code == 0 || resumed.code == 1) << resumed.err;
     const nlohmann::json timing = readJsonFile(dir + "/killed/timing.json");
     EXPECT_EQ(timing["reused_from_history"].get<std::size_t>(), finished);
     EXPECT_EQ(timing["simulated"].get<int>(), timing["evaluations"].get<int>() - static_cast<int>(finished));
@@ -95,9 +97,12 @@ TEST(CalibrateResume, KilledRunResumesWithoutRepeatingAnEvaluationAndMatchesAnUn
 
     // The same files as a run that was never interrupted, on one thread.
     const Result straight = runForkbench(args("straight", "1"), dir + "/straight");
-    ASSERT_EQ(straight.code, 0) << straight.err;
-    EXPECT_EQ(testing_files::readFileText(dir + "/straight/calibration.json"), testing_files::readFileText(dir + "/killed/calibration.json"));
+    ASSERT_EQ(straight.code, resumed.code) << straight.err;
+    const std::string result = resumed.code == 0 ? "/calibration.json" : "/calibration.infeasible.json";
+    EXPECT_EQ(testing_files::readFileText(dir + "/straight" + result), testing_files::readFileText(dir + "/killed" + result));
     EXPECT_EQ(testing_files::readFileText(dir + "/straight/history.csv"), testing_files::readFileText(history));
-    EXPECT_EQ(testing_files::readFileText(dir + "/straight/vehicle.calibrated.json"), testing_files::readFileText(dir + "/killed/vehicle.calibrated.json"));
+    if (resumed.code == 0)
+        EXPECT_EQ(testing_files::readFileText(dir + "/straight/vehicle.calibrated.json"),
+                  testing_files::readFileText(dir + "/killed/vehicle.calibrated.json"));
     std::filesystem::remove_all(dir);
 }
