@@ -6,6 +6,7 @@
 #include "bench/interface_loads.h"
 #include "bench/mast_spec.h"
 #include "bench/modal_analysis.h"
+#include "bench/payload.h"
 #include "bench/static_equilibrium.h"
 #include "common/errors.h"
 #include "common/json_input.h"
@@ -152,6 +153,32 @@ TEST(TiltingMast, TheCylindersHoldTheMastsWeightMomentAboutThePivot) {
     loads.appendSample(eq.state, h);
     EXPECT_NEAR(h.get("tilt_L_F").values.at(0), model.cylinders()[0].force->read(eq.state).force_N, 1e-9);
     EXPECT_GT(h.get("tilt_L_p_rod").values.at(0), v.mast.cylinder.precharge_Pa);  // the loaded side
+}
+
+TEST(TiltingMast, ARaisedPayloadOnTheForksLoadsTheCylindersByItsMomentAboutThePivot) {
+    // 4 t at 2 m, 0.85 m ahead of the pivot: 33.4 kN m more to hold, -20.9 kN more per
+    // cylinder on the 0.80 m levers.
+    PayloadDefinition load;
+    load.mass_kg = 4000;
+    load.com_m = {1.2, 0, 2.0};
+    load.inertia_kgm2 = {1500, 1500, 1500};
+    const VehicleSpec empty = tiltingTraigo(false);
+    const VehicleSpec v = withPayload(empty, load, "test.json: payload");
+    const ForkliftModel model(v, ObstacleDefinition{});
+    EquilibriumResult eq = calcStaticEquilibrium(model);
+    model.system().realize(eq.state, SimTK::Stage::Acceleration);
+    double levers = 0;
+    for (const auto& t : v.mast.tilt_cylinders) levers += lever(v, t);
+    const double moment = carriedByTheMast(empty).moment_N_m + 4000 * v.gravity_mps2 * (1.2 - v.mast.pivot_m[0]);
+    const double handPush = -moment / levers;
+    for (const auto& cyl : model.cylinders()) {
+        const HeldCylinder::Reading r = cyl.force->read(eq.state);
+        EXPECT_NEAR(r.force_N, handPush, 0.01 * std::abs(handPush)) << cyl.spec->name;
+        // The rod side carries the pull: (A_cap p_pre - F) / A_rod.
+        const HeldCylinderSpec& s = v.mast.cylinder;
+        const double A = M_PI / 4 * s.bore_m * s.bore_m, Ar = A - M_PI / 4 * s.rod_m * s.rod_m;
+        EXPECT_NEAR(r.column.rodPressure_Pa, (A * s.precharge_Pa - handPush) / Ar, 0.01 * (A * s.precharge_Pa - handPush) / Ar);
+    }
 }
 
 TEST(TiltingMast, OnAFixedChassisTheTiltModeIsTheColumnSpringOnTheMastsInertia) {
