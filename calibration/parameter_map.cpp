@@ -19,6 +19,7 @@ std::string lawName(ContactTermLaw law) {
     case ContactTermLaw::Impact: return "impact";
     case ContactTermLaw::Tmeasy: return "tmeasy";
     case ContactTermLaw::Lugre: return "lugre";
+    case ContactTermLaw::TmeasyLongitudinal: return "tmeasy";
     }
     return "";
 }
@@ -52,7 +53,12 @@ void resolveTerm(BoundParameter& b, const VehicleSpec& v, const std::string& whe
         throw InputError(where + ": " + b.name + ": this contact uses the " + toString(law.friction_law) +
                          " friction law, not lugre (in " + v.file + "); its LuGre terms " +
                          contactTermNames(ContactTermLaw::Lugre) + " need \"friction_law\": \"lugre\"");
-    if (b.contact->law != ContactTermLaw::Lugre && b.contact->law != normal)
+    if (b.contact->law == ContactTermLaw::TmeasyLongitudinal && law.friction_law != FrictionLaw::Tmeasy)
+        throw InputError(where + ": " + b.name + ": this contact uses the " + toString(law.friction_law) +
+                         " friction law, not tmeasy (in " + v.file + "); its TMeasy tread terms " +
+                         contactTermNames(ContactTermLaw::TmeasyLongitudinal) + " need \"friction_law\": \"tmeasy\"");
+    const bool frictionTerm = b.contact->law == ContactTermLaw::Lugre || b.contact->law == ContactTermLaw::TmeasyLongitudinal;
+    if (!frictionTerm && b.contact->law != normal)
         throw InputError(where + ": " + b.name + ": this contact uses the " + lawName(normal) +
                          " normal law (terms " + contactTermNames(normal) + ", or stiffness|damping) in " + v.file);
 }

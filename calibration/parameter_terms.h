@@ -11,8 +11,9 @@
 namespace forkbench {
 
 /// The law a contact term belongs to: the contact's normal law (IMPACT or TMeasy) or its
-/// friction law (LuGre). A term of a law the contact does not use is an error.
-enum class ContactTermLaw { Impact, Tmeasy, Lugre };
+/// friction law (LuGre, TMeasy's longitudinal tread). A term of a law the contact does not use
+/// is an error.
+enum class ContactTermLaw { Impact, Tmeasy, Lugre, TmeasyLongitudinal };
 
 /// A term of a contact law: contact.<axle>.<surface>.<name>.
 struct ContactTerm {
@@ -46,6 +47,12 @@ inline constexpr ContactTerm kContactTerms[] = {
      [](ContactLawSpec& c) -> double& { return c.lugre.sigma2_s_per_m; }},
     {"vs", ContactTermLaw::Lugre, "lugre", "stribeck_velocity_mps", "m/s",
      [](ContactLawSpec& c) -> double& { return c.lugre.stribeck_velocity_mps; }},
+    // The tread's longitudinal stiffness and damping: with the slip characteristic they set
+    // the patch's fore-aft spring, which couples pitch and surge at the contact line.
+    {"cx", ContactTermLaw::TmeasyLongitudinal, "tmeasy_longitudinal", "stiffness_N_per_m", "N/m",
+     [](ContactLawSpec& c) -> double& { return c.tmeasy_longitudinal.stiffness_N_per_m; }},
+    {"dx", ContactTermLaw::TmeasyLongitudinal, "tmeasy_longitudinal", "damping_N_s_per_m", "N s/m",
+     [](ContactLawSpec& c) -> double& { return c.tmeasy_longitudinal.damping_N_s_per_m; }},
 };
 
 /// A law-following name: the stiffness or damping term of whichever normal law the

@@ -217,6 +217,33 @@ TEST(ParameterMap, TmeasyTermsAndTheLawFollowingAliasesLandInTheSpecAndTheFile) 
     std::filesystem::remove_all(dir);
 }
 
+TEST(ParameterMap, TmeasyTreadTermsLandInTheSpecAndTheFileAndNeedATmeasyFriction) {
+    const std::string dir = testing_scratch::scratchDir("tmeasy_tread_terms");
+    const std::string file = traigoWithContacts("tyre-contacts-tmeasy.json", dir);
+    const VehicleSpec v = readVehicleSpec(file);
+    const CalibrationSpec spec = specOf(R"({"name": "contact.rear.ground.cx", "lower_factor": 0.5, "upper_factor": 2},
+        {"name": "contact.rear.ground.dx", "lower_factor": 0.5, "upper_factor": 2})");
+    const ParameterMap map(spec, v);
+    EXPECT_EQ(map.initialPhysical(), (std::vector<double>{3e6, 2e4}));  // the file's tread
+    const std::vector<double> x = {4.5e6, 1.2e4};
+    const TmeasyLongitudinalSpec t = map.apply(v, x).contacts.at("rear").ground.tmeasy_longitudinal;
+    EXPECT_EQ(t.stiffness_N_per_m, 4.5e6);
+    EXPECT_EQ(t.damping_N_s_per_m, 1.2e4);
+    nlohmann::json doc = readVehicleJsonInlined(file);
+    map.applyToJson(doc, x);
+    const nlohmann::json& j = doc["tyre_contacts"]["rear"]["ground"]["tmeasy_longitudinal"];
+    EXPECT_EQ(j["stiffness_N_per_m"].get<double>(), 4.5e6);
+    EXPECT_EQ(j["damping_N_s_per_m"].get<double>(), 1.2e4);
+    writeJsonFile(dir + "/calibrated.json", doc);
+    EXPECT_EQ(ParameterMap(spec, readVehicleSpec(dir + "/calibrated.json")).initialPhysical(), x);
+    // The obstacle contact keeps the smooth Coulomb curve: no tread to calibrate.
+    const std::string e = errorOf(R"({"name": "contact.rear.obstacle.cx", "lower_factor": 0.5, "upper_factor": 2})", v);
+    EXPECT_NE(e.find("contact.rear.obstacle.cx: this contact uses the coulomb friction law, not tmeasy"), std::string::npos)
+        << e;
+    EXPECT_NE(e.find("cx|dx"), std::string::npos) << e;
+    std::filesystem::remove_all(dir);
+}
+
 TEST(ParameterMap, LugreTermsLandInTheSpecAndTheFileAndNeedALugreContact) {
     const std::string dir = testing_scratch::scratchDir("lugre_terms");
     const std::string file = traigoWithContacts("tyre-contacts-lugre.json", dir);
