@@ -21,6 +21,7 @@ add_library(forkbench_bench
   drive_motion.cpp
   drive_torque.cpp
   brake_torque.cpp
+  attachment_line.cpp
   held_cylinder.cpp
   held_cylinder_law.cpp
   hydraulic_cylinder.cpp

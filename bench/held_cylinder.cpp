@@ -8,23 +8,22 @@ HeldCylinder::HeldCylinder(const MobilizedBody& body1, const Vec3& s1_B, const M
                            HeldCylinderSpec spec, double x0_m, double push0_N)
     : body1_(body1), body2_(body2), s1_B_(s1_B), s2_B_(s2_B), spec_(spec), x0_(x0_m), push0_(push0_N) {}
 
-HeldCylinder::Reading HeldCylinder::read(const State& state) const {
-    const Vec3 d = body2_.findStationLocationInGround(state, s2_B_) - body1_.findStationLocationInGround(state, s1_B_);
-    const Vec3 v = body2_.findStationVelocityInGround(state, s2_B_) - body1_.findStationVelocityInGround(state, s1_B_);
-    const double length = d.norm();
+HeldCylinder::Reading HeldCylinder::readAlong(const AttachmentLine& line) const {
     Reading r;
-    r.extension_m = length - spec_.retracted_length_m;
-    r.rate_mps = dot(v, d) / length;
+    r.extension_m = line.length_m - spec_.retracted_length_m;
+    r.rate_mps = line.rate_mps;
     r.column = calcHeldCylinder(spec_, x0_, push0_, r.extension_m);
     r.force_N = r.column.push_N - spec_.seal_damping_N_s_per_m * r.rate_mps;
     return r;
 }
 
+HeldCylinder::Reading HeldCylinder::read(const State& state) const {
+    return readAlong(calcAttachmentLine(state, body1_, s1_B_, body2_, s2_B_));
+}
+
 void HeldCylinder::calcForce(const State& state, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const {
-    const Vec3 p1 = body1_.findStationLocationInGround(state, s1_B_);
-    const Vec3 p2 = body2_.findStationLocationInGround(state, s2_B_);
-    const UnitVec3 e(p2 - p1);
-    const Vec3 f = read(state).force_N * e;  // on body 2, away from body 1
+    const AttachmentLine line = calcAttachmentLine(state, body1_, s1_B_, body2_, s2_B_);
+    const Vec3 f = readAlong(line).force_N * line.direction_G;  // on body 2, away from body 1
     body2_.applyForceToBodyPoint(state, s2_B_, f, bodyForces);
     body1_.applyForceToBodyPoint(state, s1_B_, -f, bodyForces);
 }

@@ -1,6 +1,7 @@
 #pragma once
 /// The held tilt cylinder as a Simbody force between two bodies: the column of
 /// held_cylinder_law.h along the line between its attachments.
+#include "bench/attachment_line.h"
 #include "bench/held_cylinder_law.h"
 #include "bench/simbody.h"
 
@@ -21,9 +22,6 @@ public:
         double force_N = 0;  ///< the push on the ends, seal damping included
     };
     Reading read(const SimTK::State& state) const;
-    const HeldCylinderSpec& spec() const { return spec_; }
-    double referenceExtension_m() const { return x0_; }
-    double referencePush_N() const { return push0_; }
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
@@ -31,6 +29,8 @@ public:
     bool dependsOnlyOnPositions() const override { return false; }
 
 private:
+    Reading readAlong(const AttachmentLine& line) const;
+
     const SimTK::MobilizedBody& body1_;
     const SimTK::MobilizedBody& body2_;
     SimTK::Vec3 s1_B_, s2_B_;

@@ -45,19 +45,11 @@ void HydraulicCylinder::setPressure(State& state, double p) const { state.updZ(s
 
 double HydraulicCylinder::getPressure(const State& state) const { return state.getZ(subsystem_)[pressureIndex_]; }
 
-HydraulicCylinder::Line HydraulicCylinder::calcLine(const State& state) const {
-    const Vec3 d = body2_.findStationLocationInGround(state, s2_B_) - body1_.findStationLocationInGround(state, s1_B_);
-    const Vec3 v = body2_.findStationVelocityInGround(state, s2_B_) - body1_.findStationVelocityInGround(state, s1_B_);
-    const double length = d.norm();
-    const UnitVec3 e(d / length, true);
-    return {e, length - spec_.retracted_length_m, dot(v, e)};
+AttachmentLine HydraulicCylinder::calcLine(const State& state) const {
+    return calcAttachmentLine(state, body1_, s1_B_, body2_, s2_B_);
 }
 
-double HydraulicCylinder::calcExtension(const State& state) const { return calcLine(state).extension_m; }
-
-double HydraulicCylinder::calcExtensionRate(const State& state) const { return calcLine(state).rate_mps; }
-
-double HydraulicCylinder::calcPush(const State& state, const Line& line) const {
+double HydraulicCylinder::calcPush(const State& state, const AttachmentLine& line) const {
     // The column pushes, it never pulls (a slight suction is refilled, realizeDynamics).
     return spec_.piston_area_m2 * std::max(0.0, getPressure(state)) - spec_.seal_damping_N_s_per_m * line.rate_mps;
 }
@@ -65,7 +57,7 @@ double HydraulicCylinder::calcPush(const State& state, const Line& line) const {
 double HydraulicCylinder::calcForce(const State& state) const { return calcPush(state, calcLine(state)); }
 
 void HydraulicCylinder::calcForce(const State& state, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const {
-    const Line line = calcLine(state);
+    const AttachmentLine line = calcLine(state);
     const Vec3 f = calcPush(state, line) * line.direction_G;  // on body 2, away from body 1
     body2_.applyForceToBodyPoint(state, s2_B_, f, bodyForces);
     body1_.applyForceToBodyPoint(state, s1_B_, -f, bodyForces);
@@ -73,8 +65,9 @@ void HydraulicCylinder::calcForce(const State& state, Vector_<SpatialVec>& bodyF
 
 void HydraulicCylinder::realizeDynamics(const State& state) const {
     const double p = getPressure(state);
-    const Line line = calcLine(state);
-    const double volume = spec_.dead_volume_m3 + spec_.piston_area_m2 * line.extension_m;
+    const AttachmentLine line = calcLine(state);
+    const double extension = line.length_m - spec_.retracted_length_m;
+    const double volume = spec_.dead_volume_m3 + spec_.piston_area_m2 * extension;
     const double stiffness = spec_.bulk_modulus_Pa / volume;  // dp per m^3
     double rate = stiffness * (calcValveFlow(spec_, command_.at(state.getTime()), p) -
                                spec_.piston_area_m2 * line.rate_mps);

@@ -15,6 +15,7 @@
 /// the column cannot pull: below zero the rate is driven back up as by cavitation
 /// (p >= 0 in effect, a smooth floor). Held, the column is a spring A^2 beta / V(x): a load m
 /// on it rings at sqrt(A^2 beta / (V m)) / (2 pi).
+#include "bench/attachment_line.h"
 #include "bench/simbody.h"
 
 #include <vector>
@@ -54,9 +55,6 @@ public:
 
     void setPressure(SimTK::State& state, double pressure_Pa) const;
     double getPressure(const SimTK::State& state) const;
-    /// Extension x and its rate. Needs Stage::Velocity.
-    double calcExtension(const SimTK::State& state) const;
-    double calcExtensionRate(const SimTK::State& state) const;
     /// The push A p - c dx/dt on the ends [N].
     double calcForce(const SimTK::State& state) const;
     const HydraulicCylinderSpec& spec() const { return spec_; }
@@ -70,13 +68,8 @@ public:
     void realizeDynamics(const SimTK::State& state) const override;
 
 private:
-    /// The line between the attachments: its direction (1 to 2), the extension and its rate.
-    struct Line {
-        SimTK::UnitVec3 direction_G;
-        double extension_m, rate_mps;
-    };
-    Line calcLine(const SimTK::State& state) const;
-    double calcPush(const SimTK::State& state, const Line& line) const;
+    AttachmentLine calcLine(const SimTK::State& state) const;
+    double calcPush(const SimTK::State& state, const AttachmentLine& line) const;
 
     SimTK::SubsystemIndex subsystem_;
     const SimTK::MobilizedBody& body1_;

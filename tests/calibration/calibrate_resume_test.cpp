@@ -101,8 +101,9 @@ TEST(CalibrateResume, KilledRunResumesWithoutRepeatingAnEvaluationAndMatchesAnUn
     const std::string result = resumed.code == 0 ? "/calibration.json" : "/calibration.infeasible.json";
     EXPECT_EQ(testing_files::readFileText(dir + "/straight" + result), testing_files::readFileText(dir + "/killed" + result));
     EXPECT_EQ(testing_files::readFileText(dir + "/straight/history.csv"), testing_files::readFileText(history));
-    if (resumed.code == 0)
+    if (resumed.code == 0) {
         EXPECT_EQ(testing_files::readFileText(dir + "/straight/vehicle.calibrated.json"),
                   testing_files::readFileText(dir + "/killed/vehicle.calibrated.json"));
+    }
     std::filesystem::remove_all(dir);
 }

@@ -1,0 +1,19 @@
+#pragma once
+/// The line between two attachment points on two bodies (a cylinder's eyes): its direction
+/// from the first to the second, its length and the rate that length changes at. Shared by
+/// the hydraulic cylinders, which push along it.
+#include "bench/simbody.h"
+
+namespace forkbench {
+
+struct AttachmentLine {
+    SimTK::UnitVec3 direction_G;  ///< from point 1 to point 2, in Ground
+    double length_m = 0;
+    double rate_mps = 0;          ///< d(length)/dt
+};
+
+/// Needs Stage::Velocity.
+AttachmentLine calcAttachmentLine(const SimTK::State& state, const SimTK::MobilizedBody& body1, const SimTK::Vec3& s1_B,
+                                  const SimTK::MobilizedBody& body2, const SimTK::Vec3& s2_B);
+
+}  // namespace forkbench
