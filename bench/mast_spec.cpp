@@ -13,8 +13,10 @@ namespace {
 
 Vec3d vec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
-JointSpec& mastJoint(VehicleSpec& spec, const std::string& where) {
-    for (JointSpec& j : spec.joints)
+/// The joint that hangs the mast body, const or not as the spec; `where` names the field.
+template <class Spec>
+auto& mastJointOf(Spec& spec, const std::string& where) {
+    for (auto& j : spec.joints)
         if (j.child == spec.mast.body) return j;
     throw InputError(where + ": no joint hangs the body " + quoteForMessage(spec.mast.body));
 }
@@ -70,7 +72,7 @@ void readMastSpec(const JsonObject& o, VehicleSpec& spec) {
     o.allow("description");
     o.rejectUnknownKeys();
 
-    JointSpec& joint = mastJoint(spec, o.where("body"));
+    JointSpec& joint = mastJointOf(spec, o.where("body"));
     for (std::size_t i = 0; i < m.tilt_cylinders.size(); ++i) {
         const TiltCylinderSpec& t = m.tilt_cylinders[i];
         const double x = length(t.parent_point_m, t.mast_point_m) - h.retracted_length_m;
@@ -90,11 +92,7 @@ void readMastSpec(const JsonObject& o, VehicleSpec& spec) {
     }
 }
 
-const JointSpec& findMastJoint(const VehicleSpec& spec) {
-    for (const JointSpec& j : spec.joints)
-        if (j.child == spec.mast.body) return j;
-    throw InputError(spec.file + ": mast.body: no joint hangs the body " + quoteForMessage(spec.mast.body));
-}
+const JointSpec& findMastJoint(const VehicleSpec& spec) { return mastJointOf(spec, spec.file + ": mast.body"); }
 
 double calcMastWeightMoment_N_m(const VehicleSpec& spec) {
     const std::set<std::string> carried = carriedBodies(spec);

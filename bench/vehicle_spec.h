@@ -255,7 +255,7 @@ std::string toString(Excitation excitation);
 /// @throws InputError for a name that is no excitation.
 Excitation parseExcitation(const std::string& name);
 
-/// The mast's mechanism ("mast" in the vehicle file, data-format.md 2.10). Rigid: the mast
+/// The mast's mechanism ("mast" in the vehicle file, data-format.md 2.9b). Rigid: the mast
 /// body hangs on its joint as the joints list says (the study's strapped mast). Tilting: that
 /// joint is a pin about y at the pivot, held by the tilt cylinders between the joint's
 /// parent (the chassis) and the mast, their valve closed on the static load.

@@ -139,11 +139,13 @@ struct CalibrationSettings {
     /// start, each Jacobian is a Broyden update from the points evaluated since (1000: in
     /// effect until the search converges), and a convergence on a secant Jacobian is
     /// confirmed by finite differences there. Measured on the bundled Traigo 80 record
-    /// calibration (21 unknowns, 2 jobs): finite differences for every Jacobian took 446
-    /// runs and 223 s and stopped at 25 iterations at a cost of 0.133; refreshed after every
-    /// 3 secants 153 runs, 83 s, cost 0.111 (25 iterations); secants throughout, 60 iterations
-    /// allowed, 114 runs, 67 s, converged at 0.110. An iteration now costs one simulation,
-    /// so 60 iterations are allowed.
+    /// calibration (21 unknowns, 2 jobs), with the obstacle dmax bounded at 30 times the
+    /// file's value: finite differences for every Jacobian took 446 runs and 223 s and stopped
+    /// at 25 iterations at a cost of 0.133; refreshed after every 3 secants 153 runs, 83 s,
+    /// cost 0.111 (25 iterations); secants throughout, 60 iterations allowed, 114 runs, 67 s,
+    /// converged at 0.110. With the bundled spec's bound of 10 times: 124 runs, 75 s (median
+    /// of 3), converged at 0.114. An iteration now costs one simulation, so 60 iterations are
+    /// allowed.
     int lmMaxIterations = 60;
     int lmBroydenUpdates = 1000;
     double lmFunctionTolerance = 1e-4;

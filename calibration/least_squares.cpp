@@ -216,7 +216,6 @@ LeastSquaresOutcome solveLeastSquares(const LeastSquaresProblem& problem, const 
 
     LeastSquaresOutcome out;
     int iterationsLeft = settings.maxIterations;
-    bool first = true;
     for (;;) {
         ceres::Problem::Options po;
         po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -227,7 +226,7 @@ LeastSquaresOutcome solveLeastSquares(const LeastSquaresProblem& problem, const 
             lsq.SetParameterUpperBound(z.data(), static_cast<int>(j), problem.upper[j]);
         }
         options.max_num_iterations = std::max(iterationsLeft, 0);
-        const double costBefore = first ? 0.0 : out.finalCost;
+        const double costBefore = out.finalCost;  // the last run's, read only for a restart
         ceres::Solver::Summary summary;
         ceres::Solve(options, &lsq, &summary);
         if (summary.termination_type == ceres::FAILURE || summary.termination_type == ceres::USER_FAILURE)
@@ -236,8 +235,7 @@ LeastSquaresOutcome solveLeastSquares(const LeastSquaresProblem& problem, const 
         iterationsLeft -= iterations;
         out.iterations += iterations;
         out.successfulSteps += summary.num_successful_steps;
-        if (first) out.initialCost = summary.initial_cost;
-        first = false;
+        if (out.restarts == 0) out.initialCost = summary.initial_cost;
         out.finalCost = summary.final_cost;
         out.converged = summary.termination_type == ceres::CONVERGENCE;
         out.status = std::string(out.converged ? "converged: " : "not converged: ") + summary.message;
