@@ -12,6 +12,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FORKBENCH_DEFAU
 
 add_library(forkbench_calibration
   calibration_spec.cpp
+  parameter_coordinate.cpp
   parameter_map.cpp
   objective.cpp
   evaluation_cache.cpp
