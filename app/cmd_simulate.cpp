@@ -38,6 +38,22 @@ int runBrakingSimulation(const SimulateArgs& a, const VehicleSpec& vehicle, cons
     return 0;
 }
 
+int runLiftCycleSimulation(const SimulateArgs& a, const VehicleSpec& vehicle, const TestDefinition& test,
+                           const std::function<void(const std::string&)>& progress) {
+    LiftCycleOptions options;
+    options.progress = progress;
+    const LiftCycleOutcome o = simulateLiftCycle(vehicle, test, options);
+    writeLiftCycleOutputs(a.out, vehicle, test, o);
+    const LiftCycleFeatures& f = o.features;
+    std::cout << "simulate: " << vehicle.name << " on " << test.name << " (lift cycle): carriage lift " << f.startLift_m
+              << " -> max " << f.maxLift_m << " -> " << f.endLift_m << " m, chain ratio " << f.chainRatio
+              << ", lift pressure " << f.startPressure_Pa * 1e-6 << " MPa at rest (hand " << f.staticPressureHand_Pa * 1e-6
+              << "), peak " << f.peakPressure_Pa * 1e-6 << " MPa, chains " << f.minChainTension_N << " to "
+              << f.maxChainTension_N << " N, end stops up to " << f.peakStopForce_N << " N; " << o.run.simulatedTime_s
+              << " s simulated in " << o.wallTime_s << " s -> " << a.out << "\n";
+    return 0;
+}
+
 int runSimulate(const SimulateArgs& a) {
     VehicleSpec vehicle = readVehicleSpec(a.vehicle);
     if (!a.excitation.empty()) vehicle.excitation = parseExcitation(a.excitation);
@@ -49,6 +65,7 @@ int runSimulate(const SimulateArgs& a) {
     removeSimulationOutputs(a.out);
     const auto progress = [](const std::string& m) { std::cerr << "simulate: " << m << "\n"; };
     if (test.kind == TestKind::Braking) return runBrakingSimulation(a, vehicle, test, progress);
+    if (test.kind == TestKind::LiftCycle) return runLiftCycleSimulation(a, vehicle, test, progress);
     SimulationOptions options;
     options.bump.progress = progress;
     const SimulationOutcome o = simulateBumpTest(vehicle, test, options);
@@ -67,7 +84,9 @@ void addSimulateCommand(CLI::App& root, CommandAction& action) {
         "simulate",
         "Run the test of a test.json on a vehicle. A bump test (kind \"bump\"): static equilibrium, linearised "
         "modes, run-up and the recorded crossing. A braking test (kind \"braking\"): static equilibrium, run-up "
-        "and the braking record, with motion.csv (speed, distance, deceleration). Writes channels.csv (the rig's "
+        "and the braking record, with motion.csv (speed, distance, deceleration). A lift cycle (kind \"lift_cycle\"): the "
+        "truck standing, the mast's lift following the test's valve command, its cylinders, chains, end stops and "
+        "rollers in loads.csv. Writes channels.csv (the rig's "
         "layout and conditioning), loads.csv, summary.json and timing.json. The pitch_signal_hz feature is the measured-data estimator (band-pass "
         "phase classification, damped-sine fit) applied to the simulated hub signals.");
     addVehicleOption(*cmd, args->vehicle);

@@ -24,8 +24,14 @@ add_library(forkbench_bench
   attachment_line.cpp
   held_cylinder.cpp
   held_cylinder_law.cpp
+  valve_flow.cpp
   hydraulic_cylinder.cpp
   mast_spec.cpp
+  mast_lift_spec.cpp
+  lift_chain.cpp
+  end_stop.cpp
+  lifting_mast.cpp
+  lift_loads.cpp
   rolling_start.cpp
   forklift_model.cpp
   coordinates.cpp
@@ -48,6 +54,7 @@ add_library(forkbench_bench
   record_sampler.cpp
   bump_test.cpp
   braking_test.cpp
+  lift_cycle_test.cpp
   payload.cpp
 )
 target_include_directories(forkbench_bench PUBLIC ${PROJECT_SOURCE_DIR} ${Simbody_INCLUDE_DIR})

@@ -1,5 +1,6 @@
 #include "bench/forklift_model.h"
 
+#include "bench/mast_lift_spec.h"
 #include "bench/obstacle_section.h"
 
 #include "bench/tmeasy_vertical.h"
@@ -40,6 +41,10 @@ MobilizedBodyIndex addMobilizer(MobilizedBody& parent, const JointSpec& j, const
     case JointType::Pin: {  // the mobilizer's z axis along the joint axis
         const Rotation R(UnitVec3(toVec3(j.axis)), ZAxis);
         return MobilizedBody::Pin(parent, Transform(R, inParent), body, Transform(R, Vec3(0))).getMobilizedBodyIndex();
+    }
+    case JointType::Slider: {  // the mobilizer's x axis along the joint axis
+        const Rotation R(UnitVec3(toVec3(j.axis)), XAxis);
+        return MobilizedBody::Slider(parent, Transform(R, inParent), body, Transform(R, Vec3(0))).getMobilizedBodyIndex();
     }
     }
     throw std::logic_error("JointType out of range");
@@ -217,7 +222,7 @@ std::vector<ModelSensor> locateSensors(const VehicleSpec& spec, const BodyTree& 
 }  // namespace
 
 ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacle)
-    : spec_(std::move(spec)), matter_(system_), forces_(system_) {
+    : spec_(withLiftSlides(std::move(spec))), matter_(system_), forces_(system_) {
     Force::UniformGravity(forces_, matter_, Vec3(0, 0, -spec_.gravity_mps2));
     const BodyTree tree = addBodiesAndJoints(spec_, matter_);
     bodies_ = tree.bodies;
@@ -225,6 +230,7 @@ ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacl
     root_ = tree.root;
     bushings_ = addBushings(spec_, matter_, forces_, tree);
     cylinders_ = addTiltCylinders(spec_, matter_, forces_, tree.bodies, tree.origins);
+    lift_ = addLiftMechanism(spec_, matter_, forces_, tree.bodies, tree.origins);
     std::vector<TyreGeometry> tyres;
     stations_ = makeWheelStations(spec_, tree, tyres);
     driveTorque_ = addDrive(spec_, matter_, forces_, stations_);
@@ -238,6 +244,7 @@ ForkliftModel::ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacl
     system_.realizeModel(defaultState_);
     // Far away until the run-up places it.
     contacts_->setObstacleOffset(defaultState_, 1e6);
+    setLiftStart(lift_, spec_, matter_, defaultState_);
 }
 
 const MobilizedBody& ForkliftModel::body(const std::string& name) const {

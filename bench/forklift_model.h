@@ -7,6 +7,7 @@
 #include "bench/bushing.h"
 #include "bench/drive_motion.h"
 #include "bench/drive_torque.h"
+#include "bench/lifting_mast.h"
 #include "bench/simbody.h"
 #include "bench/tilting_mast.h"
 #include "bench/tyre_contact_force.h"
@@ -47,7 +48,9 @@ struct ModelStation {
 
 class ForkliftModel {
 public:
-    /// Builds the system; `obstacle` gives the obstacle's shape (placed later).
+    /// Builds the system; `obstacle` gives the obstacle's shape (placed later). A running lift
+    /// (spec.mast.lift) turns its joints into slides (withLiftSlides) and starts at its start
+    /// height.
     /// @throws InputError for a spec the model cannot represent.
     ForkliftModel(VehicleSpec spec, const ObstacleDefinition& obstacle);
     ForkliftModel(const ForkliftModel&) = delete;
@@ -69,6 +72,8 @@ public:
     const std::vector<ModelStation>& stations() const { return stations_; }
     /// The tilt cylinders of a tilting mast (empty for a rigid one).
     const std::vector<ModelCylinder>& cylinders() const { return cylinders_; }
+    /// The mast's lift: its cylinders, chains and end stops when it runs.
+    const ModelLift& lift() const { return lift_; }
     const ModelSensor& sensor(const std::string& name) const;
 
     /// The root body (the one on a free joint to ground): the chassis.
@@ -98,6 +103,7 @@ private:
     std::vector<ModelSensor> sensors_;
     std::vector<ModelStation> stations_;
     std::vector<ModelCylinder> cylinders_;
+    ModelLift lift_;
     const TyreContactForce* contacts_ = nullptr;
     const DriveTorque* driveTorque_ = nullptr;
     const BrakeTorque* brakes_ = nullptr;

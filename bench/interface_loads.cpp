@@ -1,5 +1,7 @@
 #include "bench/interface_loads.h"
 
+#include "bench/lift_loads.h"
+
 #include <set>
 
 namespace forkbench {
@@ -43,6 +45,10 @@ InterfaceLoads::InterfaceLoads(const ForkliftModel& model) : model_(model) {
 std::vector<InterfaceLoad> InterfaceLoads::calcLoads(const State& s) const {
     Vector_<SpatialVec> reactions;
     model_.matter().calcMobilizerReactionForces(s, reactions);
+    return calcLoads(s, reactions);
+}
+
+std::vector<InterfaceLoad> InterfaceLoads::calcLoads(const State& s, const Vector_<SpatialVec>& reactions) const {
     std::vector<InterfaceLoad> out;
     for (std::size_t i = 0; i < model_.bushings().size(); ++i) {
         const ModelBushing& b = model_.bushings()[i];
@@ -88,6 +94,7 @@ void InterfaceLoads::addChannels(TimeHistory& h) const {
         h.add(c.spec->name + "_p_rod", "Pa");
         h.add(c.spec->name + "_x", "m");
     }
+    addLiftChannels(model_, h);
     for (const auto& t : model_.contacts().tyres())
         for (const char* surface : {"ground", "obstacle"}) {
             h.add("tyre_" + t.name + "_" + surface + "_Fn", "N");
@@ -101,7 +108,9 @@ void InterfaceLoads::appendSample(const State& s, TimeHistory& h) const {
 
 void InterfaceLoads::appendSample(const State& s, const std::vector<TyreContactSample>& contacts,
                                   TimeHistory& h) const {
-    const std::vector<InterfaceLoad> loads = calcLoads(s);
+    Vector_<SpatialVec> reactions;
+    model_.matter().calcMobilizerReactionForces(s, reactions);
+    const std::vector<InterfaceLoad> loads = calcLoads(s, reactions);
     std::size_t column = 0;
     auto put = [&](double v) { h.channels[column++].values.push_back(v); };
     auto putIn = [&](MobilizedBodyIndex frame, const InterfaceLoad& l) {
@@ -113,7 +122,7 @@ void InterfaceLoads::appendSample(const State& s, const std::vector<TyreContactS
     };
     // The same order as addChannels: hub loads in the child frame, then parent-frame
     // bushing loads, then joints (the bushing entries of `loads` come first, in order),
-    // then the tilt cylinders.
+    // then the tilt cylinders, the lift.
     for (const auto& l : loads)
         if (!l.childFrameName.empty()) put(putIn(l.child, l));
     for (const auto& l : loads)
@@ -125,6 +134,7 @@ void InterfaceLoads::appendSample(const State& s, const std::vector<TyreContactS
         put(r.column.rodPressure_Pa);
         put(r.extension_m);
     }
+    appendLiftSample(model_, s, reactions, put);
     for (const auto& c : contacts)
         for (const ContactSample* k : {&c.ground, &c.obstacle}) {
             put(k->normalForce_N);

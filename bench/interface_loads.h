@@ -11,6 +11,7 @@
 ///   <child_frame_load_name>_{...}, _Fmag  the same load in the child's frame (hub loads)
 ///   <tilt cylinder>_{F,p_cap,p_rod,x}  a tilting mast's cylinder: its push (N, tension
 ///       negative), the cap and rod chambers' gauge pressures (Pa) and its extension (m)
+///   a running lift's cylinders, chains, slides, end stops and rollers: lift_loads.h
 ///   tyre_<tyre>_{ground,obstacle}_{Fn,Ft}  normal and tangential contact force on the tyre
 #include "bench/forklift_model.h"
 #include "loads/time_history.h"
@@ -36,6 +37,8 @@ public:
 
     /// Every named interface (bushings first, then joints). Needs Stage::Acceleration.
     std::vector<InterfaceLoad> calcLoads(const SimTK::State& state) const;
+    /// The same from the state's mobilizer reactions, already at hand.
+    std::vector<InterfaceLoad> calcLoads(const SimTK::State& state, const SimTK::Vector_<SimTK::SpatialVec>& reactions) const;
     /// The interface load carried by a wheel station's hub bushing (and its joint):
     /// what summary.json calls the hub force. Ground frame.
     InterfaceLoad calcHubLoad(const SimTK::State& state, const ModelStation& station) const;

@@ -1,5 +1,7 @@
 #include "bench/mast_spec.h"
 
+#include "bench/mast_lift_spec.h"
+
 #include "common/errors.h"
 #include "common/message_text.h"
 #include "common/number_format.h"
@@ -19,17 +21,6 @@ auto& mastJointOf(Spec& spec, const std::string& where) {
     for (auto& j : spec.joints)
         if (j.child == spec.mast.body) return j;
     throw InputError(where + ": no joint hangs the body " + quoteForMessage(spec.mast.body));
-}
-
-/// The mast body and every body below it in the joint tree.
-std::set<std::string> carriedBodies(const VehicleSpec& spec) {
-    std::set<std::string> carried{spec.mast.body};
-    for (bool grew = true; grew;) {
-        grew = false;
-        for (const JointSpec& j : spec.joints)
-            if (carried.count(j.parent) && carried.insert(j.child).second) grew = true;
-    }
-    return carried;
 }
 
 double length(const Vec3d& a, const Vec3d& b) {
@@ -68,6 +59,7 @@ void readMastSpec(const JsonObject& o, VehicleSpec& spec) {
     h.seal_damping_N_s_per_m = cyl.getNumber("seal_damping_N_s_per_m", 0.0, 1e8);
     cyl.allow("source");
     cyl.rejectUnknownKeys();
+    if (const auto lift = o.findObject("lift")) readMastLiftSpec(*lift, spec);
     o.allow("source");
     o.allow("description");
     o.rejectUnknownKeys();
@@ -92,10 +84,20 @@ void readMastSpec(const JsonObject& o, VehicleSpec& spec) {
     }
 }
 
+std::set<std::string> findCarriedBodies(const VehicleSpec& spec, const std::string& body) {
+    std::set<std::string> carried{body};
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (const JointSpec& j : spec.joints)
+            if (carried.count(j.parent) && carried.insert(j.child).second) grew = true;
+    }
+    return carried;
+}
+
 const JointSpec& findMastJoint(const VehicleSpec& spec) { return mastJointOf(spec, spec.file + ": mast.body"); }
 
 double calcMastWeightMoment_N_m(const VehicleSpec& spec) {
-    const std::set<std::string> carried = carriedBodies(spec);
+    const std::set<std::string> carried = findCarriedBodies(spec, spec.mast.body);
     double moment = 0;
     for (const BodySpec& b : spec.bodies)
         if (carried.count(b.name)) moment += b.mass.mass_kg * spec.gravity_mps2 * (b.mass.com_m[0] - spec.mast.pivot_m[0]);

@@ -13,6 +13,7 @@
 #include "bench/vehicle_spec.h"
 #include "common/json_input.h"
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ void readMastSpec(const JsonObject& mast, VehicleSpec& spec);
 /// The joint that hangs the mast body (a pin once the mast tilts).
 /// @throws InputError if there is none.
 const JointSpec& findMastJoint(const VehicleSpec& spec);
+
+/// `body` and every body below it in the joint tree.
+std::set<std::string> findCarriedBodies(const VehicleSpec& spec, const std::string& body);
 
 /// The weight moment about the pivot's y axis of the mast and of the bodies it carries, at the
 /// design position [N m] (positive: tips the mast forward, nose down).

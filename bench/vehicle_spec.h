@@ -4,6 +4,7 @@
 /// design position (x forward, y left, z up; origin on the ground below the front-axle
 /// centre; tyres undeformed and touching the ground). SI units; JSON keys carry them.
 #include "bench/held_cylinder_law.h"
+#include "bench/valve_flow.h"
 #include "bench/mass_properties.h"
 
 #include <array>
@@ -47,12 +48,12 @@ struct MassBalanceSpec {
 };
 
 /// A joint's mobilizer, by its name in the vehicle file: "free" (6 dof), "weld" (0),
-/// "pin" (1, about `axis`), "translation" (3).
-enum class JointType { Free, Weld, Pin, Translation };
+/// "pin" (1, about `axis`), "translation" (3), "slider" (1, along `axis`).
+enum class JointType { Free, Weld, Pin, Translation, Slider };
 std::string toString(JointType type);
 
 /// A mobilizer between two bodies. Frames: both sides at `location_m`, aligned with the
-/// vehicle frame (a pin's axis is `axis`).
+/// vehicle frame (a pin's or slider's axis is `axis`).
 struct JointSpec {
     std::string name;
     JointType type = JointType::Weld;   ///< the file always names it
@@ -267,12 +268,78 @@ struct TiltCylinderSpec {
     Vec3d mast_point_m{0, 0, 0};        ///< on the mast body, vehicle frame
 };
 
+/// The lift of a duplex mast ("mast.lift", data-format.md 2.9c): the inner stage slides in
+/// the mast along the mast's axis (z of the mast body, vertical at the design position),
+/// pushed by the lift cylinders from the mast's foot; the carriage slides in the inner stage,
+/// hung on chains anchored to the mast and passed over sheaves at the inner stage's top, so
+/// it rises twice as fast as the stage (2:1). "fixed": the stage and carriage stay welded as
+/// the joints list gives them (the study's strapped mast); "duplex": they slide. A lift cycle
+/// test always runs the lift.
+enum class LiftModel { Fixed, Duplex };
+
+/// A lift cylinder from the mast's foot to the inner stage's crosshead.
+struct LiftCylinderSpec {
+    std::string name;                   ///< its loads.csv prefix, e.g. "lift_L"
+    Vec3d base_point_m{0, 0, 0};        ///< on the mast, vehicle frame, design position
+    Vec3d rod_point_m{0, 0, 0};         ///< on the inner stage
+};
+
+/// A lift chain: from its anchor on the mast up over the sheave on the inner stage and down
+/// to the carriage; two straight strands, a unilateral elastic tie (it never pushes).
+struct LiftChainSpec {
+    std::string name;                   ///< its loads.csv prefix, e.g. "chain_L"
+    Vec3d anchor_m{0, 0, 0};            ///< on the mast
+    Vec3d sheave_m{0, 0, 0};            ///< on the inner stage: where both strands leave it
+    Vec3d carriage_m{0, 0, 0};          ///< on the carriage
+};
+
+/// The end stops of a slide: an IMPACT buffer, F = K d^e + Cmax step(d, 0, 0, dmax, 1) dd/dt,
+/// d the overtravel beyond the slide's end.
+struct EndStopSpec {
+    double stiffness_N_per_m_pow = 0;
+    double exponent = 1;
+    double damping_max_N_s_per_m = 0;
+    double full_damping_depth_m = 0;
+};
+
+/// A guide roller pair of a slide, at height z_m (vehicle frame, design position) on the
+/// sliding body (it moves with it) or on the body it slides in (fixed there).
+struct GuideRollerSpec {
+    double z_m = 0;
+    bool onSlidingBody = true;
+};
+
+struct MastLiftSpec {
+    bool present = false;               ///< the vehicle file describes a lift
+    LiftModel model = LiftModel::Fixed;
+    std::string stage = "inner_mast";   ///< the inner stage's body
+    std::string carriage = "carriage";
+    /// The slides' ends, from the design positions: the stage's in the mast and the
+    /// carriage's in the stage (bottom <= 0 <= travel); the end stops act beyond them.
+    double stage_bottom_m = 0, stage_travel_m = 0;
+    double carriage_bottom_m = 0, carriage_travel_m = 0;
+    std::vector<LiftCylinderSpec> cylinders;
+    HydraulicCylinderSpec cylinder;     ///< every lift cylinder's; valve figures per cylinder
+    std::vector<LiftChainSpec> chains;
+    double chain_axial_stiffness_N = 0; ///< EA of one chain
+    double chain_damping_N_s_per_m = 0;
+    EndStopSpec end_stop;               ///< every slide end's
+    std::array<GuideRollerSpec, 2> stage_rollers, carriage_rollers;
+    /// Set by the test, not the vehicle file: the carriage's lift above its design position
+    /// at the start, and the valve command in simulation time.
+    double start_height_m = 0;
+    ValveCommand valve;
+
+    bool runs() const { return present && model == LiftModel::Duplex; }
+};
+
 struct MastSpec {
     MastModel model = MastModel::Rigid;
     std::string body = "mast";
     Vec3d pivot_m{0, 0, 0};
     std::vector<TiltCylinderSpec> tilt_cylinders;
     HeldCylinderSpec cylinder;          ///< every tilt cylinder's
+    MastLiftSpec lift;
 };
 
 struct VehicleSpec {

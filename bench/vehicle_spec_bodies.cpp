@@ -21,6 +21,7 @@ std::string toString(JointType type) {
     case JointType::Weld: return "weld";
     case JointType::Pin: return "pin";
     case JointType::Translation: return "translation";
+    case JointType::Slider: return "slider";
     }
     throw std::logic_error("JointType out of range");
 }
@@ -163,11 +164,11 @@ BodySpec readBody(const JsonObject& o) {
 JointSpec readJoint(const JsonObject& o) {
     JointSpec j;
     j.name = o.getString("name");
-    j.type = getNamedChoice(o, "type", {JointType::Free, JointType::Weld, JointType::Pin, JointType::Translation});
+    j.type = getNamedChoice(o, "type", {JointType::Free, JointType::Weld, JointType::Pin, JointType::Translation, JointType::Slider});
     j.parent = o.getString("parent");
     j.child = o.getString("child");
     j.location_m = o.getVec3("location_m");
-    if (j.type == JointType::Pin) j.axis = readDirection(o, "axis");
+    if (j.type == JointType::Pin || j.type == JointType::Slider) j.axis = readDirection(o, "axis");
     j.load_name = o.getString("load_name", "");
     o.allow("source");
     o.allow("description");

@@ -29,6 +29,7 @@ std::string toString(TestKind kind) {
     switch (kind) {
     case TestKind::Bump: return "bump";
     case TestKind::Braking: return "braking";
+    case TestKind::LiftCycle: return "lift_cycle";
     }
     throw std::logic_error("TestKind out of range");
 }
@@ -262,8 +263,13 @@ TestDefinition parseTestDefinition(const nlohmann::json& json, const std::string
             << " Hz (half of sample_rate_hz " << test.sample_rate_hz << ")";
         throw InputError(msg.str());
     }
-    test.kind = getNamedChoice(root, "kind", {TestKind::Bump, TestKind::Braking}, TestKind::Bump);
-    test.speed_kmh = root.getPositive("speed_kmh");
+    test.kind = getNamedChoice(root, "kind", {TestKind::Bump, TestKind::Braking, TestKind::LiftCycle}, TestKind::Bump);
+    if (test.kind == TestKind::LiftCycle) {
+        if (root.has("speed_kmh"))
+            throw InputError(root.where("speed_kmh") + ": a lift cycle is run standing (this field belongs to kinds \"bump\" and \"braking\")");
+    } else {
+        test.speed_kmh = root.getPositive("speed_kmh");
+    }
     if (test.kind == TestKind::Bump) test.obstacle = readObstacle(root);
     test.record_length_s = root.getPositive("record_length_s");
     if (std::round(test.record_length_s * test.sample_rate_hz) < 2) {  // in doubles: no overflow
@@ -285,7 +291,15 @@ TestDefinition parseTestDefinition(const nlohmann::json& json, const std::string
             if (root.has(bumpOnly))
                 throw InputError(root.where(bumpOnly) + ": a braking test crosses no obstacle (this field belongs to kind \"bump\")");
         break;
+    case TestKind::LiftCycle:
+        test.lift = readLift(root, test.record_length_s, true);
+        for (const char* other : {"obstacle", "front_impact_time_s", "braking"})
+            if (root.has(other))
+                throw InputError(root.where(other) + ": a lift cycle stands on flat ground (this field belongs to kind \"" +
+                                 std::string(std::string(other) == "braking" ? "braking" : "bump") + "\")");
+        break;
     }
+    if (test.kind != TestKind::LiftCycle && root.has("lift")) test.lift = readLift(root, test.record_length_s, false);
     if (root.has("payload")) test.payload = readPayload(root);
     test.sensors = readSensors(root);
 

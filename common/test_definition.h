@@ -29,8 +29,9 @@ struct ObstacleDefinition {
 
 /// What a test does, by its name in test.json's "kind": "bump" (default: the study's
 /// obstacle crossing at constant speed) or "braking" (straight-line braking from the test
-/// speed on flat ground).
-enum class TestKind { Bump, Braking };
+/// speed on flat ground) or "lift_cycle" (the truck standing on flat ground, the mast's lift
+/// driven by a valve command: lifting, lowering, an end stop).
+enum class TestKind { Bump, Braking, LiftCycle };
 std::string toString(TestKind kind);
 
 /// The braking manoeuvre of a "braking" test: at record time `start_s` the driver leaves
@@ -40,6 +41,15 @@ struct BrakingDefinition {
     double start_s = 0;
     double demand = 1.0;         ///< fraction of the brakes' full torque, (0, 1]
     double rise_time_s = 0.2;
+};
+
+/// The lift of a "lift_cycle" test ("lift" in test.json): the carriage's lift above its design
+/// (lowered) position at the start, held there by the closed valve, and the lift valve's
+/// command in record time, linear between its points (+1 full lift, -1 full lowering, 0
+/// closed). Any test may give start_height_m for a vehicle whose lift runs.
+struct LiftDefinition {
+    double start_height_m = 0;
+    std::vector<double> valve_time_s, valve_command;
 };
 
 /// A load on the forks, rigidly carried (the mast is welded unless the vehicle says
@@ -67,6 +77,7 @@ struct TestDefinition {
     ObstacleDefinition obstacle;        ///< bump tests only
     double front_impact_time_s = 0;     ///< bump tests only
     BrakingDefinition braking;          ///< braking tests only
+    LiftDefinition lift;                ///< lift cycles; start height for any kind
     PayloadDefinition payload;          ///< any kind; mass 0 without "payload"
     double record_length_s = 0;
     std::vector<std::string> sensors;   ///< e.g. FL, FR, RL, RR, CH, SE

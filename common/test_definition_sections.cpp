@@ -101,6 +101,38 @@ BrakingDefinition readBraking(const JsonObject& root, double recordLength_s) {
     return b;
 }
 
+LiftDefinition readLift(const JsonObject& root, double recordLength_s, bool withValve) {
+    const JsonObject o = root.getObject("lift");
+    LiftDefinition l;
+    l.start_height_m = o.getNumber("start_height_m", 0.0, 0.0, 20.0);
+    if (withValve) {
+        const JsonObject v = o.getObject("valve");
+        l.valve_time_s = v.getNumberArray("time_s");
+        l.valve_command = v.getNumberArray("command");
+        if (l.valve_time_s.empty() || l.valve_time_s.size() != l.valve_command.size())
+            throw InputError(v.where("command") + ": " + std::to_string(l.valve_command.size()) +
+                             " values for " + std::to_string(l.valve_time_s.size()) +
+                             " times (expected one command per time, at least one)");
+        for (std::size_t k = 0; k < l.valve_time_s.size(); ++k) {
+            const double t = l.valve_time_s[k], u = l.valve_command[k];
+            if (!(t >= 0 && t <= recordLength_s) || (k > 0 && !(t > l.valve_time_s[k - 1])))
+                throw InputError(v.where("time_s") + "[" + std::to_string(k) + "]: value " + std::to_string(t) +
+                                 " s (expected increasing times within the record, 0 to " +
+                                 std::to_string(recordLength_s) + " s)");
+            if (!(u >= -1 && u <= 1))
+                throw InputError(v.where("command") + "[" + std::to_string(k) + "]: value " + std::to_string(u) +
+                                 " (expected -1 full lowering to +1 full lift)");
+        }
+        v.allow("description");
+        v.rejectUnknownKeys();
+    } else if (o.has("valve")) {
+        throw InputError(o.where("valve") + ": only a lift cycle drives the lift valve (give \"kind\": \"lift_cycle\")");
+    }
+    o.allow("description");
+    o.rejectUnknownKeys();
+    return l;
+}
+
 /// The payload block: a rigid load on a body (the forks by default).
 PayloadDefinition readPayload(const JsonObject& root) {
     const JsonObject o = root.getObject("payload");

@@ -18,6 +18,8 @@ ObstacleDefinition readObstacle(const JsonObject& root);
 /// `root`'s "braking": when the brakes come on, how far and how fast; start_s inside a
 /// record of `recordLength_s`.
 BrakingDefinition readBraking(const JsonObject& root, double recordLength_s);
+/// The "lift" block; `withValve`: a lift cycle, whose valve command is required.
+LiftDefinition readLift(const JsonObject& root, double recordLength_s, bool withValve);
 
 /// `root`'s "payload": a rigid load on a body (the forks by default).
 PayloadDefinition readPayload(const JsonObject& root);

@@ -17,6 +17,7 @@ add_library(forkbench_measurement
   obstacle_clearance.cpp
   simulation.cpp
   braking_simulation.cpp
+  lift_cycle_simulation.cpp
 )
 target_include_directories(forkbench_measurement PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forkbench_measurement PUBLIC forkbench_bench forkbench_loads forkbench_common Eigen3::Eigen)

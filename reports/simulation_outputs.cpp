@@ -96,8 +96,32 @@ json makeBrakingSummary(const VehicleSpec& vehicle, const TestDefinition& test, 
     return summary;
 }
 
+json makeLiftCycleSummary(const VehicleSpec& vehicle, const TestDefinition& test, const LiftCycleOutcome& o) {
+    const LiftCycleFeatures& f = o.features;
+    json summary = {{"vehicle", vehicle.name}, {"test", test.name}, {"kind", toString(test.kind)}};
+    addStatics(summary, vehicle, test, o.run.statics);
+    summary["payload_kg"] = test.payload.mass_kg;
+    summary["lift"] = {{"start_lift_m", f.startLift_m},
+                       {"end_lift_m", f.endLift_m},
+                       {"max_lift_m", f.maxLift_m},
+                       {"max_lift_speed_mps", f.maxLiftSpeed_mps},
+                       {"max_lowering_speed_mps", f.maxLoweringSpeed_mps},
+                       {"chain_ratio", numberOrNull(f.chainRatio)},
+                       {"static_pressure_hand_Pa", f.staticPressureHand_Pa},
+                       {"start_pressure_Pa", f.startPressure_Pa},
+                       {"peak_pressure_Pa", f.peakPressure_Pa},
+                       {"min_chain_tension_N", f.minChainTension_N},
+                       {"max_chain_tension_N", f.maxChainTension_N},
+                       {"peak_stop_force_N", f.peakStopForce_N},
+                       {"stops_absorbed_J", f.stopsAbsorbed_J},
+                       {"peak_hub_Fz_N", f.peakHubFz_N}};
+    summary["record_start_sim_s"] = o.run.recordStart_s;
+    summary["sim_time_s"] = o.run.simulatedTime_s;
+    return summary;
+}
+
 namespace {
-/// The files of either kind of run: channels.csv, loads.csv, summary.json, timing.json.
+/// The files of every kind of run: channels.csv, loads.csv, summary.json, timing.json.
 void writeRunFiles(const std::string& outDir, const TimeHistory& channels, const TimeHistory& loads,
                    const json& summary, double wallTime_s, long steps) {
     makeDirectories(outDir);
@@ -112,6 +136,11 @@ void writeBrakingOutputs(const std::string& outDir, const VehicleSpec& vehicle, 
                          const BrakingOutcome& o) {
     writeRunFiles(outDir, o.run.channels, o.run.loads, makeBrakingSummary(vehicle, test, o), o.wallTime_s, o.run.steps);
     writeTimeHistoryCsv(outDir + "/motion.csv", o.run.motion, true);
+}
+
+void writeLiftCycleOutputs(const std::string& outDir, const VehicleSpec& vehicle, const TestDefinition& test,
+                           const LiftCycleOutcome& o) {
+    writeRunFiles(outDir, o.run.channels, o.run.loads, makeLiftCycleSummary(vehicle, test, o), o.wallTime_s, o.run.steps);
 }
 
 void removeSimulationOutputs(const std::string& outDir) {

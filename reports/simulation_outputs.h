@@ -4,6 +4,7 @@
 /// written atomically; wall-clock figures go to timing.json only, so results are
 /// byte-identical for the same inputs.
 #include "measurement/braking_simulation.h"
+#include "measurement/lift_cycle_simulation.h"
 #include "measurement/simulation.h"
 
 #include <nlohmann/json.hpp>
@@ -27,5 +28,13 @@ nlohmann::json makeBrakingSummary(const VehicleSpec& vehicle, const TestDefiniti
 /// deceleration), summary.json and timing.json of a braking test into `outDir`.
 void writeBrakingOutputs(const std::string& outDir, const VehicleSpec& vehicle, const TestDefinition& test,
                          const BrakingOutcome& outcome);
+
+/// summary.json of a lift cycle: statics and the lift figures.
+nlohmann::json makeLiftCycleSummary(const VehicleSpec& vehicle, const TestDefinition& test,
+                                    const LiftCycleOutcome& outcome);
+/// Writes channels.csv, loads.csv (the lift's channels included), summary.json and
+/// timing.json of a lift cycle into `outDir`.
+void writeLiftCycleOutputs(const std::string& outDir, const VehicleSpec& vehicle, const TestDefinition& test,
+                           const LiftCycleOutcome& outcome);
 
 }  // namespace forkbench

@@ -104,7 +104,7 @@ TEST(HydraulicCylinder, AHeldLoadRestsAtItsStaticPressure) {
     const LiftRig rig(m, spec, {});
     const State s = rig.stateAt(1.5, m * kG / spec.piston_area_m2, 0.0);
     EXPECT_NEAR(rig.load.getOneUDot(s, MobilizerUIndex(0)), 0.0, 1e-9);
-    EXPECT_NEAR(rig.cylinder->calcForce(s), m * kG, 1e-6);
+    EXPECT_NEAR(rig.cylinder->read(s).force_N, m * kG, 1e-6);
 }
 
 TEST(HydraulicCylinder, AHeldColumnRingsAtItsHydraulicFrequency) {

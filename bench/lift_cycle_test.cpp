@@ -1,0 +1,58 @@
+#include "bench/lift_cycle_test.h"
+
+#include "bench/record_sampler.h"
+#include "common/errors.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace forkbench {
+
+using namespace SimTK;
+
+double calcLiftCycleRecordStart_s(const VehicleSpec& spec, const LiftCycleOptions&) {
+    return spec.drive.ramp_s + spec.drive.settle_s;
+}
+
+LiftCycleResult runLiftCycleTest(const ForkliftModel& model, const TestDefinition& test,
+                                 const LiftCycleOptions& options) {
+    auto say = [&](const std::string& m) { if (options.progress) options.progress(m); };
+    requireTestKind(test, TestKind::LiftCycle, "the lift cycle");
+    const VehicleSpec& spec = model.spec();
+    if (!model.lift().runs)
+        throw InputError(spec.file + ": mast.lift: the model's lift does not run (build it from withTestLift)");
+    if (spec.drive.settle_s < options.padding_s) {
+        std::ostringstream msg;
+        msg << spec.file << ": drive.settle_s: value " << spec.drive.settle_s << " s is shorter than the "
+            << options.padding_s << " s simulated before a lift cycle's record (expected at least that)";
+        throw InputError(msg.str());
+    }
+    const double fs = test.sample_rate_hz, dt = 1.0 / fs;
+    const double t0 = calcLiftCycleRecordStart_s(spec, options);
+    const long pad = std::lround(options.padding_s * fs);
+    const double firstSample = t0 - static_cast<double>(pad) * dt;
+
+    RunStart start = startRunAtSpeed(model, 0.0, firstSample, options.maxSteps, say);
+    LiftCycleResult result;
+    result.equilibrium = start.equilibrium;
+    result.statics = start.statics;
+    result.recordStart_s = t0;
+    Integrator& integ = *start.integrator;
+    TimeStepper& stepper = *start.stepper;
+
+    const std::size_t n = test.sampleCount();
+    const long total = static_cast<long>(n) + 2 * pad;
+    RecordSampler record(model, result.equilibrium, static_cast<std::size_t>(total));
+    say("record (lift cycle, " + std::to_string(test.record_length_s).substr(0, 5) + " s)");
+    for (long k = 0; k < total; ++k) {
+        record.sampleAt(stepper, integ, firstSample + static_cast<double>(k) * dt, options.maxSteps);
+        if (k % static_cast<long>(fs) == 0) say("recorded " + std::to_string(static_cast<int>(100.0 * k / total)) + " %");
+    }
+    record.finish(static_cast<std::size_t>(pad), n, fs, test.lowpass_hz, options.lowpassOrder, result.channels,
+                  result.loads);
+    result.simulatedTime_s = record.lastTime() - start.start_s;
+    result.steps = integ.getNumStepsTaken();
+    return result;
+}
+
+}  // namespace forkbench

@@ -1,0 +1,55 @@
+#include "bench/lifting_mast.h"
+
+#include "bench/mast_lift_spec.h"
+
+namespace forkbench {
+
+using namespace SimTK;
+
+ModelLift addLiftMechanism(const VehicleSpec& spec, const SimbodyMatterSubsystem& matter, GeneralForceSubsystem& forces,
+                           const std::map<std::string, MobilizedBodyIndex>& bodies,
+                           const std::map<std::string, Vec3d>& origins) {
+    ModelLift lift;
+    const MastLiftSpec& l = spec.mast.lift;
+    if (!l.runs()) return lift;
+    lift.runs = true;
+    lift.stage = bodies.at(l.stage);
+    lift.carriage = bodies.at(l.carriage);
+    auto body = [&](const std::string& name) -> const MobilizedBody& { return matter.getMobilizedBody(bodies.at(name)); };
+    auto inBody = [&](const std::string& name, const Vec3d& p) {
+        const Vec3d& o = origins.at(name);
+        return Vec3(p[0] - o[0], p[1] - o[1], p[2] - o[2]);
+    };
+    const std::string& mast = spec.mast.body;
+    for (const LiftCylinderSpec& c : l.cylinders) {
+        auto* impl = new HydraulicCylinder(forces, body(mast), inBody(mast, c.base_point_m), body(l.stage),
+                                           inBody(l.stage, c.rod_point_m), l.cylinder, l.valve);
+        Force::Custom(forces, impl);  // the force subsystem owns impl
+        lift.cylinders.push_back({&c, impl});
+    }
+    for (const LiftChainSpec& c : l.chains) {
+        auto* impl = new LiftChain(body(mast), inBody(mast, c.anchor_m), body(l.stage), inBody(l.stage, c.sheave_m),
+                                   body(l.carriage), inBody(l.carriage, c.carriage_m), calcChainDesignLength_m(c),
+                                   l.chain_axial_stiffness_N, l.chain_damping_N_s_per_m);
+        Force::Custom(forces, impl);
+        lift.chains.push_back({&c, impl});
+    }
+    auto* stageStops = new EndStop(forces, body(l.stage), l.stage_bottom_m, l.stage_travel_m, l.end_stop);
+    Force::Custom(forces, stageStops);
+    lift.stageStops = stageStops;
+    auto* carriageStops = new EndStop(forces, body(l.carriage), l.carriage_bottom_m, l.carriage_travel_m, l.end_stop);
+    Force::Custom(forces, carriageStops);
+    lift.carriageStops = carriageStops;
+    return lift;
+}
+
+void setLiftStart(const ModelLift& lift, const VehicleSpec& spec, const SimbodyMatterSubsystem& matter, State& state) {
+    if (!lift.runs) return;
+    const LiftSlides slides = calcStartSlides(spec);
+    matter.getMobilizedBody(lift.stage).setOneQ(state, MobilizerQIndex(0), slides.stage_m);
+    matter.getMobilizedBody(lift.carriage).setOneQ(state, MobilizerQIndex(0), slides.carriage_m);
+    const double p = calcLiftStatics(spec).pressure_Pa;
+    for (const ModelLiftCylinder& c : lift.cylinders) c.force->setPressure(state, p);
+}
+
+}  // namespace forkbench

@@ -1,0 +1,48 @@
+#pragma once
+/// The lift of a duplex mast in the Simbody model (mast_lift_spec.h has the data and the
+/// statics): the lift cylinders from the mast to the inner stage, the chains from the mast
+/// over the stage's sheaves to the carriage, and the end stops of both slides. The slides
+/// themselves are the Slider joints withLiftSlides made.
+#include "bench/end_stop.h"
+#include "bench/hydraulic_cylinder.h"
+#include "bench/lift_chain.h"
+#include "bench/vehicle_spec.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace forkbench {
+
+struct ModelLiftCylinder {
+    const LiftCylinderSpec* spec = nullptr;
+    const HydraulicCylinder* force = nullptr;
+};
+
+struct ModelLiftChain {
+    const LiftChainSpec* spec = nullptr;
+    const LiftChain* force = nullptr;
+};
+
+struct ModelLift {
+    bool runs = false;                  ///< false: no lift or a fixed one (nothing below is set)
+    SimTK::MobilizedBodyIndex stage, carriage;
+    std::vector<ModelLiftCylinder> cylinders;
+    std::vector<ModelLiftChain> chains;
+    const EndStop* stageStops = nullptr;
+    const EndStop* carriageStops = nullptr;
+};
+
+/// The lift's forces when it runs. `bodies` and `origins` are the model's bodies by name and
+/// their frame origins in the vehicle frame.
+ModelLift addLiftMechanism(const VehicleSpec& spec, const SimTK::SimbodyMatterSubsystem& matter,
+                           SimTK::GeneralForceSubsystem& forces,
+                           const std::map<std::string, SimTK::MobilizedBodyIndex>& bodies,
+                           const std::map<std::string, Vec3d>& origins);
+
+/// Puts the slides at the spec's start height, the chains at their static stretch, and fills
+/// the cylinders for the static pressure there (the static equilibrium starts from it).
+void setLiftStart(const ModelLift& lift, const VehicleSpec& spec, const SimTK::SimbodyMatterSubsystem& matter,
+                  SimTK::State& state);
+
+}  // namespace forkbench

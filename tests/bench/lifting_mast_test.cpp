@@ -1,0 +1,223 @@
+// The duplex lift against hand calculations on the vehicle file's box parts: the static lift
+// pressure and chain tension through the 2:1 chain, the held column's frequency with the
+// lifted mass as the cylinder sees it, an end-stop hit's energy balance, and a lift cycle's
+// chain ratio, lifting speed and chains.
+#include "bench/end_stop.h"
+#include "bench/forklift_model.h"
+#include "bench/interface_loads.h"
+#include "bench/mast_lift_spec.h"
+#include "bench/payload.h"
+#include "bench/static_equilibrium.h"
+#include "common/json_input.h"
+#include "common/test_definition.h"
+#include "measurement/lift_cycle_simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace forkbench;
+using namespace SimTK;
+
+namespace {
+
+const std::string kData = FORKBENCH_DATA_DIR;
+const std::string kVehicle = kData + "/vehicles/traigo80/vehicle.json";
+
+/// The Traigo 80's file with its lift running; optionally the chassis welded to ground, the
+/// chains made stiff, the seals frictionless.
+VehicleSpec liftingTraigo(bool weldChassis = false, bool stiffChains = false) {
+    nlohmann::json doc = readJsonFile(kVehicle);
+    doc["mast"]["lift"]["model"] = "duplex";
+    if (weldChassis)
+        for (auto& j : doc["joints"])
+            if (j["child"] == "chassis") j["type"] = "weld";
+    if (stiffChains) {
+        doc["mast"]["lift"]["chain"]["axial_stiffness_N"] = 1e11;
+        doc["mast"]["lift"]["lift_cylinder"]["seal_damping_N_s_per_m"] = 0.0;
+    }
+    return readVehicleSpecText(doc.dump(), kVehicle);
+}
+
+/// The box parts' masses of the named bodies [kg].
+double boxMass(const VehicleSpec& v, std::initializer_list<const char*> bodies) {
+    double m = 0;
+    for (const char* name : bodies)
+        for (const SolidPart& p : v.body(name).parts) m += p.mass_kg;
+    return m;
+}
+
+double pistonArea(const VehicleSpec& v) { return v.mast.lift.cylinder.piston_area_m2; }
+
+}  // namespace
+
+TEST(LiftingMast, ItsFixedLiftIsTheWeldedMastExactly) {
+    // The stages split fore-aft from one box: welded they have that box's mass properties,
+    // so the study's model is unchanged: 1,450 kg, COM x 0.45 m, Iyy of a 0.35 x 2.45 m box.
+    const VehicleSpec v = readVehicleSpec(kVehicle);
+    EXPECT_FALSE(v.mast.lift.runs());
+    const forkbench::MassProperties& o = v.body("mast").mass;
+    const forkbench::MassProperties& i = v.body("inner_mast").mass;
+    const double m = o.mass_kg + i.mass_kg, x = (o.mass_kg * o.com_m[0] + i.mass_kg * i.com_m[0]) / m;
+    EXPECT_NEAR(m, 1450, 1e-9);
+    EXPECT_NEAR(x, 0.45, 1e-12);
+    const double Iyy = o.inertia_kgm2[1][1] + i.inertia_kgm2[1][1] + o.mass_kg * std::pow(o.com_m[0] - x, 2) +
+                       i.mass_kg * std::pow(i.com_m[0] - x, 2);
+    EXPECT_NEAR(Iyy, 1450 * (0.35 * 0.35 + 2.45 * 2.45) / 12, 1e-6);
+}
+
+TEST(LiftingMast, TheCylindersHoldTheStagePlusTwiceTheCarriageAndTheChainsTheCarriage) {
+    for (double height : {0.0, 1.2}) {
+        PayloadDefinition load;
+        load.mass_kg = 2000;
+        load.com_m = {1.32, 0, 0.64};
+        load.inertia_kgm2 = {333, 407, 407};
+        VehicleSpec v = withPayload(liftingTraigo(), load, "test.json: payload");
+        v.mast.lift.start_height_m = height;
+        const ForkliftModel model(v, ObstacleDefinition{});
+        ASSERT_TRUE(model.lift().runs);
+        EquilibriumResult eq = calcStaticEquilibrium(model);
+        model.system().realize(eq.state, Stage::Acceleration);
+        const double g = v.gravity_mps2;
+        const double Wc = (boxMass(v, {"carriage", "forks"}) + 2000) * g, Ws = boxMass(v, {"inner_mast"}) * g;
+        const double handPressure = (Ws + 2 * Wc) / 2 / pistonArea(v);  // two cylinders
+        // At rest the chassis pitches by a fraction of a degree: cos 0.5 deg = 0.99996.
+        for (const auto& c : model.lift().cylinders)
+            EXPECT_NEAR(c.force->read(eq.state).pressure_Pa, handPressure, 0.002 * handPressure) << height;
+        for (const auto& c : model.lift().chains)
+            EXPECT_NEAR(c.force->read(eq.state).tension_N, Wc / 2, 0.002 * Wc / 2) << height;
+        // The carriage where it was put: the start height less nothing but the chains' play.
+        const MobilizedBody& stage = model.matter().getMobilizedBody(model.lift().stage);
+        const MobilizedBody& carriage = model.matter().getMobilizedBody(model.lift().carriage);
+        const double lift = stage.getOneQ(eq.state, MobilizerQIndex(0)) + carriage.getOneQ(eq.state, MobilizerQIndex(0));
+        EXPECT_NEAR(lift, height, 2e-3) << height;
+    }
+}
+
+TEST(LiftingMast, TheHeldColumnRingsWithTheLiftedMassAsTheCylinderSeesIt) {
+    // Chassis held, chains stiff, no seal friction: the stage on two columns of k = A^2 beta / V
+    // each, the carriage riding twice as fast through the chains: m_eff = m_s + 4 m_c.
+    const double height = 0.8;
+    VehicleSpec v = liftingTraigo(true, true);
+    v.mast.lift.start_height_m = height;
+    const ForkliftModel model(v, ObstacleDefinition{});
+    State s = calcStaticEquilibrium(model).state;
+    model.system().realize(s, Stage::Velocity);
+    const double x = model.lift().cylinders[0].force->read(s).extension_m;
+    const MobilizedBody& stage = model.matter().getMobilizedBody(model.lift().stage);
+    const MobilizedBody& carriage = model.matter().getMobilizedBody(model.lift().carriage);
+    stage.setOneU(s, MobilizerUIndex(0), 1e-3);
+    carriage.setOneU(s, MobilizerUIndex(0), 1e-3);  // in the stage: 2e-3 m/s up the mast
+    RungeKuttaMersonIntegrator integ(model.system());
+    integ.setAccuracy(1e-8);
+    TimeStepper stepper(model.system(), integ);
+    stepper.initialize(s);
+    std::vector<double> crossings;
+    double previous = 1e-3, tPrevious = 0;
+    for (double t = 2e-4; t <= 0.5; t += 2e-4) {
+        stepper.stepTo(t);
+        const double u = stage.getOneU(integ.getState(), MobilizerUIndex(0));
+        if (previous < 0 && u >= 0) crossings.push_back(tPrevious + (t - tPrevious) * (-previous) / (u - previous));
+        previous = u;
+        tPrevious = t;
+    }
+    ASSERT_GE(crossings.size(), 4u);
+    const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+    const HydraulicCylinderSpec& c = v.mast.lift.cylinder;
+    const double A = c.piston_area_m2, V = c.dead_volume_m3 + A * x;
+    const double mEff = boxMass(v, {"inner_mast"}) + 4 * boxMass(v, {"carriage", "forks"});
+    const double hand_hz = std::sqrt(2 * A * A * c.bulk_modulus_Pa / V / mEff) / (2 * Pi);
+    EXPECT_NEAR(1 / period, hand_hz, 0.01 * hand_hz);
+    // Near 11 Hz at 0.8 m: the figure the README quotes.
+    EXPECT_GT(hand_hz, 5.0);
+}
+
+TEST(EndStop, AHitAbsorbsTheKineticEnergyItTakesAway) {
+    // A 3 t slide without gravity, friction or hydraulics runs into its bottom stop at
+    // 0.3 m/s and rebounds: what the stop absorbed is the kinetic energy lost, and a stop
+    // without damping gives it all back.
+    for (double damping : {2e5, 0.0}) {
+        MultibodySystem system;
+        SimbodyMatterSubsystem matter(system);
+        GeneralForceSubsystem forces(system);
+        MobilizedBody::Slider slide(matter.Ground(), Transform(), Body::Rigid(SimTK::MassProperties(3000, Vec3(0), UnitInertia(1))),
+                                    Transform());
+        EndStopSpec law{5e7, 1.0, damping, 2e-3};
+        auto* stop = new EndStop(forces, slide, -0.005, 1.0, law);
+        Force::Custom(forces, stop);
+        system.realizeTopology();
+        State s = system.getDefaultState();
+        slide.setOneU(s, MobilizerUIndex(0), -0.3);
+        RungeKuttaMersonIntegrator integ(system);
+        integ.setAccuracy(1e-9);
+        TimeStepper stepper(system, integ);
+        stepper.initialize(s);
+        stepper.stepTo(0.2);  // 17 ms to the stop, a hit of 2 pi sqrt(m / k) / 2 = 24 ms
+        const State& after = integ.getState();
+        system.realize(after, Stage::Velocity);
+        const double vOut = slide.getOneU(after, MobilizerUIndex(0));
+        EXPECT_GT(vOut, 0.0) << "rebounds";
+        EXPECT_EQ(stop->read(after).force_N, 0.0) << "left the stop";
+        const double lost = 0.5 * 3000 * (0.3 * 0.3 - vOut * vOut);
+        if (damping > 0) {
+            EXPECT_GT(lost, 0.2 * 0.5 * 3000 * 0.09);
+            EXPECT_NEAR(stop->read(after).absorbed_J, lost, 0.01 * lost);
+        } else {
+            EXPECT_NEAR(vOut, 0.3, 1e-5);
+            EXPECT_NEAR(stop->read(after).absorbed_J, 0.0, 1e-6);
+        }
+    }
+}
+
+TEST(LiftCycle, TheCarriageRisesTwiceAsFastAsTheStageAtTheValvesFlowAndTheChainsStayTaut) {
+    const TestDefinition test = readTestDefinition(kData + "/tests/traigo80-lift-cycle-2t");
+    const VehicleSpec vehicle = readVehicleSpec(kVehicle);
+    const LiftCycleOutcome o = simulateLiftCycle(vehicle, test);
+    const LiftCycleFeatures& f = o.features;
+    EXPECT_NEAR(f.chainRatio, 2.0, 0.01);
+    EXPECT_NEAR(f.startPressure_Pa, f.staticPressureHand_Pa, 0.002 * f.staticPressureHand_Pa);
+    // Lifting steadily at full command: A p = the static push + c v_s, and the stage's speed
+    // v_s = Q_max sqrt((p_s - p) / dp_N) / A; solved by fixed-point iteration. The carriage
+    // rises at 2 v_s.
+    const HydraulicCylinderSpec& c = vehicle.mast.lift.cylinder;
+    const double A = c.piston_area_m2;
+    const double g = vehicle.gravity_mps2;
+    const double push = ((boxMass(vehicle, {"inner_mast"}) + 2 * (boxMass(vehicle, {"carriage", "forks"}) + 2000)) * g) / 2;
+    double v = 0;
+    for (int i = 0; i < 50; ++i) v = calcValveFlow(c, 1.0, (push + c.seal_damping_N_s_per_m * v) / A) / A;
+    const TimeHistory& h = o.run.loads;
+    const std::vector<double>& lift = h.get("carriage_lift_m").values;
+    const std::size_t k1 = 3000, k2 = 4000;  // 3 to 4 s: the valve fully open since 1 s
+    const double carriageSpeed = (lift[k2] - lift[k1]) / (h.time_s[k2] - h.time_s[k1]);
+    EXPECT_NEAR(carriageSpeed, 2 * v, 0.01 * 2 * v);
+    // The chains never slacken: the load they hold swings by the lift's accelerations only.
+    const double Tstatic = (boxMass(vehicle, {"carriage", "forks"}) + 2000) * g / 2;
+    EXPECT_GT(f.minChainTension_N, 0.5 * Tstatic);
+    EXPECT_LT(f.maxChainTension_N, 1.5 * Tstatic);
+    // Lifted and lowered: the end height is the lift less the lowering.
+    EXPECT_GT(f.maxLift_m, 1.0);
+    EXPECT_LT(f.endLift_m, f.maxLift_m - 0.3);
+    EXPECT_EQ(f.peakStopForce_N, 0.0) << "no end reached";
+}
+
+TEST(LiftCycle, LoweringOntoTheEndStopTheStopTakesTheLoadAndAbsorbsTheHit) {
+    const TestDefinition test = readTestDefinition(kData + "/tests/traigo80-lowering-onto-stop-2t");
+    const LiftCycleOutcome o = simulateLiftCycle(readVehicleSpec(kVehicle), test);
+    const LiftCycleFeatures& f = o.features;
+    const TimeHistory& h = o.run.loads;
+    // After the hit the stage rests on its bottom stop: the stop carries the stage and both
+    // chain strands (the column is drained). The hit sets the truck rocking on its tyres, so
+    // the stop's load swings about that weight: its mean over the last 1.5 s.
+    const VehicleSpec v = readVehicleSpec(kVehicle);
+    const double g = v.gravity_mps2;
+    const double Wc = (boxMass(v, {"carriage", "forks"}) + 2000) * g, Ws = boxMass(v, {"inner_mast"}) * g;
+    const std::vector<double>& stop = h.get("stage_stop_F").values;
+    const std::size_t from = stop.size() - 1500;
+    double mean = 0;
+    for (std::size_t k = from; k < stop.size(); ++k) mean += stop[k] / 1500.0;
+    EXPECT_NEAR(mean, Ws + 2 * Wc, 0.03 * (Ws + 2 * Wc));
+    EXPECT_LT(h.get("lift_L_p").values.back(), 0.05 * f.staticPressureHand_Pa);
+    EXPECT_GT(f.peakStopForce_N, Ws + 2 * Wc) << "the hit exceeds the static load";
+    EXPECT_GT(f.stopsAbsorbed_J, 0.0);
+    EXPECT_GT(f.minChainTension_N, 0.0) << "the chains stay taut through the hit";
+}
