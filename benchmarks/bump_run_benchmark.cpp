@@ -2,13 +2,15 @@
 // integrated: run-up or rolling start, approach and record) and wall seconds per run, as
 // medians of N runs, and the pk1 difference to a tight-tolerance reference run (accuracy
 // 1e-6, maximum step 0.25 ms). Given a braking test.json, one braking run the same way,
-// with its stopping distance and mean deceleration against the tight run.
+// with its stopping distance and mean deceleration against the tight run; given a lift cycle,
+// one lift cycle, with its highest lift and peak chain tension against the tight run.
 //
 //   ./build/benchmarks/bump_run_benchmark [vehicle.json] [test folder] [runs] [--no-reference]
 //
 // --no-reference skips the tight run (for profiling the timed runs alone, e.g. under
 // valgrind --tool=callgrind with runs = 1).
 #include "measurement/braking_simulation.h"
+#include "measurement/lift_cycle_simulation.h"
 #include "measurement/simulation.h"
 #include "common/stopwatch.h"
 
@@ -64,6 +66,29 @@ int benchmarkBraking(const forkbench::VehicleSpec& vehicle, const forkbench::Tes
     return 0;
 }
 
+/// A lift cycle: the same timing, and the highest lift and the chains' peak tension against
+/// the tight-tolerance run.
+int benchmarkLiftCycle(const forkbench::VehicleSpec& vehicle, const forkbench::TestDefinition& test, int runs,
+                       bool withReference) {
+    using namespace forkbench;
+    LiftCycleOutcome last;
+    const Timing t = timeRuns(runs, [&] { return simulateLiftCycle(vehicle, test); }, last);
+    std::printf("median %.3f s wall per run, %.3f s wall per simulated second (lift cycle)\n", t.wallPerRun_s,
+                t.wallPerSimulated);
+    if (!withReference) return 0;
+    VehicleSpec tight = vehicle;
+    tight.solver.accuracy = 1e-6;
+    tight.solver.max_step_s = 2.5e-4;
+    const LiftCycleOutcome reference = simulateLiftCycle(tight, test);
+    const LiftCycleFeatures &f = last.features, &r = reference.features;
+    std::printf("max lift %.4f vs reference %.4f m (%+.3f %%); peak chain tension %.1f vs %.1f N (%+.3f %%); "
+                "peak end-stop force %.0f vs %.0f N\n",
+                f.maxLift_m, r.maxLift_m, 100.0 * (f.maxLift_m - r.maxLift_m) / r.maxLift_m, f.maxChainTension_N,
+                r.maxChainTension_N, 100.0 * (f.maxChainTension_N - r.maxChainTension_N) / r.maxChainTension_N,
+                f.peakStopForce_N, r.peakStopForce_N);
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,6 +100,7 @@ int main(int argc, char** argv) {
     const VehicleSpec vehicle = readVehicleSpec(vehicleFile);
     const TestDefinition test = readTestDefinition(testDir);
     if (test.kind == TestKind::Braking) return benchmarkBraking(vehicle, test, runs, withReference);
+    if (test.kind == TestKind::LiftCycle) return benchmarkLiftCycle(vehicle, test, runs, withReference);
     SimulationOptions options;
     options.computeModes = false;  // the dynamic run alone
 
