@@ -8,6 +8,7 @@
 #include "bench/mast_lift_spec.h"
 #include "bench/payload.h"
 #include "bench/static_equilibrium.h"
+#include "common/errors.h"
 #include "common/json_input.h"
 #include "common/test_definition.h"
 #include "measurement/lift_cycle_simulation.h"
@@ -15,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 using namespace forkbench;
 using namespace SimTK;
@@ -220,4 +222,58 @@ TEST(LiftCycle, LoweringOntoTheEndStopTheStopTakesTheLoadAndAbsorbsTheHit) {
     EXPECT_GT(f.peakStopForce_N, Ws + 2 * Wc) << "the hit exceeds the static load";
     EXPECT_GT(f.stopsAbsorbed_J, 0.0);
     EXPECT_GT(f.minChainTension_N, 0.0) << "the chains stay taut through the hit";
+}
+
+namespace {
+
+/// The InputError message of reading the Traigo 80's file with one edit of its lift.
+std::string liftError(const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json doc = readJsonFile(kVehicle);
+    edit(doc["mast"]["lift"]);
+    try {
+        readVehicleSpecText(doc.dump(), kVehicle);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+}  // namespace
+
+TEST(LiftingMastFile, BadLiftDataNameTheFieldAndTheRange) {
+    std::string msg = liftError([](nlohmann::json& l) { l["lift_cylinder"]["stroke_m"] = 1.2; });
+    EXPECT_NE(msg.find("mast.lift.lift_cylinders[0] \"lift_L\""), std::string::npos) << msg;
+    EXPECT_NE(msg.find("outside its stroke"), std::string::npos) << msg;
+    msg = liftError([](nlohmann::json& l) { l["lift_cylinders"][1]["rod_point_m"] = {0.6, -0.45, 2.7}; });
+    EXPECT_NE(msg.find("along the mast's axis"), std::string::npos) << msg;
+    msg = liftError([](nlohmann::json& l) { l["stage"] = "carriage"; });
+    EXPECT_NE(msg.find("mast.lift.stage"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("expected on \"mast\""), std::string::npos) << msg;
+    msg = liftError([](nlohmann::json& l) { l["stage_travel_m"] = {0.1, 1.6}; });
+    EXPECT_NE(msg.find("mast.lift.stage_travel_m"), std::string::npos) << msg;
+    msg = liftError([](nlohmann::json& l) { l["chains"][0]["sheave_m"] = {0.6, 0.3, 0.5}; });
+    EXPECT_NE(msg.find("mast.lift.chains[0] \"chain_L\""), std::string::npos) << msg;
+    msg = liftError([](nlohmann::json& l) { l["stage_rollers"][0]["on"] = "chassis"; });
+    EXPECT_NE(msg.find("mast.lift.stage_rollers"), std::string::npos) << msg;
+    msg = liftError([](nlohmann::json& l) { l["chain"]["axial_stiffness_N"] = -1; });
+    EXPECT_NE(msg.find("mast.lift.chain.axial_stiffness_N"), std::string::npos) << msg;
+}
+
+TEST(LiftingMastFile, ATestsLiftMustFitTheVehicle) {
+    TestDefinition test = readTestDefinition(kData + "/tests/traigo80-lift-cycle-2t");
+    test.lift.start_height_m = 3.5;  // beyond 2 x 1.65 m
+    try {
+        withTestLift(readVehicleSpec(kVehicle), test, 2.6);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("lift.start_height_m"), std::string::npos) << e.what();
+    }
+    // A raised start on a fixed lift (a bump test) is refused, not ignored.
+    TestDefinition bump = readTestDefinition(kData + "/tests/traigo80-bump-11kmh");
+    bump.lift.start_height_m = 1.0;
+    EXPECT_THROW(withTestLift(readVehicleSpec(kVehicle), bump, 2.6), InputError);
+    // A vehicle without a lift cannot run a lift cycle.
+    nlohmann::json doc = readJsonFile(kVehicle);
+    doc["mast"].erase("lift");
+    EXPECT_THROW(withTestLift(readVehicleSpecText(doc.dump(), kVehicle), test, 2.6), InputError);
 }

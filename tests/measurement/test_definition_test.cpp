@@ -327,6 +327,31 @@ TEST(TestKinds, BrakingFieldsOutOfRangeNameTheField) {
     EXPECT_NE(msg.find("braking"), std::string::npos) << msg;
 }
 
+TEST(TestKinds, ALiftCycleReadsItsValveStandsStillAndRejectsTheOthersFields) {
+    // kValidJson as a lift cycle: no obstacle, impact time or speed; a lift with its valve.
+    std::string lift = replaced(kValidJson, R"("front_impact_time_s": 0.75,)",
+                                R"("kind": "lift_cycle", "lift": {"start_height_m": 0.5, "valve": {"time_s": [0.5, 1.0], "command": [0, -1]}},)");
+    const auto a = lift.find(R"("obstacle")"), b = lift.find(R"("kind")");
+    lift.erase(a, b - a);
+    lift = replaced(lift, R"("speed_kmh": 11.0,)", "");
+    const TestDefinition t = readTestDefinition(writeTestFolder("kind_lift", lift));
+    EXPECT_EQ(t.kind, TestKind::LiftCycle);
+    EXPECT_DOUBLE_EQ(t.lift.start_height_m, 0.5);
+    EXPECT_EQ(t.lift.valve_command, (std::vector<double>{0, -1}));
+    std::string msg = readError(writeTestFolder("lift_speed", replaced(lift, R"("kind")", R"("speed_kmh": 11.0, "kind")")));
+    EXPECT_NE(msg.find("speed_kmh"), std::string::npos) << msg;
+    msg = readError(writeTestFolder("lift_command", replaced(lift, "[0, -1]", "[0, -1.5]")));
+    EXPECT_NE(msg.find("lift.valve.command[1]"), std::string::npos) << msg;
+    msg = readError(writeTestFolder("lift_times", replaced(lift, "[0.5, 1.0]", "[1.0, 0.5]")));
+    EXPECT_NE(msg.find("lift.valve.time_s[1]"), std::string::npos) << msg;
+    msg = readError(writeTestFolder("lift_count", replaced(lift, "[0, -1]", "[0]")));
+    EXPECT_NE(msg.find("lift.valve.command"), std::string::npos) << msg;
+    // A bump test may give a start height, never a valve.
+    msg = readError(writeTestFolder("bump_valve", replaced(kValidJson, R"("runs": 15)",
+                                                            R"("runs": 15, "lift": {"valve": {"time_s": [0], "command": [0]}})")));
+    EXPECT_NE(msg.find("lift.valve"), std::string::npos) << msg;
+}
+
 TEST(TestKinds, APayloadNeedsAPhysicalInertia) {
     const std::string good = R"("runs": 15, "payload": {"mass_kg": 1000, "com_m": [1.3, 0, 1.5], "inertia_kgm2": [100, 120, 90]})";
     const TestDefinition t = readTestDefinition(writeTestFolder("payload_ok", replaced(kValidJson, R"("runs": 15)", good)));
