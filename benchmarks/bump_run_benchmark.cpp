@@ -43,6 +43,13 @@ Timing timeRuns(int runs, const Simulate& simulate, Outcome& last) {
     return {walls[walls.size() / 2], ratios[ratios.size() / 2]};
 }
 
+/// The vehicle at the tight tolerance of the reference runs.
+forkbench::VehicleSpec tightTolerance(forkbench::VehicleSpec vehicle) {
+    vehicle.solver.accuracy = 1e-6;
+    vehicle.solver.max_step_s = 2.5e-4;
+    return vehicle;
+}
+
 /// A braking test.json: the same timing, and the stopping distance and mean deceleration
 /// against the tight-tolerance run.
 int benchmarkBraking(const forkbench::VehicleSpec& vehicle, const forkbench::TestDefinition& test, int runs,
@@ -53,10 +60,7 @@ int benchmarkBraking(const forkbench::VehicleSpec& vehicle, const forkbench::Tes
     std::printf("median %.3f s wall per run, %.3f s wall per simulated second (braking test)\n", t.wallPerRun_s,
                 t.wallPerSimulated);
     if (!withReference) return 0;
-    VehicleSpec tight = vehicle;
-    tight.solver.accuracy = 1e-6;
-    tight.solver.max_step_s = 2.5e-4;
-    const BrakingOutcome reference = simulateBrakingTest(tight, test);
+    const BrakingOutcome reference = simulateBrakingTest(tightTolerance(vehicle), test);
     const BrakingFeatures &f = last.features, &r = reference.features;
     std::printf("stopping distance %.4f vs reference %.4f m (%+.3f %%); mean deceleration %.4f vs %.4f m/s^2 (%+.3f %%)\n",
                 f.stoppingDistance_m, r.stoppingDistance_m,
@@ -76,10 +80,7 @@ int benchmarkLiftCycle(const forkbench::VehicleSpec& vehicle, const forkbench::T
     std::printf("median %.3f s wall per run, %.3f s wall per simulated second (lift cycle)\n", t.wallPerRun_s,
                 t.wallPerSimulated);
     if (!withReference) return 0;
-    VehicleSpec tight = vehicle;
-    tight.solver.accuracy = 1e-6;
-    tight.solver.max_step_s = 2.5e-4;
-    const LiftCycleOutcome reference = simulateLiftCycle(tight, test);
+    const LiftCycleOutcome reference = simulateLiftCycle(tightTolerance(vehicle), test);
     const LiftCycleFeatures &f = last.features, &r = reference.features;
     std::printf("max lift %.4f vs reference %.4f m (%+.3f %%); peak chain tension %.1f vs %.1f N (%+.3f %%); "
                 "peak end-stop force %.0f vs %.0f N\n",
@@ -115,10 +116,7 @@ int main(int argc, char** argv) {
                     median, last.pk1.value_mps2, last.pk2.value_mps2);
         return 0;
     }
-    VehicleSpec tight = vehicle;
-    tight.solver.accuracy = 1e-6;
-    tight.solver.max_step_s = 2.5e-4;
-    const SimulationOutcome reference = simulateBumpTest(tight, test, options);
+    const SimulationOutcome reference = simulateBumpTest(tightTolerance(vehicle), test, options);
     const double pk1Error = 100.0 * (last.pk1.value_mps2 - reference.pk1.value_mps2) / reference.pk1.value_mps2;
     std::printf("median %.3f s wall per simulated second (goal 0.1); pk1 %.4f vs reference %.4f m/s^2 "
                 "(%+.3f %%, target within 1 %%); pk2 %.4f vs %.4f (%+.3f %%)\n",

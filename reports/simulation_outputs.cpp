@@ -76,11 +76,19 @@ json makeSimulationSummary(const VehicleSpec& vehicle, const TestDefinition& tes
     return summary;
 }
 
+namespace {
+/// What the summaries of the braking and lift runs open with: names, kind, statics, payload.
+json startRunSummary(const VehicleSpec& vehicle, const TestDefinition& test, const std::vector<StationStatics>& statics) {
+    json summary = {{"vehicle", vehicle.name}, {"test", test.name}, {"kind", toString(test.kind)}};
+    addStatics(summary, vehicle, test, statics);
+    summary["payload_kg"] = test.payload.mass_kg;
+    return summary;
+}
+}  // namespace
+
 json makeBrakingSummary(const VehicleSpec& vehicle, const TestDefinition& test, const BrakingOutcome& o) {
     const BrakingFeatures& f = o.features;
-    json summary = {{"vehicle", vehicle.name}, {"test", test.name}, {"kind", toString(test.kind)}};
-    addStatics(summary, vehicle, test, o.run.statics);
-    summary["payload_kg"] = test.payload.mass_kg;
+    json summary = startRunSummary(vehicle, test, o.run.statics);
     summary["rolling_radius_m"] = o.run.rollingRadius_m;
     summary["braking"] = {{"start_s", test.braking.start_s},
                           {"demand", test.braking.demand},
@@ -91,16 +99,13 @@ json makeBrakingSummary(const VehicleSpec& vehicle, const TestDefinition& test, 
                           {"peak_deceleration_mps2", f.peakDeceleration_mps2},
                           {"peak_hub_Fx_N", f.peakHubFx_N},
                           {"peak_hub_Fz_N", f.peakHubFz_N}};
-    summary["record_start_sim_s"] = o.run.recordStart_s;
-    summary["sim_time_s"] = o.run.simulatedTime_s;
+    summary.update(json{{"record_start_sim_s", o.run.recordStart_s}, {"sim_time_s", o.run.simulatedTime_s}});
     return summary;
 }
 
 json makeLiftCycleSummary(const VehicleSpec& vehicle, const TestDefinition& test, const LiftCycleOutcome& o) {
     const LiftCycleFeatures& f = o.features;
-    json summary = {{"vehicle", vehicle.name}, {"test", test.name}, {"kind", toString(test.kind)}};
-    addStatics(summary, vehicle, test, o.run.statics);
-    summary["payload_kg"] = test.payload.mass_kg;
+    json summary = startRunSummary(vehicle, test, o.run.statics);
     summary["lift"] = {{"start_lift_m", f.startLift_m},
                        {"end_lift_m", f.endLift_m},
                        {"max_lift_m", f.maxLift_m},
@@ -115,8 +120,7 @@ json makeLiftCycleSummary(const VehicleSpec& vehicle, const TestDefinition& test
                        {"peak_stop_force_N", f.peakStopForce_N},
                        {"stops_absorbed_J", f.stopsAbsorbed_J},
                        {"peak_hub_Fz_N", f.peakHubFz_N}};
-    summary["record_start_sim_s"] = o.run.recordStart_s;
-    summary["sim_time_s"] = o.run.simulatedTime_s;
+    summary.update(json{{"record_start_sim_s", o.run.recordStart_s}, {"sim_time_s", o.run.simulatedTime_s}});
     return summary;
 }
 
