@@ -17,7 +17,15 @@ struct Candidate {
     Mode mode;
     double score[3] = {0, 0, 0};  ///< bounce, pitch, roll pattern strength
     double mastShare = 0;         ///< the mast tilt's share of the kinetic energy
+    double liftShare = 0;         ///< the lift slides' share
 };
+
+/// The slides' kinetic-energy share at unit modal mass: y_l^H M_l y_l over their block.
+double calcLiftShare(const LinearisedModel& lin, const Eigen::VectorXcd& y) {
+    const cd s = y[lin.liftOutput], c = y[lin.liftOutput + 1];
+    const double* M = lin.liftMass;
+    return (std::conj(s) * (M[0] * s + M[1] * c) + std::conj(c) * (M[2] * s + M[3] * c)).real();
+}
 
 /// Rigid plane z = h + theta_x y - theta_y x through the hub displacements (least squares).
 Eigen::Vector3d fitHubPlane(const LinearisedModel& lin, const Eigen::VectorXcd& y) {
@@ -81,7 +89,7 @@ std::vector<Mode> calcModes(const LinearisedModel& lin, double maxFrequency_hz) 
         const cd l = lambda[k];
         if (l.imag() <= 1e-9 * std::abs(l)) continue;  // keep one of each oscillating pair
         const double fd = l.imag() / (2 * M_PI);
-        if (fd >= maxFrequency_hz && lin.mastTiltOutput < 0) continue;
+        if (fd >= maxFrequency_hz && lin.mastTiltOutput < 0 && lin.liftOutput < 0) continue;
         Eigen::VectorXcd x = vectors.col(k);
         // Unit modal mass from the velocity part: u = lambda q, T = u^H M u / |lambda|^2.
         const Eigen::VectorXcd u = x.tail(nv);
@@ -101,6 +109,7 @@ std::vector<Mode> calcModes(const LinearisedModel& lin, double maxFrequency_hz) 
         c.mode.label = "other";
         if (fd < maxFrequency_hz) scoreShape(lin, y, c);
         if (lin.mastTiltOutput >= 0) c.mastShare = lin.mastTiltInertia * std::norm(y[lin.mastTiltOutput]);
+        if (lin.liftOutput >= 0) c.liftShare = calcLiftShare(lin, y);
         const double scale = std::abs(y[big]) > 0 ? 1.0 / std::abs(y[big]) : 1.0;
         for (int i = 0; i < nOut; ++i) c.mode.shape[lin.outputNames[i]] = y[i].real() * scale;
         candidates.push_back(c);
@@ -131,6 +140,13 @@ std::vector<Mode> calcModes(const LinearisedModel& lin, double maxFrequency_hz) 
     for (auto& c : candidates)
         if (c.mode.label == "other" && c.mastShare >= 0.5 && (!mast || c.mastShare > mast->mastShare)) mast = &c;
     if (mast) mast->mode.label = "mast_tilt";
+    // The lift's bounce on its columns: the lowest unlabelled mode the slides dominate (above
+    // it the chains' own mode, stage against carriage, is theirs too).
+    Candidate* lift = nullptr;
+    for (auto& c : candidates)
+        if (c.mode.label == "other" && c.liftShare >= 0.5 && (!lift || c.mode.frequency_hz < lift->mode.frequency_hz))
+            lift = &c;
+    if (lift) lift->mode.label = "mast_lift";
 
     std::vector<Mode> modes;
     for (const auto& c : candidates)

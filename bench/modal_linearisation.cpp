@@ -27,6 +27,9 @@ std::vector<double> calcOutputs(const ForkliftModel& model, const State& s, cons
     y.push_back(angles[0]);
     y.push_back(angles[1]);
     if (!model.cylinders().empty()) y.push_back(model.body(model.spec().mast.body).getOneQ(s, 0));
+    if (model.lift().runs)
+        for (MobilizedBodyIndex slide : {model.lift().stage, model.lift().carriage})
+            y.push_back(model.matter().getMobilizedBody(slide).getOneQ(s, MobilizerQIndex(0)));
     return y;
 }
 
@@ -70,6 +73,11 @@ LinearisedModel linearise(const ForkliftModel& model, const State& equilibrium) 
         lin.mastTiltOutput = static_cast<int>(lin.outputNames.size());
         lin.outputNames.push_back("mast_tilt");
     }
+    if (model.lift().runs) {
+        lin.liftOutput = static_cast<int>(lin.outputNames.size());
+        lin.outputNames.push_back("lift_stage");
+        lin.outputNames.push_back("lift_carriage");
+    }
     const int nOut = static_cast<int>(lin.outputNames.size());
 
     const int n = lin.size;
@@ -110,6 +118,12 @@ LinearisedModel linearise(const ForkliftModel& model, const State& equilibrium) 
     if (lin.mastTiltOutput >= 0) {
         const int u = model.body(model.spec().mast.body).getFirstUIndex(s);
         lin.mastTiltInertia = M(u, u);  // the pin's mobility: the carried subtree about the axis
+    }
+    if (lin.liftOutput >= 0) {
+        const int us = model.matter().getMobilizedBody(model.lift().stage).getFirstUIndex(s);
+        const int uc = model.matter().getMobilizedBody(model.lift().carriage).getFirstUIndex(s);
+        const double block[4] = {M(us, us), M(us, uc), M(uc, us), M(uc, uc)};
+        std::copy(block, block + 4, lin.liftMass);
     }
     return lin;
 }

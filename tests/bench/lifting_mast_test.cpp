@@ -6,6 +6,7 @@
 #include "bench/forklift_model.h"
 #include "bench/interface_loads.h"
 #include "bench/mast_lift_spec.h"
+#include "bench/modal_analysis.h"
 #include "bench/payload.h"
 #include "bench/static_equilibrium.h"
 #include "common/errors.h"
@@ -132,6 +133,14 @@ TEST(LiftingMast, TheHeldColumnRingsWithTheLiftedMassAsTheCylinderSeesIt) {
     EXPECT_NEAR(1 / period, hand_hz, 0.01 * hand_hz);
     // Near 11 Hz at 0.8 m: the figure the README quotes.
     EXPECT_GT(hand_hz, 5.0);
+    // The mode table labels it (the seals' friction off, the chains' damping light).
+    int found = 0;
+    for (const Mode& m : calcModes(linearise(model, calcStaticEquilibrium(model).state))) {
+        if (m.label != "mast_lift") continue;
+        ++found;
+        EXPECT_NEAR(m.undamped_hz, hand_hz, 0.01 * hand_hz);
+    }
+    EXPECT_EQ(found, 1);
 }
 
 TEST(EndStop, AHitAbsorbsTheKineticEnergyItTakesAway) {
