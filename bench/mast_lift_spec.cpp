@@ -202,26 +202,21 @@ VehicleSpec withLiftSlides(VehicleSpec spec) {
 VehicleSpec withTestLift(const VehicleSpec& vehicle, const TestDefinition& test, double recordStart_s) {
     VehicleSpec spec = vehicle;
     MastLiftSpec& l = spec.mast.lift;
+    if (!test.lift.given) return spec;
     const std::string where = test.folder + "/test.json: lift";
-    if (test.kind == TestKind::LiftCycle) {
-        if (!l.present)
-            throw InputError(spec.file + ": mast.lift: a lift cycle needs the mast's lift (a \"lift\" section in \"mast\")");
-        l.model = LiftModel::Duplex;
-        l.valve.time_s.clear();
-        for (double t : test.lift.valve_time_s) l.valve.time_s.push_back(t + recordStart_s);
-        l.valve.command = test.lift.valve_command;
-    }
-    if (test.lift.start_height_m > 0) {
-        if (!l.runs())
-            throw InputError(where + ".start_height_m: the vehicle's lift does not run (" + spec.file +
-                             ": mast.lift.model \"fixed\" or no lift): give the load's height in the payload instead");
-        // The carriage rises with the stage and in it, each by half.
-        const double stageLimit = l.stage_travel_m, carriageLimit = l.carriage_travel_m;
-        if (test.lift.start_height_m / 2 > std::min(stageLimit, carriageLimit))
-            throw InputError(where + ".start_height_m: value " + formatNumber(test.lift.start_height_m) +
-                             " m is beyond the lift's reach " + formatNumber(2 * std::min(stageLimit, carriageLimit)) +
-                             " m (" + spec.file + ": mast.lift travels)");
-    }
+    if (!l.present)
+        throw InputError(where + ": the vehicle has no lift to run (" + spec.file +
+                         ": mast.lift: a \"lift\" section in \"mast\")");
+    l.model = LiftModel::Duplex;
+    l.valve = {};
+    for (double t : test.lift.valve_time_s) l.valve.time_s.push_back(t + recordStart_s);
+    l.valve.command = test.lift.valve_command;
+    // The carriage rises with the stage and in it, each by half.
+    const double reach = 2 * std::min(l.stage_travel_m, l.carriage_travel_m);
+    if (test.lift.start_height_m > reach)
+        throw InputError(where + ".start_height_m: value " + formatNumber(test.lift.start_height_m) +
+                         " m is beyond the lift's reach " + formatNumber(reach) + " m (" + spec.file +
+                         ": mast.lift travels)");
     l.start_height_m = test.lift.start_height_m;
     return spec;
 }

@@ -44,10 +44,10 @@ LiftSlides calcStartSlides(const VehicleSpec& spec);
 /// runs (MastLiftSpec::runs); unchanged otherwise. The model calls it.
 VehicleSpec withLiftSlides(VehicleSpec spec);
 
-/// `vehicle` set up for `test`: a lift cycle runs the lift (InputError naming the vehicle
-/// file when it describes none) on the test's valve command, shifted by `recordStart_s` (the
-/// simulation time of record time 0); any test's start height is applied where the lift runs
-/// (InputError when the test gives one the lift cannot take).
+/// `vehicle` set up for `test`: a test with a "lift" block (every lift cycle) runs the lift
+/// (InputError naming both files when the vehicle describes none) at the test's start height
+/// (InputError beyond the lift's reach) on its valve command, shifted by `recordStart_s` (the
+/// simulation time of record time 0; closed for the other kinds). Unchanged without one.
 VehicleSpec withTestLift(const VehicleSpec& vehicle, const TestDefinition& test, double recordStart_s);
 
 }  // namespace forkbench

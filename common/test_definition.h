@@ -46,8 +46,10 @@ struct BrakingDefinition {
 /// The lift of a "lift_cycle" test ("lift" in test.json): the carriage's lift above its design
 /// (lowered) position at the start, held there by the closed valve, and the lift valve's
 /// command in record time, linear between its points (+1 full lift, -1 full lowering, 0
-/// closed). Any test may give start_height_m for a vehicle whose lift runs.
+/// closed). A bump or braking test that gives a "lift" block runs the vehicle's lift too, its
+/// valve closed, the carriage at start_height_m.
 struct LiftDefinition {
+    bool given = false;         ///< test.json has a "lift" block
     double start_height_m = 0;
     std::vector<double> valve_time_s, valve_command;
 };

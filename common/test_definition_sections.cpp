@@ -104,6 +104,7 @@ BrakingDefinition readBraking(const JsonObject& root, double recordLength_s) {
 LiftDefinition readLift(const JsonObject& root, double recordLength_s, bool withValve) {
     const JsonObject o = root.getObject("lift");
     LiftDefinition l;
+    l.given = true;
     l.start_height_m = o.getNumber("start_height_m", 0.0, 0.0, 20.0);
     if (withValve) {
         const JsonObject v = o.getObject("valve");

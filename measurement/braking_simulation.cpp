@@ -1,5 +1,6 @@
 #include "measurement/braking_simulation.h"
 
+#include "bench/mast_lift_spec.h"
 #include "bench/payload.h"
 #include "common/errors.h"
 #include "common/stopwatch.h"
@@ -64,7 +65,7 @@ BrakingOutcome simulateBrakingTest(const VehicleSpec& vehicle, const TestDefinit
                                    const BrakingTestOptions& options) {
     requireTestKind(test, TestKind::Braking, "the braking simulation");
     const Stopwatch stopwatch;
-    const ForkliftModel model(withPayload(vehicle, test.payload, test.folder + "/test.json: payload"),
+    const ForkliftModel model(withTestLift(withPayload(vehicle, test.payload, test.folder + "/test.json: payload"), test, 0.0),
                               ObstacleDefinition{});
     BrakingOutcome out;
     out.run = runBrakingTest(model, test, options);

@@ -1,6 +1,7 @@
 #include "measurement/simulation.h"
 
 #include "bench/forklift_model.h"
+#include "bench/mast_lift_spec.h"
 #include "bench/payload.h"
 #include "measurement/obstacle_clearance.h"
 #include "bench/static_equilibrium.h"
@@ -25,7 +26,8 @@ SimulationOutcome simulateBumpTest(const VehicleSpec& vehicle, const TestDefinit
     const Stopwatch stopwatch;
     requireBumpTest(test, "the bump simulation");
     checkObstacleBelowTyreRadii(vehicle, test);
-    const ForkliftModel model(withPayload(vehicle, test.payload, test.folder + "/test.json: payload"), test.obstacle);
+    const ForkliftModel model(withTestLift(withPayload(vehicle, test.payload, test.folder + "/test.json: payload"), test, 0.0),
+                              test.obstacle);
     SimulationOutcome out;
     out.run = runBumpTest(model, test, options.bump);
     if (options.computeModes) {

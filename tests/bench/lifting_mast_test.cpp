@@ -12,10 +12,12 @@
 #include "common/errors.h"
 #include "common/json_input.h"
 #include "common/test_definition.h"
+#include "measurement/braking_simulation.h"
 #include "measurement/lift_cycle_simulation.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -277,12 +279,39 @@ TEST(LiftingMastFile, ATestsLiftMustFitTheVehicle) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("lift.start_height_m"), std::string::npos) << e.what();
     }
-    // A raised start on a fixed lift (a bump test) is refused, not ignored.
+    // A bump test without a lift block keeps the file's fixed lift; with one, the lift runs
+    // at its height, the valve closed.
     TestDefinition bump = readTestDefinition(kData + "/tests/traigo80-bump-11kmh");
+    EXPECT_FALSE(withTestLift(readVehicleSpec(kVehicle), bump, 2.6).mast.lift.runs());
+    bump.lift.given = true;
     bump.lift.start_height_m = 1.0;
-    EXPECT_THROW(withTestLift(readVehicleSpec(kVehicle), bump, 2.6), InputError);
+    const VehicleSpec raised = withTestLift(readVehicleSpec(kVehicle), bump, 2.6);
+    EXPECT_TRUE(raised.mast.lift.runs());
+    EXPECT_DOUBLE_EQ(raised.mast.lift.start_height_m, 1.0);
+    EXPECT_TRUE(raised.mast.lift.valve.time_s.empty());
     // A vehicle without a lift cannot run a lift cycle.
     nlohmann::json doc = readJsonFile(kVehicle);
     doc["mast"].erase("lift");
     EXPECT_THROW(withTestLift(readVehicleSpecText(doc.dump(), kVehicle), test, 2.6), InputError);
+}
+
+TEST(LiftCycle, BrakingWithTheLoadRaisedOnTheLiftStopsAsTheWeldedLoadAndSwingsOnTheColumns) {
+    // The same truck, load and brakes: the mechanism moves the load by millimetres, so the
+    // stop is the welded load's within 1 %; at rest the columns hold 4 t by the hand statics,
+    // and braking swings their pressure about it (the load pitches forward on the chains).
+    const VehicleSpec vehicle = readVehicleSpec(kVehicle);
+    const BrakingOutcome lift =
+        simulateBrakingTest(vehicle, readTestDefinition(kData + "/tests/traigo80-braking-16kmh-lift-raised"));
+    const BrakingOutcome welded =
+        simulateBrakingTest(vehicle, readTestDefinition(kData + "/tests/traigo80-braking-16kmh-raised-load"));
+    EXPECT_NEAR(lift.features.stoppingDistance_m, welded.features.stoppingDistance_m,
+                0.01 * welded.features.stoppingDistance_m);
+    const double g = vehicle.gravity_mps2;
+    const double push = (boxMass(vehicle, {"inner_mast"}) + 2 * (boxMass(vehicle, {"carriage", "forks"}) + 4000)) * g / 2;
+    const std::vector<double>& p = lift.run.loads.get("lift_L_p").values;
+    EXPECT_NEAR(p.front(), push / pistonArea(vehicle), 0.002 * push / pistonArea(vehicle));
+    const auto [lo, hi] = std::minmax_element(p.begin(), p.end());
+    EXPECT_LT(*lo, 0.95 * p.front());
+    EXPECT_GT(*hi, 1.05 * p.front());
+    EXPECT_NEAR(lift.run.loads.get("carriage_lift_m").values.front(), 1.36, 2e-3);
 }
