@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 namespace forkbench {
@@ -22,6 +23,22 @@ std::string lawName(ContactTermLaw law) {
     case ContactTermLaw::TmeasyLongitudinal: return "tmeasy";
     }
     return "";
+}
+
+/// A friction law's terms: the friction law the contact must use for them, and what they are
+/// called in messages; none for the normal laws' terms.
+struct FrictionTermLaw {
+    FrictionLaw law;
+    const char* terms;
+};
+std::optional<FrictionTermLaw> findFrictionTermLaw(ContactTermLaw law) {
+    switch (law) {
+    case ContactTermLaw::Lugre: return FrictionTermLaw{FrictionLaw::Lugre, "LuGre"};
+    case ContactTermLaw::TmeasyLongitudinal: return FrictionTermLaw{FrictionLaw::Tmeasy, "TMeasy tread"};
+    case ContactTermLaw::Impact:
+    case ContactTermLaw::Tmeasy: return std::nullopt;
+    }
+    return std::nullopt;
 }
 
 /// The table rows of a parameter name (parseParameterName has checked that they exist); a
@@ -49,16 +66,13 @@ void resolveTerm(BoundParameter& b, const VehicleSpec& v, const std::string& whe
     else
         b.contact = findTerm(kContactTerms, n.term);
     b.unit = b.contact->unit;
-    if (b.contact->law == ContactTermLaw::Lugre && law.friction_law != FrictionLaw::Lugre)
-        throw InputError(where + ": " + b.name + ": this contact uses the " + toString(law.friction_law) +
-                         " friction law, not lugre (in " + v.file + "); its LuGre terms " +
-                         contactTermNames(ContactTermLaw::Lugre) + " need \"friction_law\": \"lugre\"");
-    if (b.contact->law == ContactTermLaw::TmeasyLongitudinal && law.friction_law != FrictionLaw::Tmeasy)
-        throw InputError(where + ": " + b.name + ": this contact uses the " + toString(law.friction_law) +
-                         " friction law, not tmeasy (in " + v.file + "); its TMeasy tread terms " +
-                         contactTermNames(ContactTermLaw::TmeasyLongitudinal) + " need \"friction_law\": \"tmeasy\"");
-    const bool frictionTerm = b.contact->law == ContactTermLaw::Lugre || b.contact->law == ContactTermLaw::TmeasyLongitudinal;
-    if (!frictionTerm && b.contact->law != normal)
+    if (const std::optional<FrictionTermLaw> friction = findFrictionTermLaw(b.contact->law)) {
+        if (law.friction_law != friction->law)
+            throw InputError(where + ": " + b.name + ": this contact uses the " + toString(law.friction_law) +
+                             " friction law, not " + toString(friction->law) + " (in " + v.file + "); its " +
+                             friction->terms + " terms " + contactTermNames(b.contact->law) + " need \"friction_law\": \"" +
+                             toString(friction->law) + "\"");
+    } else if (b.contact->law != normal)
         throw InputError(where + ": " + b.name + ": this contact uses the " + lawName(normal) +
                          " normal law (terms " + contactTermNames(normal) + ", or stiffness|damping) in " + v.file);
 }
