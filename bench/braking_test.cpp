@@ -5,7 +5,6 @@
 #include "common/errors.h"
 
 #include <cmath>
-#include <sstream>
 
 namespace forkbench {
 
@@ -21,12 +20,7 @@ void checkBrakingSetup(const ForkliftModel& model, const BrakingTestOptions& opt
     if (!model.driveTorque())
         throw InputError(spec.file + ": drive.control: a braking test needs \"speed_controller\" (a prescribed spin "
                                      "cannot be braked)");
-    if (spec.drive.settle_s < options.padding_s) {
-        std::ostringstream msg;
-        msg << spec.file << ": drive.settle_s: value " << spec.drive.settle_s << " s is shorter than the "
-            << options.padding_s << " s simulated before a braking record (expected at least that)";
-        throw InputError(msg.str());
-    }
+    requireSettleCoversPadding(spec, options.padding_s, "a braking record");
 }
 
 }  // namespace

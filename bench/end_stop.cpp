@@ -10,7 +10,12 @@ using namespace SimTK;
 
 EndStop::EndStop(const GeneralForceSubsystem& forces, const MobilizedBody& slide, double bottom_m, double top_m,
                  EndStopSpec law)
-    : subsystem_(forces.getMySubsystemIndex()), slide_(slide), bottom_(bottom_m), top_(top_m), law_(law) {}
+    : subsystem_(forces.getMySubsystemIndex()), slide_(slide), bottom_(bottom_m), top_(top_m), law_(law) {
+    buffer_.stiffness_N_per_m_pow = law.stiffness_N_per_m_pow;
+    buffer_.exponent = law.exponent;
+    buffer_.damping_max_N_s_per_m = law.damping_max_N_s_per_m;
+    buffer_.full_damping_depth_m = law.full_damping_depth_m;
+}
 
 void EndStop::realizeTopology(State& state) const { workIndex_ = state.allocateZ(subsystem_, Vector(1, 0.0)); }
 
@@ -24,13 +29,8 @@ EndStop::Contact EndStop::calcContact(const State& state) const {
     } else {
         return c;
     }
-    ContactLawSpec buffer;
-    buffer.stiffness_N_per_m_pow = law_.stiffness_N_per_m_pow;
-    buffer.exponent = law_.exponent;
-    buffer.damping_max_N_s_per_m = law_.damping_max_N_s_per_m;
-    buffer.full_damping_depth_m = law_.full_damping_depth_m;
     c.elastic_N = law_.stiffness_N_per_m_pow * std::pow(c.depth_m, law_.exponent);
-    c.force_N = calcImpactNormalForce(buffer, c.depth_m, c.depthRate_mps);
+    c.force_N = calcImpactNormalForce(buffer_, c.depth_m, c.depthRate_mps);
     return c;
 }
 

@@ -45,6 +45,7 @@ private:
     const SimTK::MobilizedBody& slide_;
     double bottom_, top_;
     EndStopSpec law_;
+    ContactLawSpec buffer_;  ///< law_ as the IMPACT law of contact_law.h takes it
     mutable SimTK::ZIndex workIndex_;
 };
 

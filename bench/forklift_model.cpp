@@ -116,8 +116,8 @@ std::vector<ModelBushing> addBushings(const VehicleSpec& spec, const SimbodyMatt
     for (const auto& b : spec.bushings) {
         const MobilizedBody& p = matter.getMobilizedBody(tree.bodies.at(b.parent));
         const MobilizedBody& c = matter.getMobilizedBody(tree.bodies.at(b.child));
-        const Transform X_PA(toVec3(b.location_m) - toVec3(tree.origins.at(b.parent)));
-        const Transform X_CB(toVec3(b.location_m) - toVec3(tree.origins.at(b.child)));
+        const Transform X_PA(toBodyStation(tree.origins, b.parent, b.location_m));
+        const Transform X_CB(toBodyStation(tree.origins, b.child, b.location_m));
         auto* impl = new BushingForce(p, X_PA, c, X_CB, makeBushingLaw(b.law));
         Force::Custom(forces, impl);  // the force subsystem owns impl
         bushings.push_back({&b, impl, p.getMobilizedBodyIndex(), c.getMobilizedBodyIndex()});
@@ -214,7 +214,7 @@ std::vector<ModelSensor> locateSensors(const VehicleSpec& spec, const BodyTree& 
     std::vector<ModelSensor> sensors;
     for (const auto& s : spec.sensors)
         // Body frames are parallel to the vehicle's at build time, so the axes carry over.
-        sensors.push_back({&s, tree.bodies.at(s.body), toVec3(s.location_m) - toVec3(tree.origins.at(s.body)),
+        sensors.push_back({&s, tree.bodies.at(s.body), toBodyStation(tree.origins, s.body, s.location_m),
                            toVec3(s.x_axis), toVec3(s.z_axis)});
     return sensors;
 }

@@ -4,13 +4,12 @@
 #include "common/errors.h"
 
 #include <cmath>
-#include <sstream>
 
 namespace forkbench {
 
 using namespace SimTK;
 
-double calcLiftCycleRecordStart_s(const VehicleSpec& spec, const LiftCycleOptions&) {
+double calcLiftCycleRecordStart_s(const VehicleSpec& spec) {
     return spec.drive.ramp_s + spec.drive.settle_s;
 }
 
@@ -21,14 +20,9 @@ LiftCycleResult runLiftCycleTest(const ForkliftModel& model, const TestDefinitio
     const VehicleSpec& spec = model.spec();
     if (!model.lift().runs)
         throw InputError(spec.file + ": mast.lift: the model's lift does not run (build it from withTestLift)");
-    if (spec.drive.settle_s < options.padding_s) {
-        std::ostringstream msg;
-        msg << spec.file << ": drive.settle_s: value " << spec.drive.settle_s << " s is shorter than the "
-            << options.padding_s << " s simulated before a lift cycle's record (expected at least that)";
-        throw InputError(msg.str());
-    }
+    requireSettleCoversPadding(spec, options.padding_s, "a lift cycle's record");
     const double fs = test.sample_rate_hz, dt = 1.0 / fs;
-    const double t0 = calcLiftCycleRecordStart_s(spec, options);
+    const double t0 = calcLiftCycleRecordStart_s(spec);
     const long pad = std::lround(options.padding_s * fs);
     const double firstSample = t0 - static_cast<double>(pad) * dt;
 

@@ -34,7 +34,7 @@ struct LiftCycleResult {
 
 /// The simulation time of record time 0 for `spec`: the valve command is shifted by it
 /// (withTestLift) before the model is built.
-double calcLiftCycleRecordStart_s(const VehicleSpec& spec, const LiftCycleOptions& options);
+double calcLiftCycleRecordStart_s(const VehicleSpec& spec);
 
 /// `model` must be built from withTestLift's spec. @throws InputError when its lift does not
 /// run or the vehicle settles for less than the padding; ComputationError when the

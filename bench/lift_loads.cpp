@@ -31,12 +31,6 @@ RollerLoads shareOverRollers(const ForkliftModel& model, const State& s, Mobiliz
     return r;
 }
 
-double jointHeight(const VehicleSpec& spec, const std::string& child) {
-    for (const JointSpec& j : spec.joints)
-        if (j.child == child) return j.location_m[2];
-    return 0;
-}
-
 }  // namespace
 
 void addLiftChannels(const ForkliftModel& model, TimeHistory& h) {
@@ -80,8 +74,8 @@ void appendLiftSample(const ForkliftModel& model, const State& s, const Vector_<
     put(stageStop.absorbed_J + carriageStop.absorbed_J);
     const MastLiftSpec& l = model.spec().mast.lift;
     for (const RollerLoads& r :
-         {shareOverRollers(model, s, lift.stage, jointHeight(model.spec(), l.stage), l.stage_rollers, reactions),
-          shareOverRollers(model, s, lift.carriage, jointHeight(model.spec(), l.carriage), l.carriage_rollers, reactions)})
+         {shareOverRollers(model, s, lift.stage, lift.stageJointZ_m, l.stage_rollers, reactions),
+          shareOverRollers(model, s, lift.carriage, lift.carriageJointZ_m, l.carriage_rollers, reactions)})
         for (double v : {r.lowerFx, r.lowerFy, r.upperFx, r.upperFy}) put(v);
 }
 

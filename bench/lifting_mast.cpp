@@ -15,11 +15,10 @@ ModelLift addLiftMechanism(const VehicleSpec& spec, const SimbodyMatterSubsystem
     lift.runs = true;
     lift.stage = bodies.at(l.stage);
     lift.carriage = bodies.at(l.carriage);
+    lift.stageJointZ_m = origins.at(l.stage)[2];
+    lift.carriageJointZ_m = origins.at(l.carriage)[2];
     auto body = [&](const std::string& name) -> const MobilizedBody& { return matter.getMobilizedBody(bodies.at(name)); };
-    auto inBody = [&](const std::string& name, const Vec3d& p) {
-        const Vec3d& o = origins.at(name);
-        return Vec3(p[0] - o[0], p[1] - o[1], p[2] - o[2]);
-    };
+    auto inBody = [&](const std::string& name, const Vec3d& p) { return toBodyStation(origins, name, p); };
     const std::string& mast = spec.mast.body;
     for (const LiftCylinderSpec& c : l.cylinders) {
         auto* impl = new HydraulicCylinder(forces, body(mast), inBody(mast, c.base_point_m), body(l.stage),

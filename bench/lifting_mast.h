@@ -27,6 +27,8 @@ struct ModelLiftChain {
 struct ModelLift {
     bool runs = false;                  ///< false: no lift or a fixed one (nothing below is set)
     SimTK::MobilizedBodyIndex stage, carriage;
+    /// Their joints' heights at the design position (vehicle frame) [m].
+    double stageJointZ_m = 0, carriageJointZ_m = 0;
     std::vector<ModelLiftCylinder> cylinders;
     std::vector<ModelLiftChain> chains;
     const EndStop* stageStops = nullptr;

@@ -13,22 +13,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Vec3d vec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
-double length(const Vec3d& a, const Vec3d& b) {
-    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
-
-/// The joint that hangs `child`, const or not as the spec.
-template <class Spec>
-auto* jointHanging(Spec& spec, const std::string& child) {
-    for (auto& j : spec.joints)
-        if (j.child == child) return &j;
-    return static_cast<decltype(&spec.joints[0])>(nullptr);
-}
-
 void requireHungOn(const VehicleSpec& spec, const std::string& child, const std::string& parent, const std::string& where) {
-    const JointSpec* j = jointHanging(spec, child);
+    const JointSpec* j = findJointHanging(spec, child);
     if (!j) throw InputError(where + ": no joint hangs the body " + quoteForMessage(child));
     if (j->parent != parent)
         throw InputError(where + ": the joint " + quoteForMessage(j->name) + " hangs " + quoteForMessage(child) +
@@ -119,10 +105,10 @@ void readMastLiftSpec(const JsonObject& o, VehicleSpec& spec) {
     for (const JsonObject& c : o.getObjectArray("lift_cylinders")) {
         LiftCylinderSpec s;
         s.name = c.getString("name");
-        s.base_point_m = vec3(c.getVec3("base_point_m"));
-        s.rod_point_m = vec3(c.getVec3("rod_point_m"));
+        s.base_point_m = c.getVec3("base_point_m");
+        s.rod_point_m = c.getVec3("rod_point_m");
         c.rejectUnknownKeys();
-        const double L = length(s.base_point_m, s.rod_point_m);
+        const double L = calcDistance_m(s.base_point_m, s.rod_point_m);
         const std::string where = o.where("lift_cylinders") + "[" + std::to_string(l.cylinders.size()) + "] " +
                                   quoteForMessage(s.name);
         if (!((s.rod_point_m[2] - s.base_point_m[2]) / L > 0.999))
@@ -145,9 +131,9 @@ void readMastLiftSpec(const JsonObject& o, VehicleSpec& spec) {
     for (const JsonObject& c : o.getObjectArray("chains")) {
         LiftChainSpec s;
         s.name = c.getString("name");
-        s.anchor_m = vec3(c.getVec3("anchor_m"));
-        s.sheave_m = vec3(c.getVec3("sheave_m"));
-        s.carriage_m = vec3(c.getVec3("carriage_m"));
+        s.anchor_m = c.getVec3("anchor_m");
+        s.sheave_m = c.getVec3("sheave_m");
+        s.carriage_m = c.getVec3("carriage_m");
         c.rejectUnknownKeys();
         // Lowered to the stage's bottom, both strands must still hang down from the sheave.
         const double reach = s.sheave_m[2] + l.stage_bottom_m;
@@ -178,7 +164,7 @@ LiftStatics calcLiftStatics(const VehicleSpec& spec) {
 }
 
 double calcChainDesignLength_m(const LiftChainSpec& c) {
-    return length(c.anchor_m, c.sheave_m) + length(c.sheave_m, c.carriage_m);
+    return calcDistance_m(c.anchor_m, c.sheave_m) + calcDistance_m(c.sheave_m, c.carriage_m);
 }
 
 LiftSlides calcStartSlides(const VehicleSpec& spec) {
@@ -192,7 +178,7 @@ VehicleSpec withLiftSlides(VehicleSpec spec) {
     const MastLiftSpec& l = spec.mast.lift;
     if (!l.runs()) return spec;
     for (const std::string* body : {&l.stage, &l.carriage}) {
-        JointSpec* j = jointHanging(spec, *body);
+        JointSpec* j = findJointHanging(spec, *body);
         j->type = JointType::Slider;
         j->axis = {0, 0, 1};
     }

@@ -13,20 +13,11 @@ namespace forkbench {
 
 namespace {
 
-Vec3d vec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
 /// The joint that hangs the mast body, const or not as the spec; `where` names the field.
 template <class Spec>
 auto& mastJointOf(Spec& spec, const std::string& where) {
-    for (auto& j : spec.joints)
-        if (j.child == spec.mast.body) return j;
+    if (auto* j = findJointHanging(spec, spec.mast.body)) return *j;
     throw InputError(where + ": no joint hangs the body " + quoteForMessage(spec.mast.body));
-}
-
-double length(const Vec3d& a, const Vec3d& b) {
-    double s = 0;
-    for (int i = 0; i < 3; ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
-    return std::sqrt(s);
 }
 
 }  // namespace
@@ -35,12 +26,12 @@ void readMastSpec(const JsonObject& o, VehicleSpec& spec) {
     MastSpec& m = spec.mast;
     m.model = o.getChoice("model", {"rigid", "tilting"}, "rigid") == "tilting" ? MastModel::Tilting : MastModel::Rigid;
     m.body = o.getString("body", "mast");
-    m.pivot_m = vec3(o.getVec3("pivot_m"));
+    m.pivot_m = o.getVec3("pivot_m");
     for (const JsonObject& c : o.getObjectArray("tilt_cylinders", true)) {
         TiltCylinderSpec t;
         t.name = c.getString("name");
-        t.parent_point_m = vec3(c.getVec3("parent_point_m"));
-        t.mast_point_m = vec3(c.getVec3("mast_point_m"));
+        t.parent_point_m = c.getVec3("parent_point_m");
+        t.mast_point_m = c.getVec3("mast_point_m");
         c.rejectUnknownKeys();
         m.tilt_cylinders.push_back(t);
     }
@@ -67,7 +58,7 @@ void readMastSpec(const JsonObject& o, VehicleSpec& spec) {
     JointSpec& joint = mastJointOf(spec, o.where("body"));
     for (std::size_t i = 0; i < m.tilt_cylinders.size(); ++i) {
         const TiltCylinderSpec& t = m.tilt_cylinders[i];
-        const double x = length(t.parent_point_m, t.mast_point_m) - h.retracted_length_m;
+        const double x = calcDistance_m(t.parent_point_m, t.mast_point_m) - h.retracted_length_m;
         if (x < 0 || x > h.stroke_m)
             throw InputError(o.where("tilt_cylinders") + "[" + std::to_string(i) + "] " + quoteForMessage(t.name) +
                              ": its attachments are " + formatSignificant(x + h.retracted_length_m, 4) +
@@ -82,6 +73,22 @@ void readMastSpec(const JsonObject& o, VehicleSpec& spec) {
         joint.location_m = m.pivot_m;
         joint.axis = {0, 1, 0};
     }
+}
+
+double calcDistance_m(const Vec3d& a, const Vec3d& b) {
+    double s = 0;
+    for (int i = 0; i < 3; ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+    return std::sqrt(s);
+}
+
+const JointSpec* findJointHanging(const VehicleSpec& spec, const std::string& child) {
+    for (const JointSpec& j : spec.joints)
+        if (j.child == child) return &j;
+    return nullptr;
+}
+
+JointSpec* findJointHanging(VehicleSpec& spec, const std::string& child) {
+    return const_cast<JointSpec*>(findJointHanging(static_cast<const VehicleSpec&>(spec), child));
 }
 
 std::set<std::string> findCarriedBodies(const VehicleSpec& spec, const std::string& body) {
@@ -110,7 +117,7 @@ std::vector<TiltCylinderReference> calcTiltCylinderReferences(const VehicleSpec&
     double levers = 0;
     std::vector<TiltCylinderReference> refs;
     for (const TiltCylinderSpec& t : m.tilt_cylinders) {
-        const double L = length(t.parent_point_m, t.mast_point_m);
+        const double L = calcDistance_m(t.parent_point_m, t.mast_point_m);
         const double ex = (t.mast_point_m[0] - t.parent_point_m[0]) / L, ez = (t.mast_point_m[2] - t.parent_point_m[2]) / L;
         const double rx = t.mast_point_m[0] - m.pivot_m[0], rz = t.mast_point_m[2] - m.pivot_m[2];
         levers += rz * ex - rx * ez;

@@ -29,6 +29,13 @@ void readMastSpec(const JsonObject& mast, VehicleSpec& spec);
 /// @throws InputError if there is none.
 const JointSpec& findMastJoint(const VehicleSpec& spec);
 
+/// The distance between two points [m].
+double calcDistance_m(const Vec3d& a, const Vec3d& b);
+
+/// The joint that hangs `child` (nullptr: none).
+const JointSpec* findJointHanging(const VehicleSpec& spec, const std::string& child);
+JointSpec* findJointHanging(VehicleSpec& spec, const std::string& child);
+
 /// `body` and every body below it in the joint tree.
 std::set<std::string> findCarriedBodies(const VehicleSpec& spec, const std::string& body);
 

@@ -6,9 +6,19 @@
 #include "bench/static_equilibrium.h"
 #include "common/errors.h"
 
+#include <sstream>
+
 namespace forkbench {
 
 using namespace SimTK;
+
+void requireSettleCoversPadding(const VehicleSpec& spec, double padding_s, const std::string& record) {
+    if (spec.drive.settle_s >= padding_s) return;
+    std::ostringstream msg;
+    msg << spec.file << ": drive.settle_s: value " << spec.drive.settle_s << " s is shorter than the " << padding_s
+        << " s simulated before " << record << " (expected at least that)";
+    throw InputError(msg.str());
+}
 
 RunStart startRunAtSpeed(const ForkliftModel& model, double V, double until_s, long maxSteps,
                          const std::function<void(const std::string&)>& say) {

@@ -27,6 +27,10 @@ struct RunStart {
     std::unique_ptr<SimTK::TimeStepper> stepper;  ///< at `until_s`
 };
 
+/// A record that starts `padding_s` before its time 0 needs the truck to settle at least that
+/// long (drive.settle_s). @throws InputError naming the field, `record` saying which record.
+void requireSettleCoversPadding(const VehicleSpec& spec, double padding_s, const std::string& record);
+
 /// Equilibrium, statics and the run at `speed_mps` up to simulation time `until_s`
 /// (>= the ramp's end). @throws ComputationError (equilibrium, integration) or InputError
 /// (no driven station).

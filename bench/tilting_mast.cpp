@@ -12,10 +12,7 @@ std::vector<ModelCylinder> addTiltCylinders(const VehicleSpec& spec, const Simbo
     if (spec.mast.model != MastModel::Tilting) return out;
     const JointSpec& joint = findMastJoint(spec);
     const std::vector<TiltCylinderReference> refs = calcTiltCylinderReferences(spec);
-    auto inBody = [&](const std::string& body, const Vec3d& p) {
-        const Vec3d& o = origins.at(body);
-        return Vec3(p[0] - o[0], p[1] - o[1], p[2] - o[2]);
-    };
+    auto inBody = [&](const std::string& body, const Vec3d& p) { return toBodyStation(origins, body, p); };
     for (std::size_t i = 0; i < spec.mast.tilt_cylinders.size(); ++i) {
         const TiltCylinderSpec& t = spec.mast.tilt_cylinders[i];
         auto* impl = new HeldCylinder(matter.getMobilizedBody(bodies.at(joint.parent)), inBody(joint.parent, t.parent_point_m),

@@ -54,7 +54,7 @@ LiftCycleOutcome simulateLiftCycle(const VehicleSpec& vehicle, const TestDefinit
     requireTestKind(test, TestKind::LiftCycle, "the lift cycle");
     const Stopwatch stopwatch;
     const VehicleSpec loaded = withPayload(vehicle, test.payload, test.folder + "/test.json: payload");
-    const ForkliftModel model(withTestLift(loaded, test, calcLiftCycleRecordStart_s(loaded, options)),
+    const ForkliftModel model(withTestLift(loaded, test, calcLiftCycleRecordStart_s(loaded)),
                               ObstacleDefinition{});
     LiftCycleOutcome out;
     out.run = runLiftCycleTest(model, test, options);

@@ -35,8 +35,10 @@ VehicleSpec liftingTraigo(bool weldChassis = false, bool stiffChains = false) {
     nlohmann::json doc = readJsonFile(kVehicle);
     doc["mast"]["lift"]["model"] = "duplex";
     if (weldChassis)
-        for (auto& j : doc["joints"])
-            if (j["child"] == "chassis") j["type"] = "weld";
+        // By index: SimTK's catch-all operator!= (using namespace SimTK) captures the
+        // iterators' comparison of a range-for over a json array.
+        for (std::size_t k = 0; k < doc["joints"].size(); ++k)
+            if (doc["joints"][k]["child"] == "chassis") doc["joints"][k]["type"] = "weld";
     if (stiffChains) {
         doc["mast"]["lift"]["chain"]["axial_stiffness_N"] = 1e11;
         doc["mast"]["lift"]["lift_cylinder"]["seal_damping_N_s_per_m"] = 0.0;
