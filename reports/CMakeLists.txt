@@ -21,6 +21,13 @@ add_library(forkbench_reports
   page_diagnosis.cpp
   page_diagnosis_checks.cpp
   test_report.cpp
+  load_case_inputs.cpp
+  load_case_checks.cpp
+  load_case_durability.cpp
+  load_case_title_page.cpp
+  load_case_history_pages.cpp
+  load_case_durability_page.cpp
+  load_case_report.cpp
   run_job.cpp
   sensitivity_report.cpp
 )

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 namespace forkbench::report {
 
@@ -10,6 +9,14 @@ using namespace plot;
 
 double drawPageFrame(PdfDocument& doc, const ReportContext& c, const std::string& title, const std::string& caption,
                      const std::vector<std::string>& sources) {
+    return drawPageFrame(doc,
+                         c.inputs.manifest.vehicleName + " on " + c.inputs.manifest.testName + "  |  " + c.generator +
+                             "  |  run " + c.inputs.manifest.createdUtc,
+                         c.pageCount, title, caption, sources);
+}
+
+double drawPageFrame(PdfDocument& doc, const std::string& footerLine, int pageCount, const std::string& title,
+                     const std::string& caption, const std::vector<std::string>& sources) {
     const double top = doc.height_mm();
     doc.text(PageLayout::left, top - 13, title, TextSize::pageTitle, 0.0, Font::SansBold);
     double y = doc.paragraph(PageLayout::left, top - 18, PageLayout::right - PageLayout::left, caption,
@@ -18,12 +25,8 @@ double drawPageFrame(PdfDocument& doc, const ReportContext& c, const std::string
     std::string data;
     for (const auto& s : sources) data += (data.empty() ? "Data: " : ", ") + s;
     doc.text(PageLayout::left, 14.5, data, TextSize::small, 0.0, Font::Sans, Colour::DarkGrey);
-    const std::string run = std::filesystem::path(c.inputs.runFolder).lexically_normal().filename().string();
-    doc.text(PageLayout::left, 10.5,
-             c.inputs.manifest.vehicleName + " on " + c.inputs.manifest.testName + "  |  " + c.generator +
-                 "  |  run " + c.inputs.manifest.createdUtc,
-             TextSize::small, 0.0, Font::Sans, Colour::DarkGrey);
-    doc.text(PageLayout::right, 10.5, "page " + std::to_string(doc.pageCount()) + " / " + std::to_string(c.pageCount),
+    doc.text(PageLayout::left, 10.5, footerLine, TextSize::small, 0.0, Font::Sans, Colour::DarkGrey);
+    doc.text(PageLayout::right, 10.5, "page " + std::to_string(doc.pageCount()) + " / " + std::to_string(pageCount),
              TextSize::body, 1.0, Font::Sans, Colour::DarkGrey);
     return y - 3.0;
 }

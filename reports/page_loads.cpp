@@ -13,10 +13,10 @@ using namespace plot;
 
 namespace {
 
-/// A load channel in kN (the CSV holds N).
-std::vector<double> inKiloNewton(const Channel& c) {
+/// A load channel in kN (the CSV holds N), or in any unit `scale` converts to.
+std::vector<double> inKiloNewton(const Channel& c, double scale = 1e-3) {
     std::vector<double> out(c.values.size());
-    std::transform(c.values.begin(), c.values.end(), out.begin(), [](double v) { return v / 1000.0; });
+    std::transform(c.values.begin(), c.values.end(), out.begin(), [scale](double v) { return v * scale; });
     return out;
 }
 
@@ -44,7 +44,7 @@ std::optional<Axes> drawLoadPanel(PdfDocument& doc, const Box& box, const std::v
     std::vector<const LoadCurve*> present;
     for (const auto& curve : curves)
         if (const Channel* ch = curve.loads->find(curve.channel)) {
-            data.push_back(inKiloNewton(*ch));
+            data.push_back(inKiloNewton(*ch, curve.scale));
             inSpan.push_back(valuesWithin(curve.loads->time_s, data.back(), begin, end));
             present.push_back(&curve);
         }
@@ -54,7 +54,14 @@ std::optional<Axes> drawLoadPanel(PdfDocument& doc, const Box& box, const std::v
     }
     std::vector<const std::vector<double>*> all;
     for (const auto& d : inSpan) all.push_back(&d);
-    const auto [lo, hi] = findRange(all, 0.06);
+    auto [lo, hi] = findRange(all, 0.06);
+    // Curves that stay within a thousandth of the unit (round-off of a load that is zero by
+    // symmetry) are drawn on a one-unit axis, so the noise does not look like a signal.
+    if (hi - lo < 1e-3) {
+        const double mid = 0.5 * (lo + hi);
+        lo = mid - 0.5;
+        hi = mid + 0.5;
+    }
     Axes axes(doc, box, {begin, end, "time [s]"}, {lo, hi, yLabel});
     axes.drawFrame(title);
     std::vector<LegendEntry> legend;

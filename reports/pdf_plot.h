@@ -214,4 +214,17 @@ std::string formatPercent(double x, int decimals = 1);
 /// x with `digits` significant digits: "7.80e+07" from 1000 up and below 0.001, else "0.512", "41".
 std::string formatSignificant(double x, int digits = 3);
 
+/// Writes a PDF of one page per function of `pages`, each called with the document and
+/// `context` on a fresh page; returns the page count.
+template <class Context, class Pages>
+int drawDocument(const std::string& pdfPath, const Pages& pages, const Context& context) {
+    PdfDocument document(pdfPath);
+    for (const auto page : pages) {
+        document.beginPage();
+        page(document, context);
+    }
+    document.finish();
+    return document.pageCount();
+}
+
 }  // namespace forkbench::plot

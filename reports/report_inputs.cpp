@@ -57,6 +57,20 @@ std::string stepAbsence(const RunManifest& m, const std::string& step, const std
     return "no " + file + " in the run folder";
 }
 
+std::optional<nlohmann::json> readOptionalJson(const fs::path& path) {
+    if (!isFile(path)) return std::nullopt;
+    nlohmann::json j = readJsonFile(path.string());
+    if (!j.is_object()) throw InputError(path.string() + ": expected a JSON object");
+    return j;
+}
+
+std::optional<CsvTable> readOptionalCsv(const fs::path& path) {
+    if (!isFile(path)) return std::nullopt;
+    return readCsvTable(path.string());
+}
+
+}  // namespace
+
 SimulatedRun readSimulatedRun(const fs::path& folder, bool withLoads) {
     SimulatedRun run;
     run.folder = folder.string();
@@ -77,20 +91,6 @@ SimulatedRun readSimulatedRun(const fs::path& folder, bool withLoads) {
     }
     return run;
 }
-
-std::optional<nlohmann::json> readOptionalJson(const fs::path& path) {
-    if (!isFile(path)) return std::nullopt;
-    nlohmann::json j = readJsonFile(path.string());
-    if (!j.is_object()) throw InputError(path.string() + ": expected a JSON object");
-    return j;
-}
-
-std::optional<CsvTable> readOptionalCsv(const fs::path& path) {
-    if (!isFile(path)) return std::nullopt;
-    return readCsvTable(path.string());
-}
-
-}  // namespace
 
 CsvTable readCsvTable(const std::string& path) {
     std::ifstream in(path);

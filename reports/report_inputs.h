@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,10 @@ struct SimulatedRun {
     std::optional<TimeHistory> loads;
     nlohmann::json summary;
 };
+
+/// Reads channels.csv, summary.json and loads.csv of a simulate-layout folder (loads.csv
+/// optional unless `withLoads`). @throws InputError naming a missing or malformed file.
+SimulatedRun readSimulatedRun(const std::filesystem::path& folder, bool withLoads);
 
 struct ReportInputs {
     std::string runFolder;

@@ -33,6 +33,10 @@ struct PageLayout {
 /// Title, caption and footer; returns the y (mm) below the caption where content starts.
 double drawPageFrame(plot::PdfDocument& doc, const ReportContext& context, const std::string& title,
                      const std::string& caption, const std::vector<std::string>& sources);
+/// The same frame for any report: `footerLine` says what was run and by whom, `pageCount`
+/// the pages of the whole document.
+double drawPageFrame(plot::PdfDocument& doc, const std::string& footerLine, int pageCount, const std::string& title,
+                     const std::string& caption, const std::vector<std::string>& sources);
 /// A shaded box saying a step was not run and why.
 void drawNotRun(plot::PdfDocument& doc, const plot::Box& box, const std::string& what, const std::string& reason);
 
@@ -48,12 +52,14 @@ std::vector<SimulatedSeries> listSimulations(const ReportContext& context);
 /// Lower and upper limits of the finite values of several series, padded by `pad` of the span.
 std::pair<double, double> findRange(const std::vector<const std::vector<double>*>& series, double pad = 0.05);
 
-/// One curve of a load panel: a channel of a loads.csv, drawn in kN (the CSV holds N).
+/// One curve of a load panel: a channel of a loads.csv times `scale` (kN from the CSV's N
+/// by default; 1e-6 draws pascals in MPa, 1 draws metres as they are).
 struct LoadCurve {
     const TimeHistory* loads;
     std::string channel;
     std::string label;
     plot::Pen pen;
+    double scale = 1e-3;
 };
 /// The curves whose channel is present, on one axes over [begin, end] (the y range fits the
 /// samples in that span), labelled in a legend row above; a "not run" box naming what is

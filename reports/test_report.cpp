@@ -38,13 +38,7 @@ ReportResult writeTestReport(const std::string& runFolder, const std::string& pd
         report::drawSpectraPage, report::drawModesPage,      report::drawLoadsPage,
         report::drawDurabilityPage, report::drawCalibrationPage, report::drawCalibrationParametersPage,
         report::drawDiagnosisPage, report::drawDiagnosisChecksPage};
-    plot::PdfDocument document(pdfPath);
-    for (const PageFunction page : pages) {
-        document.beginPage();
-        page(document, context);
-    }
-    document.finish();
-    result.pages = document.pageCount();
+    result.pages = plot::drawDocument(pdfPath, pages, context);
     result.verdict = analysis.verdict;
     return result;
 }
