@@ -30,6 +30,8 @@ add_library(forkbench_bench
   mast_lift_spec.cpp
   lift_chain.cpp
   end_stop.cpp
+  guide_rollers.cpp
+  roller_friction.cpp
   lifting_mast.cpp
   lift_loads.cpp
   rolling_start.cpp

@@ -1,37 +1,10 @@
 #include "bench/lift_loads.h"
 
+#include "bench/guide_rollers.h"
+
 namespace forkbench {
 
 using namespace SimTK;
-
-namespace {
-
-/// The two roller pairs' loads across a slide (x fore-aft, y lateral of the guiding body).
-struct RollerLoads {
-    double lowerFx = 0, lowerFy = 0, upperFx = 0, upperFy = 0;
-};
-
-/// `slide`'s reaction on the body it runs in, shared by its rollers: with the force F and
-/// moment M about the mobilizer point in the guiding body's frame and the rollers d_l, d_u
-/// above that point, N_l + N_u = F_x and d_l N_l + d_u N_u = M_y (and -M_x for y).
-RollerLoads shareOverRollers(const ForkliftModel& model, const State& s, MobilizedBodyIndex slide, double jointZ_m,
-                             const std::array<GuideRollerSpec, 2>& rollers, const Vector_<SpatialVec>& reactions) {
-    const MobilizedBody& mb = model.matter().getMobilizedBody(slide);
-    const Rotation& R_GP = mb.getParentMobilizedBody().getBodyRotation(s);
-    // Simbody gives the parent's reaction on the child at the child's mobilizer point.
-    const Vec3 F = ~R_GP * -reactions[slide][1], M = ~R_GP * -reactions[slide][0];
-    const double q = mb.getOneQ(s, MobilizerQIndex(0)), pointZ = jointZ_m + q;
-    const double dl = rollers[0].z_m + (rollers[0].onSlidingBody ? q : 0.0) - pointZ;
-    const double du = rollers[1].z_m + (rollers[1].onSlidingBody ? q : 0.0) - pointZ;
-    RollerLoads r;
-    r.upperFx = (M[1] - dl * F[0]) / (du - dl);
-    r.lowerFx = F[0] - r.upperFx;
-    r.upperFy = (-M[0] - dl * F[1]) / (du - dl);
-    r.lowerFy = F[1] - r.upperFy;
-    return r;
-}
-
-}  // namespace
 
 void addLiftChannels(const ForkliftModel& model, TimeHistory& h) {
     const ModelLift& lift = model.lift();
@@ -49,6 +22,11 @@ void addLiftChannels(const ForkliftModel& model, TimeHistory& h) {
     for (const char* slide : {"stage", "carriage"})
         for (const char* pair : {"lower", "upper"})
             for (const char* axis : {"Fx", "Fy"}) h.add(std::string(slide) + "_rollers_" + pair + "_" + axis, "N");
+    if (lift.stageFriction) {
+        h.add("stage_friction_F", "N");
+        h.add("carriage_friction_F", "N");
+        h.add("lift_friction_dissipated_J", "J");
+    }
 }
 
 void appendLiftSample(const ForkliftModel& model, const State& s, const Vector_<SpatialVec>& reactions,
@@ -74,9 +52,18 @@ void appendLiftSample(const ForkliftModel& model, const State& s, const Vector_<
     put(stageStop.absorbed_J + carriageStop.absorbed_J);
     const MastLiftSpec& l = model.spec().mast.lift;
     for (const RollerLoads& r :
-         {shareOverRollers(model, s, lift.stage, lift.stageJointZ_m, l.stage_rollers, reactions),
-          shareOverRollers(model, s, lift.carriage, lift.carriageJointZ_m, l.carriage_rollers, reactions)})
+         {shareOverRollers(matter.getMobilizedBody(lift.stage), s, lift.stageJointZ_m, l.stage_rollers,
+                           reactions[lift.stage]),
+          shareOverRollers(matter.getMobilizedBody(lift.carriage), s, lift.carriageJointZ_m, l.carriage_rollers,
+                           reactions[lift.carriage])})
         for (double v : {r.lowerFx, r.lowerFy, r.upperFx, r.upperFy}) put(v);
+    if (lift.stageFriction) {
+        const RollerFriction::Reading stageRollers = lift.stageFriction->read(s);
+        const RollerFriction::Reading carriageRollers = lift.carriageFriction->read(s);
+        put(stageRollers.force_N);
+        put(carriageRollers.force_N);
+        put(stageRollers.dissipated_J + carriageRollers.dissipated_J);
+    }
 }
 
 }  // namespace forkbench

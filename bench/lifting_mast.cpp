@@ -39,6 +39,15 @@ ModelLift addLiftMechanism(const VehicleSpec& spec, const SimbodyMatterSubsystem
     auto* carriageStops = new EndStop(forces, body(l.carriage), l.carriage_bottom_m, l.carriage_travel_m, l.end_stop);
     Force::Custom(forces, carriageStops);
     lift.carriageStops = carriageStops;
+    if (l.roller_friction.present()) {
+        auto* stage = new RollerFriction(forces, body(l.stage), lift.stageJointZ_m, l.stage_rollers, l.roller_friction);
+        Force::Custom(forces, stage);
+        lift.stageFriction = stage;
+        auto* carriage =
+            new RollerFriction(forces, body(l.carriage), lift.carriageJointZ_m, l.carriage_rollers, l.roller_friction);
+        Force::Custom(forces, carriage);
+        lift.carriageFriction = carriage;
+    }
     return lift;
 }
 

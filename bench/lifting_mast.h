@@ -6,6 +6,7 @@
 #include "bench/end_stop.h"
 #include "bench/hydraulic_cylinder.h"
 #include "bench/lift_chain.h"
+#include "bench/roller_friction.h"
 #include "bench/vehicle_spec.h"
 
 #include <map>
@@ -33,10 +34,14 @@ struct ModelLift {
     std::vector<ModelLiftChain> chains;
     const EndStop* stageStops = nullptr;
     const EndStop* carriageStops = nullptr;
+    /// The guide rollers' friction on each slide; null without mast.lift.roller_friction.
+    const RollerFriction* stageFriction = nullptr;
+    const RollerFriction* carriageFriction = nullptr;
 };
 
 /// The lift's forces when it runs. `bodies` and `origins` are the model's bodies by name and
-/// their frame origins in the vehicle frame.
+/// their frame origins in the vehicle frame. The rollers' friction is added when the lift
+/// section has it.
 ModelLift addLiftMechanism(const VehicleSpec& spec, const SimTK::SimbodyMatterSubsystem& matter,
                            SimTK::GeneralForceSubsystem& forces,
                            const std::map<std::string, SimTK::MobilizedBodyIndex>& bodies,

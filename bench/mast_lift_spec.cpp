@@ -55,6 +55,16 @@ EndStopSpec readEndStop(const JsonObject& o) {
     return e;
 }
 
+RollerFrictionSpec readRollerFriction(const JsonObject& o) {
+    RollerFrictionSpec f;
+    f.coefficient = o.getNumber("coefficient", 0.0, 0.5);
+    f.regularisation_speed_mps = o.getNumber("regularisation_speed_mps", f.regularisation_speed_mps, 1e-5, 0.1);
+    f.normal_load_lag_s = o.getNumber("normal_load_lag_s", f.normal_load_lag_s, 1e-4, 0.05);
+    o.allow("source");
+    o.rejectUnknownKeys();
+    return f;
+}
+
 HydraulicCylinderSpec readLiftCylinder(const JsonObject& o) {
     HydraulicCylinderSpec c;
     const double bore = o.getNumber("bore_m", 0.01, 1.0);
@@ -146,6 +156,7 @@ void readMastLiftSpec(const JsonObject& o, VehicleSpec& spec) {
     l.end_stop = readEndStop(o.getObject("end_stop"));
     l.stage_rollers = readRollers(o, "stage_rollers", l.stage, spec.mast.body);
     l.carriage_rollers = readRollers(o, "carriage_rollers", l.carriage, l.stage);
+    if (o.has("roller_friction")) l.roller_friction = readRollerFriction(o.getObject("roller_friction"));
     o.allow("source");
     o.allow("description");
     o.rejectUnknownKeys();

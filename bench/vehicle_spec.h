@@ -309,6 +309,18 @@ struct GuideRollerSpec {
     bool onSlidingBody = true;
 };
 
+/// Friction of a slide's guide rollers (their rolling resistance, bearings and side pads as
+/// one smooth Coulomb law): F = -mu N tanh(v / v_reg) along the slide, N the sum of the roller
+/// pairs' loads across it (fore-aft and lateral, each pair's magnitude). N follows the slide's
+/// reaction through a first-order lag of normal_load_lag_s: the reaction needs the
+/// accelerations, which need the friction, and the lag cuts that loop.
+struct RollerFrictionSpec {
+    double coefficient = 0;                  ///< mu; 0: no friction
+    double regularisation_speed_mps = 0.005; ///< v_reg
+    double normal_load_lag_s = 0.002;
+    bool present() const { return coefficient > 0; }
+};
+
 struct MastLiftSpec {
     bool present = false;               ///< the vehicle file describes a lift
     LiftModel model = LiftModel::Fixed;
@@ -325,6 +337,7 @@ struct MastLiftSpec {
     double chain_damping_N_s_per_m = 0;
     EndStopSpec end_stop;               ///< every slide end's
     std::array<GuideRollerSpec, 2> stage_rollers, carriage_rollers;
+    RollerFrictionSpec roller_friction;  ///< both slides'; absent in the file: none
     /// Set by the test, not the vehicle file: the carriage's lift above its design position
     /// at the start, and the valve command in simulation time.
     double start_height_m = 0;

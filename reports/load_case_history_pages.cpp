@@ -83,7 +83,8 @@ void drawLoadCaseLiftPage(PdfDocument& doc, const LoadCaseContext& c) {
         doc, c.footerLine(), c.pageCount, "Mast: the lift",
         "The stage's slide in the mast, the carriage's in the stage and the carriage's lift above its start (the "
         "chains over the stage's sheaves make the carriage move twice the stage); the lift cylinders' pressure, "
-        "their force and the chain tensions (chains only pull: zero is a slack chain); the end stops' buffer forces.",
+        "their force and the chain tensions (chains only pull: zero is a slack chain); the end stops' buffer forces "
+        "and, when the vehicle has it, the guide rollers' friction on each slide.",
         {"loads.csv"});
     drawPanels(doc, top,
                {{curves(loads, {"carriage_lift_m", "stage_slide_m", "carriage_slide_m"}, 1.0), "lift and slides",
@@ -96,7 +97,8 @@ void drawLoadCaseLiftPage(PdfDocument& doc, const LoadCaseContext& c) {
                      return names;
                  }()),
                  "lift cylinder forces and chain tensions", "force [kN]"},
-                {curves(loads, {"stage_stop_F", "carriage_stop_F"}), "end stops", "buffer force [kN]"}},
+                {curves(loads, {"stage_stop_F", "carriage_stop_F", "stage_friction_F", "carriage_friction_F"}),
+                 "end stops and the rollers' friction (along each slide)", "force [kN]"}},
                loads);
 }
 

@@ -64,8 +64,7 @@ std::vector<std::vector<Cell>> keyFigureRows(const json& block) {
 std::string LoadCaseContext::footerLine() const {
     const json& s = inputs.run.summary;
     return s["vehicle"].get<std::string>() + " on " + s["test"].get<std::string>() + " (" + inputs.kind + ")  |  " +
-           generator + "  |  simulate folder " +
-           std::filesystem::path(inputs.folder).lexically_normal().filename().string();
+           generator;
 }
 
 void drawLoadCaseTitlePage(PdfDocument& doc, const LoadCaseContext& c) {
@@ -93,6 +92,7 @@ void drawLoadCaseTitlePage(PdfDocument& doc, const LoadCaseContext& c) {
         {{"simulated"}, {formatFixed(findSummaryNumber(s, {"sim_time_s"}), 3) + " s, the record from " +
                          formatFixed(findSummaryNumber(s, {"record_start_sim_s"}), 3) + " s simulated time; " +
                          std::to_string(in.run.loads->sampleCount()) + " samples in loads.csv"}},
+        {{"folder"}, {std::filesystem::path(in.folder).lexically_normal().string()}},
         {{"report made"}, {c.generatedUtc + " by " + c.generator}},
     };
     double y = doc.table(L, box.bottom - 5, {{"run", 28, 0}, {"", R - L - 28, 0}}, run, rowH, textH);

@@ -30,7 +30,7 @@ const std::string kData = FORKBENCH_DATA_DIR;
 const std::string kVehicle = kData + "/vehicles/traigo80/vehicle.json";
 
 /// The Traigo 80's file with its lift running; optionally the chassis welded to ground, the
-/// chains made stiff, the seals frictionless.
+/// chains made stiff, the seals and rollers frictionless.
 VehicleSpec liftingTraigo(bool weldChassis = false, bool stiffChains = false) {
     nlohmann::json doc = readJsonFile(kVehicle);
     doc["mast"]["lift"]["model"] = "duplex";
@@ -42,6 +42,9 @@ VehicleSpec liftingTraigo(bool weldChassis = false, bool stiffChains = false) {
     if (stiffChains) {
         doc["mast"]["lift"]["chain"]["axial_stiffness_N"] = 1e11;
         doc["mast"]["lift"]["lift_cylinder"]["seal_damping_N_s_per_m"] = 0.0;
+        // Ringing by a millimetre per second the rollers' regularised friction would act as a
+        // viscous damper of mu N / v_reg.
+        doc["mast"]["lift"].erase("roller_friction");
     }
     return readVehicleSpecText(doc.dump(), kVehicle);
 }
@@ -191,18 +194,26 @@ TEST(LiftCycle, TheCarriageRisesTwiceAsFastAsTheStageAtTheValvesFlowAndTheChains
     const LiftCycleFeatures& f = o.features;
     EXPECT_NEAR(f.chainRatio, 2.0, 0.01);
     EXPECT_NEAR(f.startPressure_Pa, f.staticPressureHand_Pa, 0.002 * f.staticPressureHand_Pa);
-    // Lifting steadily at full command: A p = the static push + c v_s, and the stage's speed
-    // v_s = Q_max sqrt((p_s - p) / dp_N) / A; solved by fixed-point iteration. The carriage
-    // rises at 2 v_s.
+    // Lifting steadily at full command: A p = the static push + the rollers' friction
+    // mu (N_s + N_c) / 2 (tests/bench/roller_friction_test.cpp) + c v_s, and the stage's
+    // speed v_s = Q_max sqrt((p_s - p) / dp_N) / A; solved by fixed-point iteration. The
+    // carriage rises at 2 v_s.
     const HydraulicCylinderSpec& c = vehicle.mast.lift.cylinder;
     const double A = c.piston_area_m2;
     const double g = vehicle.gravity_mps2;
-    const double push = ((boxMass(vehicle, {"inner_mast"}) + 2 * (boxMass(vehicle, {"carriage", "forks"}) + 2000)) * g) / 2;
+    const TimeHistory& h = o.run.loads;
+    const std::size_t k1 = 3000, k2 = 4000;  // 3 to 4 s: the valve fully open since 1 s
+    double rollerLoads = 0;
+    for (const char* slide : {"stage", "carriage"})
+        for (const char* pair : {"lower", "upper"})
+            for (const char* axis : {"Fx", "Fy"})
+                rollerLoads += std::abs(h.get(std::string(slide) + "_rollers_" + pair + "_" + axis).values[(k1 + k2) / 2]);
+    const double friction = vehicle.mast.lift.roller_friction.coefficient * rollerLoads / 2;
+    const double push =
+        ((boxMass(vehicle, {"inner_mast"}) + 2 * (boxMass(vehicle, {"carriage", "forks"}) + 2000)) * g) / 2 + friction;
     double v = 0;
     for (int i = 0; i < 50; ++i) v = calcValveFlow(c, 1.0, (push + c.seal_damping_N_s_per_m * v) / A) / A;
-    const TimeHistory& h = o.run.loads;
     const std::vector<double>& lift = h.get("carriage_lift_m").values;
-    const std::size_t k1 = 3000, k2 = 4000;  // 3 to 4 s: the valve fully open since 1 s
     const double carriageSpeed = (lift[k2] - lift[k1]) / (h.time_s[k2] - h.time_s[k1]);
     EXPECT_NEAR(carriageSpeed, 2 * v, 0.01 * 2 * v);
     // The chains never slacken: the load they hold swings by the lift's accelerations only.
