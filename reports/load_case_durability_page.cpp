@@ -13,7 +13,7 @@ std::vector<std::string> listDurabilityChannels(const LoadCaseInputs& in) {
     for (const char* component : {"_Fz", "_Fx", "_Fmag"})
         for (const auto& s : in.names.stations) names.push_back("hub_" + s + component);
     for (const char* mount : {"mount_FL_Fz", "mount_FR_Fz", "mount_RL_Fz", "mount_RR_Fz", "pivot_rear_Fz", "mast_Fx",
-                              "mast_Fz", "mast_My"})
+                              "mast_Fz", "mast_My", "forks_Fx", "forks_Fz", "forks_My"})
         names.push_back(mount);
     for (const auto& t : in.names.heldCylinders) names.push_back(t + "_F");
     for (const auto& l : in.names.liftCylinders) {

@@ -106,19 +106,21 @@ void drawLoadCaseMastPage(PdfDocument& doc, const LoadCaseContext& c) {
     const LoadCaseInputs& in = c.inputs;
     const TimeHistory& loads = *in.run.loads;
     const double top = drawPageFrame(
-        doc, c.footerLine(), c.pageCount, "Mast: chassis interface, tilt cylinders and rollers",
-        "The mast's load on the chassis (its pivot pins, or the weld of a rigid mast; chassis frame), the tilt "
+        doc, c.footerLine(), c.pageCount, "Mast: chassis interface, forks, tilt cylinders and rollers",
+        "The mast's load on the chassis (its pivot pins, or the weld of a rigid mast; chassis frame), the forks' "
+        "(with the payload) on the carriage (carriage frame), the tilt "
         "cylinders' forces, and the roller loads across each slide (fore-aft Fx and lateral Fy, each slide's "
         "reaction shared by its two roller pairs at their current heights).",
         {"loads.csv"});
-    auto interface = curves(loads, {"mast_Fx", "mast_Fz"});
+    auto interface = curves(loads, {"mast_Fx", "mast_Fz", "forks_Fx", "forks_Fz"});
     for (auto& curve : curves(loads, perName(in.names.heldCylinders, "", "_F"))) {
         curve.pen = penFor(interface.size());
         interface.push_back(curve);
     }
     drawPanels(doc, top,
-               {{interface, "mast on the chassis and tilt cylinders", "force [kN]"},
-                {curves(loads, {"mast_My"}), "mast on the chassis, pitch moment My", "moment [kN m]"},
+               {{interface, "mast on the chassis, forks on the carriage, tilt cylinders", "force [kN]"},
+                {curves(loads, {"mast_My", "forks_My"}), "pitch moments My: the mast on the chassis, the forks on the carriage",
+                 "moment [kN m]"},
                 {curves(loads, {"stage_rollers_lower_Fx", "stage_rollers_upper_Fx", "carriage_rollers_lower_Fx",
                                 "carriage_rollers_upper_Fx"}),
                  "roller loads, fore-aft", "force [kN]"},

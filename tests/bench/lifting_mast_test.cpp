@@ -328,3 +328,25 @@ TEST(LiftCycle, BrakingWithTheLoadRaisedOnTheLiftStopsAsTheWeldedLoadAndSwingsOn
     EXPECT_GT(*hi, 1.05 * p.front());
     EXPECT_NEAR(lift.run.loads.get("carriage_lift_m").values.front(), 1.36, 2e-3);
 }
+
+TEST(LiftCycle, TheForksHangTheirWeightAndThePayloadsOnTheCarriage) {
+    // At rest before the valve opens, the forks' mount carries the forks and the payload:
+    // Fz = -W on the carriage, and My = W dx about the mount, dx the combined centre of mass
+    // ahead of it (box parts and the test's payload).
+    const TestDefinition test = readTestDefinition(kData + "/tests/traigo80-lift-cycle-2t");
+    const VehicleSpec v = readVehicleSpec(kVehicle);
+    const LiftCycleOutcome o = simulateLiftCycle(v, test);
+    const double g = v.gravity_mps2;
+    double m = test.payload.mass_kg, mx = test.payload.mass_kg * test.payload.com_m[0];
+    for (const SolidPart& p : v.body("forks").parts) {
+        m += p.mass_kg;
+        mx += p.mass_kg * p.center_m[0];
+    }
+    double mountX = NAN;
+    for (const JointSpec& j : v.joints)
+        if (j.child == "forks") mountX = j.location_m[0];
+    const TimeHistory& h = o.run.loads;
+    EXPECT_NEAR(h.get("forks_Fz").values.front(), -m * g, 1e-3 * m * g);
+    EXPECT_NEAR(h.get("forks_My").values.front(), m * g * (mx / m - mountX), 1e-3 * m * g);
+    EXPECT_NEAR(h.get("forks_Fx").values.front(), 0.0, 1e-3 * m * g);
+}
