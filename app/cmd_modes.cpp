@@ -25,7 +25,9 @@ int runModes(const ModesArgs& a) {
         if (m.label != "other") std::cout << " " << m.label << " " << m.frequency_hz << " Hz";
     std::size_t below = 0;
     for (const auto& m : modes) below += m.frequency_hz < 30.0;
-    std::cout << " (" << below << " modes below 30 Hz" << (below < modes.size() ? ", and the mast's tilt" : "") << ") -> "
+    // Above the cut-off only the mast's labelled modes are kept.
+    std::cout << " (" << below << " modes below 30 Hz" << (below < modes.size() ? ", and the mast's modes above" : "")
+              << ") -> "
               << a.out << "/modes.json\n";
     return 0;
 }

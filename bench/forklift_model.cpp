@@ -46,6 +46,8 @@ MobilizedBodyIndex addMobilizer(MobilizedBody& parent, const JointSpec& j, const
         const Rotation R(UnitVec3(toVec3(j.axis)), XAxis);
         return MobilizedBody::Slider(parent, Transform(R, inParent), body, Transform(R, Vec3(0))).getMobilizedBodyIndex();
     }
+    case JointType::Universal:  // the vehicle's axes: about x, then about the new y
+        return MobilizedBody::Universal(parent, Transform(inParent), body, Transform()).getMobilizedBodyIndex();
     }
     throw std::logic_error("JointType out of range");
 }

@@ -50,6 +50,12 @@ void readMastSpec(const JsonObject& o, VehicleSpec& spec) {
     h.seal_damping_N_s_per_m = cyl.getNumber("seal_damping_N_s_per_m", 0.0, 1e8);
     cyl.allow("source");
     cyl.rejectUnknownKeys();
+    if (const auto lateral = o.findObject("lateral")) {
+        m.lateral.stiffness_N_m_per_rad = lateral->getNumber("stiffness_N_m_per_rad", 1e4, 1e11);
+        m.lateral.damping_N_m_s_per_rad = lateral->getNumber("damping_N_m_s_per_rad", 0.0, 0.0, 1e9);
+        lateral->allow("source");
+        lateral->rejectUnknownKeys();
+    }
     if (const auto lift = o.findObject("lift")) readMastLiftSpec(*lift, spec);
     o.allow("source");
     o.allow("description");
@@ -69,7 +75,7 @@ void readMastSpec(const JsonObject& o, VehicleSpec& spec) {
     if (m.model == MastModel::Tilting) {
         if (m.tilt_cylinders.empty())
             throw InputError(o.where("tilt_cylinders") + ": a tilting mast needs its tilt cylinders");
-        joint.type = JointType::Pin;
+        joint.type = m.sways() ? JointType::Universal : JointType::Pin;
         joint.location_m = m.pivot_m;
         joint.axis = {0, 1, 0};
     }

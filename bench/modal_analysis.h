@@ -16,7 +16,9 @@
 /// label "mast_tilt": the mode, at any frequency, in which the mast's rotation about its pivot
 /// holds the largest share of the kinetic energy, if that share is at least half (its
 /// subtree inertia about the pin, M_uu of the pin's mobility, times the tilt amplitude
-/// squared at unit modal mass). A running lift adds the outputs "lift_stage" and
+/// squared at unit modal mass). A mast with a lateral sway (mast.lateral) adds the output
+/// "mast_lateral" (its sway angle about the fore-aft axis through the pivot) and the label
+/// "mast_lateral", chosen the same way from the sway's share. A running lift adds the outputs "lift_stage" and
 /// "lift_carriage" (the slides) and the label "mast_lift": the lowest unlabelled mode with at
 /// least half its kinetic energy in the two slides (their 2 x 2 block of the mass matrix), the
 /// stage and carriage bouncing on the lift cylinders' columns (above it the chains' own mode,
@@ -34,7 +36,7 @@ namespace forkbench {
 class ForkliftModel;
 
 struct Mode {
-    std::string label;                  ///< "bounce", "pitch", "roll", "mast_tilt", "mast_lift" or "other"
+    std::string label;  ///< "bounce", "pitch", "roll", "mast_tilt", "mast_lateral", "mast_lift" or "other"
     double frequency_hz = 0;            ///< damped: |Im(lambda)| / 2 pi
     double undamped_hz = 0;             ///< |lambda| / 2 pi
     double damping_ratio = 0;           ///< -Re(lambda) / |lambda|
@@ -62,6 +64,10 @@ struct LinearisedModel {
     /// its pin of everything it carries [kg m^2].
     int mastTiltOutput = -1;
     double mastTiltInertia = 0;
+    /// A mast with a lateral sway: its "mast_lateral" output (-1: none) and the inertia about
+    /// the fore-aft axis through the pivot [kg m^2].
+    int mastLateralOutput = -1;
+    double mastLateralInertia = 0;
     /// A running lift: the index of its "lift_stage" output ("lift_carriage" follows; -1: none)
     /// and the slides' mass-matrix block, row-major {stage, carriage}.
     int liftOutput = -1;
@@ -72,7 +78,7 @@ struct LinearisedModel {
 LinearisedModel linearise(const ForkliftModel& model, const SimTK::State& equilibrium);
 
 /// Eigen-decomposition and labelling; modes sorted by frequency, oscillating pairs only:
-/// those with frequency_hz below `maxFrequency_hz`, and a mast_tilt or mast_lift mode above it.
+/// those with frequency_hz below `maxFrequency_hz`, and a labelled mast mode above it.
 std::vector<Mode> calcModes(const LinearisedModel& linear, double maxFrequency_hz = 30.0);
 
 }  // namespace forkbench

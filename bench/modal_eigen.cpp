@@ -17,6 +17,7 @@ struct Candidate {
     Mode mode;
     double score[3] = {0, 0, 0};  ///< bounce, pitch, roll pattern strength
     double mastShare = 0;         ///< the mast tilt's share of the kinetic energy
+    double lateralShare = 0;      ///< the mast sway's
     double liftShare = 0;         ///< the lift slides' share
 };
 
@@ -109,6 +110,7 @@ std::vector<Mode> calcModes(const LinearisedModel& lin, double maxFrequency_hz) 
         c.mode.label = "other";
         if (fd < maxFrequency_hz) scoreShape(lin, y, c);
         if (lin.mastTiltOutput >= 0) c.mastShare = lin.mastTiltInertia * std::norm(y[lin.mastTiltOutput]);
+        if (lin.mastLateralOutput >= 0) c.lateralShare = lin.mastLateralInertia * std::norm(y[lin.mastLateralOutput]);
         if (lin.liftOutput >= 0) c.liftShare = calcLiftShare(lin, y);
         const double scale = std::abs(y[big]) > 0 ? 1.0 / std::abs(y[big]) : 1.0;
         for (int i = 0; i < nOut; ++i) c.mode.shape[lin.outputNames[i]] = y[i].real() * scale;
@@ -135,11 +137,14 @@ std::vector<Mode> calcModes(const LinearisedModel& lin, double maxFrequency_hz) 
     const char* labels[3] = {"bounce", "pitch", "roll"};
     for (int i = 0; i < 3; ++i)  // a label no mode shows at all (a chassis held fixed) stays unused
         if (choice[i] >= 0 && candidates[choice[i]].score[i] > 0) candidates[choice[i]].mode.label = labels[i];
-    // The mast's tilt: the unlabelled mode it dominates most, at least half its energy.
-    Candidate* mast = nullptr;
-    for (auto& c : candidates)
-        if (c.mode.label == "other" && c.mastShare >= 0.5 && (!mast || c.mastShare > mast->mastShare)) mast = &c;
-    if (mast) mast->mode.label = "mast_tilt";
+    // The mast's tilt and sway: each the unlabelled mode it dominates most, at least half its energy.
+    for (const auto& [share, label] : {std::pair{&Candidate::mastShare, "mast_tilt"},
+                                       std::pair{&Candidate::lateralShare, "mast_lateral"}}) {
+        Candidate* mast = nullptr;
+        for (auto& c : candidates)
+            if (c.mode.label == "other" && c.*share >= 0.5 && (!mast || c.*share > mast->*share)) mast = &c;
+        if (mast) mast->mode.label = label;
+    }
     // The lift's bounce on its columns: the lowest unlabelled mode the slides dominate (above
     // it the chains' own mode, stage against carriage, is theirs too).
     Candidate* lift = nullptr;

@@ -26,7 +26,11 @@ std::vector<double> calcOutputs(const ForkliftModel& model, const State& s, cons
     y.push_back(X.p()[2]);
     y.push_back(angles[0]);
     y.push_back(angles[1]);
-    if (!model.cylinders().empty()) y.push_back(model.body(model.spec().mast.body).getOneQ(s, 0));
+    if (!model.cylinders().empty()) {
+        const MobilizedBody& mast = model.body(model.spec().mast.body);
+        y.push_back(mast.getOneQ(s, model.spec().mast.tiltCoordinate()));
+        if (model.spec().mast.sways()) y.push_back(mast.getOneQ(s, 0));
+    }
     if (model.lift().runs)
         for (MobilizedBodyIndex slide : {model.lift().stage, model.lift().carriage})
             y.push_back(model.matter().getMobilizedBody(slide).getOneQ(s, MobilizerQIndex(0)));
@@ -72,6 +76,10 @@ LinearisedModel linearise(const ForkliftModel& model, const State& equilibrium) 
     if (!model.cylinders().empty()) {
         lin.mastTiltOutput = static_cast<int>(lin.outputNames.size());
         lin.outputNames.push_back("mast_tilt");
+        if (model.spec().mast.sways()) {
+            lin.mastLateralOutput = static_cast<int>(lin.outputNames.size());
+            lin.outputNames.push_back("mast_lateral");
+        }
     }
     if (model.lift().runs) {
         lin.liftOutput = static_cast<int>(lin.outputNames.size());
@@ -116,8 +124,10 @@ LinearisedModel linearise(const ForkliftModel& model, const State& equilibrium) 
     for (int i = 0; i < nu; ++i)
         for (int j = 0; j < nu; ++j) lin.massMatrix[std::size_t(i) * nu + j] = M(c.uFree[i], c.uFree[j]);
     if (lin.mastTiltOutput >= 0) {
+        // The pin's mobility (the universal joint's second): the carried subtree about the axis.
         const int u = model.body(model.spec().mast.body).getFirstUIndex(s);
-        lin.mastTiltInertia = M(u, u);  // the pin's mobility: the carried subtree about the axis
+        lin.mastTiltInertia = M(u + model.spec().mast.tiltCoordinate(), u + model.spec().mast.tiltCoordinate());
+        if (lin.mastLateralOutput >= 0) lin.mastLateralInertia = M(u, u);  // about the fore-aft axis
     }
     if (lin.liftOutput >= 0) {
         const int us = model.matter().getMobilizedBody(model.lift().stage).getFirstUIndex(s);

@@ -21,6 +21,12 @@ std::vector<ModelCylinder> addTiltCylinders(const VehicleSpec& spec, const Simbo
         Force::Custom(forces, impl);  // the force subsystem owns impl
         out.push_back({&t, impl});
     }
+    if (spec.mast.sways()) {
+        const MobilizedBody& mast = matter.getMobilizedBody(bodies.at(spec.mast.body));
+        Force::MobilityLinearSpring(forces, mast, MobilizerQIndex(0), spec.mast.lateral.stiffness_N_m_per_rad, 0.0);
+        if (spec.mast.lateral.damping_N_m_s_per_rad > 0)
+            Force::MobilityLinearDamper(forces, mast, MobilizerUIndex(0), spec.mast.lateral.damping_N_m_s_per_rad);
+    }
     return out;
 }
 

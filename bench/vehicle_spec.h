@@ -49,7 +49,9 @@ struct MassBalanceSpec {
 
 /// A joint's mobilizer, by its name in the vehicle file: "free" (6 dof), "weld" (0),
 /// "pin" (1, about `axis`), "translation" (3), "slider" (1, along `axis`).
-enum class JointType { Free, Weld, Pin, Translation, Slider };
+/// Universal: a rotation about the joint frame's x axis, then about the new y (a tilting mast
+/// that also sways sideways); its coordinates in that order.
+enum class JointType { Free, Weld, Pin, Translation, Slider, Universal };
 std::string toString(JointType type);
 
 /// A mobilizer between two bodies. Frames: both sides at `location_m`, aligned with the
@@ -346,13 +348,28 @@ struct MastLiftSpec {
     bool runs() const { return present && model == LiftModel::Duplex; }
 };
 
+/// A tilting mast's lateral compliance: the mast's bending and torsion sideways and its pivot
+/// bearings lumped into a rotational spring and damper about the fore-aft (x) axis through
+/// the pivot, the mast then swaying on it and on its two tilt cylinders (pushed one against
+/// the other).
+struct MastLateralSpec {
+    double stiffness_N_m_per_rad = 0;  ///< 0: the pivot pins hold the mast upright
+    double damping_N_m_s_per_rad = 0;
+    bool present() const { return stiffness_N_m_per_rad > 0; }
+};
+
 struct MastSpec {
     MastModel model = MastModel::Rigid;
     std::string body = "mast";
     Vec3d pivot_m{0, 0, 0};
     std::vector<TiltCylinderSpec> tilt_cylinders;
     HeldCylinderSpec cylinder;          ///< every tilt cylinder's
+    MastLateralSpec lateral;            ///< used by a tilting mast; the rigid one stays welded
     MastLiftSpec lift;
+    /// A tilting mast with a lateral compliance: its joint sways about x, then tilts about y.
+    bool sways() const { return model == MastModel::Tilting && lateral.present(); }
+    /// The tilt angle's coordinate in the mast joint (after the sway's, when it sways).
+    int tiltCoordinate() const { return sways() ? 1 : 0; }
 };
 
 struct VehicleSpec {

@@ -22,6 +22,7 @@ std::string toString(JointType type) {
     case JointType::Pin: return "pin";
     case JointType::Translation: return "translation";
     case JointType::Slider: return "slider";
+    case JointType::Universal: return "universal";
     }
     throw std::logic_error("JointType out of range");
 }

@@ -234,3 +234,48 @@ TEST(TiltingMast, ACylinderOutsideItsStrokeOrARodAsThickAsItsBoreIsRefused) {
         EXPECT_NE(std::string(e.what()).find("rod_m"), std::string::npos) << e.what();
     }
 }
+
+TEST(TiltingMast, ASwayingMastRingsSidewaysOnItsLateralSpringAndTheCylindersAgainstEachOther) {
+    // Chassis held: the sway about the fore-aft axis through the pivot has the lateral spring,
+    // the tilt cylinders' columns through their sway lever (r x e) . x, pushed one against the
+    // other, and gravity's toppling -W h (the carried centre of mass h above the pivot), on
+    // the inertia about that axis (box parts: m (b^2 + c^2) / 12 + m (dy^2 + dz^2)).
+    const VehicleSpec v = tiltingTraigo(true);
+    ASSERT_TRUE(v.mast.sways()) << "the Traigo 80's file gives its mast a lateral compliance";
+    std::set<std::string> carried{v.mast.body};
+    for (int pass = 0; pass < 5; ++pass)
+        for (const auto& j : v.joints)
+            if (carried.count(j.parent)) carried.insert(j.child);
+    double inertia = 0, toppling = 0;
+    for (const auto& b : v.bodies) {
+        if (!carried.count(b.name)) continue;
+        for (const SolidPart& p : b.parts) {
+            const double dy = p.center_m[1] - v.mast.pivot_m[1], dz = p.center_m[2] - v.mast.pivot_m[2];
+            inertia += p.mass_kg * (p.size_m[1] * p.size_m[1] + p.size_m[2] * p.size_m[2]) / 12 + p.mass_kg * (dy * dy + dz * dz);
+            toppling += p.mass_kg * v.gravity_mps2 * dz;
+        }
+    }
+    double stiffness = v.mast.lateral.stiffness_N_m_per_rad - toppling;
+    for (const auto& t : v.mast.tilt_cylinders) {
+        const double ex = t.mast_point_m[0] - t.parent_point_m[0], ey = t.mast_point_m[1] - t.parent_point_m[1],
+                     ez = t.mast_point_m[2] - t.parent_point_m[2];
+        const double L = std::hypot(ex, ey, ez);
+        const double ry = t.mast_point_m[1] - v.mast.pivot_m[1], rz = t.mast_point_m[2] - v.mast.pivot_m[2];
+        const double swayLever = (ry * ez - rz * ey) / L;
+        stiffness += column(v, t) * swayLever * swayLever;
+    }
+    const double hand_hz = std::sqrt(stiffness / inertia) / (2 * M_PI);
+    const ForkliftModel model(v, ObstacleDefinition{});
+    int found = 0;
+    for (const Mode& m : calcModes(linearise(model, calcStaticEquilibrium(model).state))) {
+        if (m.label != "mast_lateral") continue;
+        ++found;
+        EXPECT_NEAR(m.undamped_hz, hand_hz, 0.01 * hand_hz);
+        EXPECT_GT(std::abs(m.shape.at("mast_lateral")), 10 * std::abs(m.shape.at("mast_tilt"))) << "a sideways mode";
+    }
+    EXPECT_EQ(found, 1);
+    // The tilt mode keeps its label and the pins' axis: the universal joint's second rotation.
+    int tilts = 0;
+    for (const Mode& m : calcModes(linearise(model, calcStaticEquilibrium(model).state))) tilts += m.label == "mast_tilt";
+    EXPECT_EQ(tilts, 1);
+}
