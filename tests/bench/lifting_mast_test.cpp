@@ -14,6 +14,7 @@
 #include "common/test_definition.h"
 #include "measurement/braking_simulation.h"
 #include "measurement/lift_cycle_simulation.h"
+#include "measurement/simulation.h"
 
 #include <gtest/gtest.h>
 
@@ -349,4 +350,33 @@ TEST(LiftCycle, TheForksHangTheirWeightAndThePayloadsOnTheCarriage) {
     EXPECT_NEAR(h.get("forks_Fz").values.front(), -m * g, 1e-3 * m * g);
     EXPECT_NEAR(h.get("forks_My").values.front(), m * g * (mx / m - mountX), 1e-3 * m * g);
     EXPECT_NEAR(h.get("forks_Fx").values.front(), 0.0, 1e-3 * m * g);
+}
+
+TEST(LiftCycle, OverTheBumpTheRaisedLoadOnTheRunningLiftStaysWithinTheReliefAndItsChainsOnlyPull) {
+    // 4 t at 2 m on the closed valve: at rest the column holds the hand statics, (W_s + 2 W_c)
+    // / (n A); over the bump the load may unload its column (a void, zero gauge) and its
+    // chains (never below zero), and slamming back it is capped by the relief valve (its flow
+    // K_r (p - p_relief) through the closed column: within a few per cent of p_relief).
+    const TestDefinition test = readTestDefinition(kData + "/tests/traigo80-bump-11kmh-lift-raised");
+    const VehicleSpec v = readVehicleSpec(kVehicle);
+    const SimulationOutcome o = simulateBumpTest(v, test);
+    const TimeHistory& h = o.run.loads;
+    const double g = v.gravity_mps2;
+    const double Wc = (boxMass(v, {"carriage", "forks"}) + test.payload.mass_kg) * g, Ws = boxMass(v, {"inner_mast"}) * g;
+    const double n = static_cast<double>(v.mast.lift.cylinders.size());
+    const double hand = (Ws + 2 * Wc) / (n * pistonArea(v));
+    EXPECT_NEAR(h.get("lift_L_p").values.front(), hand, 0.005 * hand);
+    for (const char* cylinder : {"lift_L_p", "lift_R_p"}) {
+        const std::vector<double>& p = h.get(cylinder).values;
+        EXPECT_GE(*std::min_element(p.begin(), p.end()), 0.0) << cylinder;
+        EXPECT_LE(*std::max_element(p.begin(), p.end()), 1.05 * v.mast.lift.cylinder.relief_pressure_Pa) << cylinder;
+    }
+    for (const char* chain : {"chain_L_T", "chain_R_T"}) {
+        const std::vector<double>& t = h.get(chain).values;
+        EXPECT_GE(*std::min_element(t.begin(), t.end()), 0.0) << chain;
+    }
+    // The closed valve holds the load's height to within the columns' and chains' give.
+    const std::vector<double>& lift = h.get("carriage_lift_m").values;
+    EXPECT_NEAR(*std::min_element(lift.begin(), lift.end()), test.lift.start_height_m, 0.1);
+    EXPECT_NEAR(*std::max_element(lift.begin(), lift.end()), test.lift.start_height_m, 0.1);
 }
