@@ -1,6 +1,7 @@
 #include "reports/load_case_inputs.h"
 
 #include "common/errors.h"
+#include "common/name_suffix.h"
 
 #include <filesystem>
 
@@ -9,10 +10,6 @@ namespace forkbench {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool endsWith(const std::string& s, const std::string& tail) {
-    return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
 
 std::string withoutTail(const std::string& s, std::size_t tail) { return s.substr(0, s.size() - tail); }
 
@@ -27,11 +24,11 @@ LoadCaseChannels findLoadCaseChannels(const TimeHistory& history) {
     LoadCaseChannels names;
     for (const Channel& c : history.channels) {
         const std::string& n = c.name;
-        if (n.rfind("hub_", 0) == 0 && endsWith(n, "_Fz")) {
+        if (n.rfind("hub_", 0) == 0 && hasNameSuffix(n, "_Fz")) {
             names.stations.push_back(n.substr(4, n.size() - 7));
-        } else if (endsWith(n, "_T") && c.unit == "N") {
+        } else if (hasNameSuffix(n, "_T") && c.unit == "N") {
             names.chains.push_back(withoutTail(n, 2));
-        } else if (endsWith(n, "_F") && c.unit == "N" && n.rfind("tyre_", 0) != 0 && !endsWith(n, "_stop_F")) {
+        } else if (hasNameSuffix(n, "_F") && c.unit == "N" && n.rfind("tyre_", 0) != 0 && !hasNameSuffix(n, "_stop_F")) {
             const std::string cylinder = withoutTail(n, 2);
             const bool hydraulic = history.find(cylinder + "_p") && history.find(cylinder + "_x");
             (hydraulic ? names.liftCylinders : names.heldCylinders).push_back(cylinder);

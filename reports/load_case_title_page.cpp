@@ -2,6 +2,8 @@
 
 #include "reports/report_pages.h"
 
+#include "common/name_suffix.h"
+
 #include <cmath>
 #include <filesystem>
 
@@ -23,10 +25,6 @@ constexpr KeyUnit kKeyUnits[] = {{"_N", "kN", 1e-3, 2},  {"_Pa", "MPa", 1e-6, 3}
                                  {"_mps", "m/s", 1, 3},  {"_hz", "Hz", 1, 3},     {"_J", "J", 1, 1},
                                  {"_m", "m", 1, 3},      {"_s", "s", 1, 3},       {"_kg", "kg", 1, 0}};
 
-bool endsWith(const std::string& s, const std::string& tail) {
-    return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 std::string formatValue(const json& v, const KeyUnit* unit) {
     if (v.is_number()) {
         const double x = v.get<double>();
@@ -43,7 +41,7 @@ std::vector<std::vector<Cell>> keyFigureRows(const json& block) {
     for (const auto& [key, value] : block.items()) {
         const KeyUnit* unit = nullptr;
         for (const KeyUnit& u : kKeyUnits)
-            if (endsWith(key, u.suffix)) {
+            if (hasNameSuffix(key, u.suffix)) {
                 unit = &u;
                 break;
             }

@@ -1,6 +1,7 @@
 #include "reports/report_pages.h"
 
 #include "common/errors.h"
+#include "common/name_suffix.h"
 
 #include <algorithm>
 #include <array>
@@ -263,8 +264,7 @@ void drawDurabilityPage(PdfDocument& doc, const ReportContext& c) {
     double nEq = 0;
     for (std::size_t r = 0; r < del.rows.size(); ++r) {
         const std::string& name = del.rows[r][static_cast<std::size_t>(dChannel)];
-        const bool shown = (name.size() > 5 && name.compare(name.size() - 5, 5, "_Fmag") == 0) ||
-                           (name.size() > 3 && name.compare(name.size() - 3, 3, "_Fz") == 0) || name == "mast_Fx";
+        const bool shown = hasNameSuffix(name, "_Fmag") || hasNameSuffix(name, "_Fz") || name == "mast_Fx";
         if (!shown || name.rfind("tyre_", 0) == 0) continue;
         const double m = del.number(r, static_cast<std::size_t>(dExp));
         nEq = del.number(r, static_cast<std::size_t>(dNeq));
