@@ -28,7 +28,8 @@ LoadCaseChannels findLoadCaseChannels(const TimeHistory& history) {
             names.stations.push_back(n.substr(4, n.size() - 7));
         } else if (hasNameSuffix(n, "_T") && c.unit == "N") {
             names.chains.push_back(withoutTail(n, 2));
-        } else if (hasNameSuffix(n, "_F") && c.unit == "N" && n.rfind("tyre_", 0) != 0 && !hasNameSuffix(n, "_stop_F")) {
+        } else if (hasNameSuffix(n, "_F") && c.unit == "N" && n.rfind("tyre_", 0) != 0 && !hasNameSuffix(n, "_stop_F") &&
+                   !hasNameSuffix(n, "_friction_F")) {  // the lift's end stops and roller friction
             const std::string cylinder = withoutTail(n, 2);
             const bool hydraulic = history.find(cylinder + "_p") && history.find(cylinder + "_x");
             (hydraulic ? names.liftCylinders : names.heldCylinders).push_back(cylinder);

@@ -15,7 +15,7 @@ namespace forkbench {
 struct LoadCaseChannels {
     std::vector<std::string> stations;       ///< S of every hub_S_Fz
     std::vector<std::string> liftCylinders;  ///< N of every N_F that has N_p and N_x beside it
-    std::vector<std::string> heldCylinders;  ///< N of every other N_F (the tilt cylinders)
+    std::vector<std::string> heldCylinders;  ///< N of every other N_F but the lift's stops and friction: the tilt cylinders
     std::vector<std::string> chains;         ///< N of every N_T
     bool lift = false;                       ///< carriage_lift_m is present: the lift ran
 };

@@ -69,6 +69,11 @@ protected:
 
 TEST_F(LoadCaseReportOfALiftRun, HasTheLiftAndMastPagesAndPassesItsChecks) {
     ASSERT_TRUE(isSimulateFolder(simulate().string()));
+    // The mast is rigid: its stops' and rollers' friction forces are no tilt cylinders.
+    const LoadCaseChannels names = readLoadCaseInputs(simulate().string()).names;
+    EXPECT_TRUE(names.heldCylinders.empty());
+    EXPECT_EQ(names.liftCylinders.size(), 2u);
+    EXPECT_EQ(names.chains.size(), 2u);
     const fs::path pdf = root() / "out" / "report.pdf";
     const ReportResult r = writeLoadCaseReport(simulate().string(), pdf.string());
     EXPECT_EQ(r.pages, 5);  // title, wheels, lift, mast, durability
