@@ -40,13 +40,13 @@ ModelLift addLiftMechanism(const VehicleSpec& spec, const SimbodyMatterSubsystem
     Force::Custom(forces, carriageStops);
     lift.carriageStops = carriageStops;
     if (l.roller_friction.present()) {
-        auto* stage = new RollerFriction(forces, body(l.stage), lift.stageJointZ_m, l.stage_rollers, l.roller_friction);
-        Force::Custom(forces, stage);
-        lift.stageFriction = stage;
-        auto* carriage =
-            new RollerFriction(forces, body(l.carriage), lift.carriageJointZ_m, l.carriage_rollers, l.roller_friction);
-        Force::Custom(forces, carriage);
-        lift.carriageFriction = carriage;
+        auto addFriction = [&](const std::string& slide, double jointZ_m, const std::array<GuideRollerSpec, 2>& rollers) {
+            auto* impl = new RollerFriction(forces, body(slide), jointZ_m, rollers, l.roller_friction);
+            Force::Custom(forces, impl);
+            return impl;
+        };
+        lift.stageFriction = addFriction(l.stage, lift.stageJointZ_m, l.stage_rollers);
+        lift.carriageFriction = addFriction(l.carriage, lift.carriageJointZ_m, l.carriage_rollers);
     }
     return lift;
 }

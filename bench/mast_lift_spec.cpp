@@ -156,7 +156,7 @@ void readMastLiftSpec(const JsonObject& o, VehicleSpec& spec) {
     l.end_stop = readEndStop(o.getObject("end_stop"));
     l.stage_rollers = readRollers(o, "stage_rollers", l.stage, spec.mast.body);
     l.carriage_rollers = readRollers(o, "carriage_rollers", l.carriage, l.stage);
-    if (o.has("roller_friction")) l.roller_friction = readRollerFriction(o.getObject("roller_friction"));
+    if (const auto friction = o.findObject("roller_friction")) l.roller_friction = readRollerFriction(*friction);
     o.allow("source");
     o.allow("description");
     o.rejectUnknownKeys();

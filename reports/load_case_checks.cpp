@@ -76,19 +76,21 @@ std::vector<LoadCaseCheck> checkLoadCase(const LoadCaseInputs& in) {
     if (!in.names.chains.empty())
         checks.push_back({"chains only pull", "lowest " + formatFixed(slackest / 1000, 3) + " kN (" + slackChain + ")",
                           ">= 0", slackest >= 0});
-    // The chain ratio is the design's, so it is checked where the stage moved far enough to tell.
+    // The chain ratio is the design's (chains over a sheave on the stage); a lift cycle's summary has it.
     const double ratio = number(in, {"lift", "chain_ratio"});
     if (std::isfinite(ratio))
         checks.push_back(relative("chain ratio: carriage travel / stage travel", ratio, 2.0, 0.02, "",
                                   1.0, 3));
-    const double absorbed = largest(in, "lift_stops_absorbed_J");
-    if (std::isfinite(absorbed)) {
-        const Channel* w = in.run.loads->find("lift_stops_absorbed_J");
-        const double least = *std::min_element(w->values.begin(), w->values.end());
-        checks.push_back({"end stops only absorb work", formatFixed(least, 2) + " to " + formatFixed(absorbed, 2) + " J",
-                          "never below 0 J", least >= -1e-9 * std::max(1.0, absorbed)});
+    if (const Channel* w = in.run.loads->find("lift_stops_absorbed_J"); w && !w->values.empty()) {
+        const auto [least, absorbed] = std::minmax_element(w->values.begin(), w->values.end());
+        checks.push_back({"end stops only absorb work", formatFixed(*least, 2) + " to " + formatFixed(*absorbed, 2) + " J",
+                          "never below 0 J", *least >= -1e-9 * std::max(1.0, *absorbed)});
     }
     return checks;
+}
+
+bool allChecksPass(const std::vector<LoadCaseCheck>& checks) {
+    return std::all_of(checks.begin(), checks.end(), [](const LoadCaseCheck& c) { return c.pass; });
 }
 
 std::string summariseLoadCase(const LoadCaseInputs& in) {

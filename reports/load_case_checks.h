@@ -20,6 +20,9 @@ struct LoadCaseCheck {
 
 std::vector<LoadCaseCheck> checkLoadCase(const LoadCaseInputs& inputs);
 
+/// Whether every check passed (the title page's box and the verdict line say so when not).
+bool allChecksPass(const std::vector<LoadCaseCheck>& checks);
+
 /// E.g. "Braking from 16.0 km/h with 4000 kg: stops after 4.00 m in 1.65 s, ...".
 std::string summariseLoadCase(const LoadCaseInputs& inputs);
 

@@ -44,9 +44,7 @@ ReportResult writeLoadCaseReport(const std::string& simulateFolder, const std::s
                                           formatUtcNow(),
                                           static_cast<int>(pages.size())};
     result.pages = plot::drawDocument(pdfPath, pages, context);
-    bool allPass = true;
-    for (const auto& check : checks) allPass = allPass && check.pass;
-    result.verdict = context.summary + (allPass ? "" : " A check against physics failed: see page 1.");
+    result.verdict = context.summary + (allChecksPass(checks) ? "" : " A check against physics failed: see page 1.");
     return result;
 }
 

@@ -74,8 +74,7 @@ void drawLoadCaseTitlePage(PdfDocument& doc, const LoadCaseContext& c) {
              1.3 * TextSize::heading, 0.0, Font::Sans, Colour::DarkGrey);
 
     // The run in one sentence; a failed check colours it, as the run report's verdict.
-    bool allPass = true;
-    for (const auto& check : c.checks) allPass = allPass && check.pass;
+    const bool allPass = allChecksPass(c.checks);
     const double boxTop = top - 34;
     const auto lines = PdfDocument::wrapText(R - L - 6, c.summary, TextSize::heading, Font::SansBold).size();
     const Box box{L, boxTop - 6.0 - PdfDocument::kLineSpacing * TextSize::heading * static_cast<double>(lines), R, boxTop};
