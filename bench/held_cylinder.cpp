@@ -22,10 +22,8 @@ HeldCylinder::Reading HeldCylinder::read(const State& state) const {
 }
 
 void HeldCylinder::calcForce(const State& state, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const {
-    const AttachmentLine line = calcAttachmentLine(state, body1_, s1_B_, body2_, s2_B_);
-    const Vec3 f = readAlong(line).force_N * line.direction_G;  // on body 2, away from body 1
-    body2_.applyForceToBodyPoint(state, s2_B_, f, bodyForces);
-    body1_.applyForceToBodyPoint(state, s1_B_, -f, bodyForces);
+    const CylinderEnds ends = calcCylinderEnds(state, body1_, s1_B_, body2_, s2_B_);
+    applyPush(ends, readAlong(ends.line).force_N, bodyForces);
 }
 
 }  // namespace forkbench

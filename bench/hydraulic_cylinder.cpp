@@ -21,10 +21,14 @@ double HydraulicCylinder::chamberVolume_m3(double extension_m) const {
     return spec_.dead_volume_m3 + spec_.piston_area_m2 * extension_m;
 }
 
+double HydraulicCylinder::extension_m(const State& state) const {
+    const Vec3 d = body2_.getBodyTransform(state) * s2_B_ - body1_.getBodyTransform(state) * s1_B_;
+    return d.norm() - spec_.retracted_length_m;
+}
+
 void HydraulicCylinder::setPressure(State& state, double p) const {
     body1_.getMatterSubsystem().getSystem().realize(state, Stage::Position);
-    const Vec3 d = body2_.findStationLocationInGround(state, s2_B_) - body1_.findStationLocationInGround(state, s1_B_);
-    state.updZ(subsystem_)[oilIndex_] = chamberVolume_m3(d.norm() - spec_.retracted_length_m) * std::exp(p / spec_.bulk_modulus_Pa);
+    state.updZ(subsystem_)[oilIndex_] = chamberVolume_m3(extension_m(state)) * std::exp(p / spec_.bulk_modulus_Pa);
 }
 
 HydraulicCylinder::Reading HydraulicCylinder::readAlong(const State& state, const AttachmentLine& line) const {
@@ -43,18 +47,19 @@ HydraulicCylinder::Reading HydraulicCylinder::read(const State& state) const {
 }
 
 void HydraulicCylinder::calcForce(const State& state, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const {
-    const AttachmentLine line = calcAttachmentLine(state, body1_, s1_B_, body2_, s2_B_);
-    const Vec3 f = readAlong(state, line).force_N * line.direction_G;  // on body 2, away from body 1
-    body2_.applyForceToBodyPoint(state, s2_B_, f, bodyForces);
-    body1_.applyForceToBodyPoint(state, s1_B_, -f, bodyForces);
+    const CylinderEnds ends = calcCylinderEnds(state, body1_, s1_B_, body2_, s2_B_);
+    applyPush(ends, readAlong(state, ends.line).force_N, bodyForces);
 }
 
 void HydraulicCylinder::realizeDynamics(const State& state) const {
-    const Reading r = read(state);
+    // The flow needs the pressure only, a function of the positions and the oil.
     const double oil = state.getZ(subsystem_)[oilIndex_];
+    const double volume = chamberVolume_m3(extension_m(state));
+    const double p = std::max(0.0, spec_.bulk_modulus_Pa * std::log(oil / volume));
+    const double flow = calcValveFlow(spec_, command_.at(state.getTime()), p);
     // Oil at the chamber's pressure is denser than at zero gauge by m / V; into a void it
     // enters at zero gauge.
-    state.updZDot(subsystem_)[oilIndex_] = r.flow_m3_per_s * std::max(1.0, oil / chamberVolume_m3(r.extension_m));
+    state.updZDot(subsystem_)[oilIndex_] = flow * std::max(1.0, oil / volume);
 }
 
 }  // namespace forkbench

@@ -56,6 +56,8 @@ public:
 private:
     Reading readAlong(const SimTK::State& state, const AttachmentLine& line) const;
     double chamberVolume_m3(double extension_m) const;
+    /// The extension from the positions alone. Needs Stage::Position.
+    double extension_m(const SimTK::State& state) const;
 
     SimTK::SubsystemIndex subsystem_;
     const SimTK::MobilizedBody& body1_;

@@ -16,9 +16,12 @@ LiftChain::LiftChain(const MobilizedBody& anchorBody, const Vec3& anchor_B, cons
       c_(damping_N_s_per_m) {}
 
 LiftChain::Strands LiftChain::calcStrands(const State& state) const {
-    const AttachmentLine a = calcAttachmentLine(state, anchorBody_, anchor_B_, sheaveBody_, sheave_B_);
-    const AttachmentLine b = calcAttachmentLine(state, carriageBody_, carriage_B_, sheaveBody_, sheave_B_);
-    Strands s{a.direction_G, b.direction_G, {}};
+    Strands s{calcStationMotion(state, anchorBody_, anchor_B_), calcStationMotion(state, sheaveBody_, sheave_B_),
+              calcStationMotion(state, carriageBody_, carriage_B_), {}, {}, {}};
+    const AttachmentLine a = calcAttachmentLine(s.anchor, s.sheave);
+    const AttachmentLine b = calcAttachmentLine(s.carriage, s.sheave);
+    s.up1_G = a.direction_G;
+    s.up2_G = b.direction_G;
     s.reading.length_m = a.length_m + b.length_m;
     s.reading.rate_mps = a.rate_mps + b.rate_mps;
     if (s.reading.length_m > L0_)
@@ -32,9 +35,9 @@ void LiftChain::calcForce(const State& state, Vector_<SpatialVec>& bodyForces, V
     const Strands s = calcStrands(state);
     const double T = s.reading.tension_N;
     if (T == 0) return;
-    anchorBody_.applyForceToBodyPoint(state, anchor_B_, T * Vec3(s.up1_G), bodyForces);
-    carriageBody_.applyForceToBodyPoint(state, carriage_B_, T * Vec3(s.up2_G), bodyForces);
-    sheaveBody_.applyForceToBodyPoint(state, sheave_B_, -T * (Vec3(s.up1_G) + Vec3(s.up2_G)), bodyForces);
+    applyAtStation(s.anchor, T * Vec3(s.up1_G), bodyForces);
+    applyAtStation(s.carriage, T * Vec3(s.up2_G), bodyForces);
+    applyAtStation(s.sheave, -T * (Vec3(s.up1_G) + Vec3(s.up2_G)), bodyForces);
 }
 
 }  // namespace forkbench

@@ -7,6 +7,7 @@
 /// taut there, unloaded). T pulls the anchor and the carriage point towards the sheave and
 /// the sheave down along both strands (2 T on the stage for parallel strands). The sheave is
 /// taken as a point: the strands' wrap around it does not change with the lift.
+#include "bench/attachment_line.h"
 #include "bench/simbody.h"
 
 namespace forkbench {
@@ -31,6 +32,7 @@ public:
 
 private:
     struct Strands {
+        StationMotion anchor, sheave, carriage;
         SimTK::UnitVec3 up1_G, up2_G;  ///< from the anchor and from the carriage point to the sheave
         Reading reading;
     };

@@ -35,8 +35,9 @@ Timing timeRuns(int runs, const Simulate& simulate, Outcome& last) {
         const double wall = stopwatch.elapsed_s();
         ratios.push_back(wall / last.run.simulatedTime_s);
         walls.push_back(wall);
-        std::printf("run %d: %.3f s wall for %.2f s simulated (%.3f s/s), %ld steps\n", i + 1, wall,
-                    last.run.simulatedTime_s, ratios.back(), last.run.steps);
+        const SimTK::State& y = last.run.equilibrium;
+        std::printf("run %d: %.3f s wall for %.2f s simulated (%.3f s/s), %ld steps, state %d q %d u %d z\n", i + 1,
+                    wall, last.run.simulatedTime_s, ratios.back(), last.run.steps, y.getNQ(), y.getNU(), y.getNZ());
     }
     std::sort(ratios.begin(), ratios.end());
     std::sort(walls.begin(), walls.end());
