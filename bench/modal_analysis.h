@@ -8,11 +8,15 @@
 /// pitch. Labels come from the shape alone: bounce (front and rear hubs in phase), pitch
 /// (front against rear), roll (left against right), exactly one each; the rest "other".
 /// A label's score is the share of the hub motion in its pattern times the share of the
-/// mode's kinetic energy in the chassis' matching rigid motion (heave, pitch, roll),
-/// counted only where the rigid plane fitted through the hubs moves the same way as the
-/// chassis: a light local mode (rear axle swing, hub hop) barely moves the chassis, and a
-/// chassis bending mode pitches the chassis against its hubs, so neither can take a
-/// body-mode label. A tilting mast adds the output "mast_tilt" (its pivot angle) and the
+/// mode's kinetic energy in the whole truck's matching rigid motion (heave, pitch, roll
+/// about its centre of mass), counted only where the rigid plane fitted through the hubs
+/// moves the same way as the chassis. The rigid motion is the M-orthogonal projection of the
+/// mode's velocities onto the chassis' six free ones (every other joint locked): the rigid
+/// twist with the mode's momentum. So a light local mode (rear axle swing, hub hop) holds
+/// little of it, a chassis bending mode pitches the chassis against its hubs, and a load
+/// bouncing on the lift's columns against the truck cancels its momentum: none of them can
+/// take a body-mode label, while a raised load that rolls or pitches with the truck counts
+/// in its rigid motion. A tilting mast adds the output "mast_tilt" (its pivot angle) and the
 /// label "mast_tilt": the mode, at any frequency, in which the mast's rotation about its pivot
 /// holds the largest share of the kinetic energy, if that share is at least half (its
 /// subtree inertia about the pin, M_uu of the pin's mobility, times the tilt amplitude
@@ -57,9 +61,15 @@ struct LinearisedModel {
     std::vector<int> hubFront;             ///< +1 front axle, -1 rear, per hub output
     std::vector<int> hubLeft;              ///< +1 left, -1 right, per hub output
     std::vector<double> hubX, hubY;        ///< hub sensor positions at rest (Ground) [m]
-    /// The chassis' (root body's) mass and roll/pitch inertia about its COM, to weigh its
-    /// heave, roll and pitch in a mode: {kg, kg m^2, kg m^2}.
-    double chassisInertia[3] = {0, 0, 0};
+    /// The whole truck as one rigid body moving with the chassis (every joint locked), to
+    /// weigh a mode's heave, roll and pitch: the first of the chassis' six free velocities
+    /// (angular, then its origin's linear, both in Ground) in the velocity block (-1: the
+    /// chassis is held), the truck's mass, its COM from the chassis' mobilizer origin (Ground)
+    /// and its central roll and pitch inertias {kg, m x3, kg m^2 x2}.
+    int chassisVelocity = -1;
+    double truckMass = 0;
+    double truckCentreOffset[3] = {0, 0, 0};
+    double truckRollInertia = 0, truckPitchInertia = 0;
     /// A tilting mast: the index of its "mast_tilt" output (-1: none) and the inertia about
     /// its pin of everything it carries [kg m^2].
     int mastTiltOutput = -1;

@@ -42,9 +42,37 @@ Eigen::Vector3d fitHubPlane(const LinearisedModel& lin, const Eigen::VectorXcd& 
     return A.colPivHouseholderQr().solve(b);
 }
 
+/// The shares of the kinetic energy in the rigid truck's heave, roll and pitch about its
+/// centre of mass (see the header), for the mode's velocities `u` over the eigenvalue:
+/// v = u / lambda with v^H M v = 1 at unit modal mass.
+template <class MassMatrix>
+Eigen::Vector3d calcRigidShares(const LinearisedModel& lin, const MassMatrix& M, const Eigen::VectorXcd& v) {
+    const int r = lin.chassisVelocity;
+    if (r < 0) return Eigen::Vector3d::Zero();
+    const Eigen::VectorXcd momentum = (M * v).segment(r, 6);
+    const Eigen::Matrix<double, 6, 6> Mrr = M.block(r, r, 6, 6);
+    const Eigen::Matrix<cd, 6, 1> twist = Mrr.cast<cd>().ldlt().solve(momentum);
+    const Eigen::Vector3cd w = twist.head(3);
+    const Eigen::Vector3d offset(lin.truckCentreOffset[0], lin.truckCentreOffset[1], lin.truckCentreOffset[2]);
+    // w x c by hand: Eigen's cross product of complex vectors returns the conjugate.
+    const Eigen::Vector3cd wxc(w[1] * offset[2] - w[2] * offset[1], w[2] * offset[0] - w[0] * offset[2],
+                               w[0] * offset[1] - w[1] * offset[0]);
+    const Eigen::Vector3cd vCentre = twist.tail(3) + wxc;
+    const double total = (v.adjoint() * M * v).real()(0, 0);
+    if (!(total > 0)) return Eigen::Vector3d::Zero();
+    // A truck on its tyres rolls and pitches about axes near the ground: its centre of mass
+    // sways with the roll and surges with the pitch, and that motion is the roll's and the
+    // pitch's (a sway or surge of its own moves no hub up or down, so its hub pattern is nil).
+    const double m = lin.truckMass;
+    return Eigen::Vector3d(m * std::norm(vCentre[2]), lin.truckRollInertia * std::norm(w[0]) + m * std::norm(vCentre[1]),
+                           lin.truckPitchInertia * std::norm(w[1]) + m * std::norm(vCentre[0])) /
+           total;
+}
+
 /// Score of each label for one mode normalised to unit modal mass (see the header).
-/// `y` holds the outputs: hub z entries, then chassis z, roll, pitch.
-void scoreShape(const LinearisedModel& lin, const Eigen::VectorXcd& y, Candidate& c) {
+/// `y` holds the outputs: hub z entries, then chassis z, roll, pitch; `rigid` the rigid
+/// truck's heave, roll and pitch shares.
+void scoreShape(const LinearisedModel& lin, const Eigen::VectorXcd& y, const Eigen::Vector3d& rigid, Candidate& c) {
     const int nh = static_cast<int>(lin.hubOutputs.size());
     if (nh < 3) return;
     double pattern[3] = {0, 0, 0}, hubNorm2 = 0;
@@ -57,15 +85,12 @@ void scoreShape(const LinearisedModel& lin, const Eigen::VectorXcd& y, Candidate
     }
     const Eigen::Vector3d plane = fitHubPlane(lin, y);  // heave, roll, pitch of the hubs
     const double chassis[3] = {y[nh].real(), y[nh + 1].real(), y[nh + 2].real()};
-    // Twice the chassis' kinetic energy in each rigid motion (a share of the unit modal
-    // mass), where the hubs' plane moves the same way (else zero).
-    const int planeIndex[3] = {0, 2, 1}, chassisIndex[3] = {0, 2, 1};
-    const double inertia[3] = {lin.chassisInertia[0], lin.chassisInertia[2], lin.chassisInertia[1]};
+    // The rigid truck's share of the kinetic energy in each motion, where the hubs' plane
+    // moves the same way as the chassis (else zero).
+    const int planeIndex[3] = {0, 2, 1}, chassisIndex[3] = {0, 2, 1}, rigidIndex[3] = {0, 2, 1};
     double energy[3];
-    for (int k = 0; k < 3; ++k) {
-        const double a = chassis[chassisIndex[k]];
-        energy[k] = plane(planeIndex[k]) * a > 0 ? inertia[k] * a * a : 0.0;
-    }
+    for (int k = 0; k < 3; ++k)
+        energy[k] = plane(planeIndex[k]) * chassis[chassisIndex[k]] > 0 ? rigid(rigidIndex[k]) : 0.0;
     for (int k = 0; k < 3; ++k)
         c.score[k] = hubNorm2 > 0 ? pattern[k] * pattern[k] / (nh * hubNorm2) * energy[k] : 0.0;
 }
@@ -108,10 +133,15 @@ std::vector<Mode> calcModes(const LinearisedModel& lin, double maxFrequency_hz) 
         c.mode.undamped_hz = std::abs(l) / (2 * M_PI);
         c.mode.damping_ratio = -l.real() / std::abs(l);
         c.mode.label = "other";
-        if (fd < maxFrequency_hz) scoreShape(lin, y, c);
-        if (lin.mastTiltOutput >= 0) c.mastShare = lin.mastTiltInertia * std::norm(y[lin.mastTiltOutput]);
-        if (lin.mastLateralOutput >= 0) c.lateralShare = lin.mastLateralInertia * std::norm(y[lin.mastLateralOutput]);
-        if (lin.liftOutput >= 0) c.liftShare = calcLiftShare(lin, y);
+        // A label names a resonance: below 1/sqrt(2) of critical damping a mode's receptance
+        // has a peak, above it the motion only decays (no test would find a line there).
+        const bool resonates = c.mode.damping_ratio < 1 / std::sqrt(2.0);
+        if (fd < maxFrequency_hz && resonates)
+            scoreShape(lin, y, calcRigidShares(lin, M, Eigen::VectorXcd(x.tail(nv) / l)), c);
+        if (resonates && lin.mastTiltOutput >= 0) c.mastShare = lin.mastTiltInertia * std::norm(y[lin.mastTiltOutput]);
+        if (resonates && lin.mastLateralOutput >= 0)
+            c.lateralShare = lin.mastLateralInertia * std::norm(y[lin.mastLateralOutput]);
+        if (resonates && lin.liftOutput >= 0) c.liftShare = calcLiftShare(lin, y);
         const double scale = std::abs(y[big]) > 0 ? 1.0 / std::abs(y[big]) : 1.0;
         for (int i = 0; i < nOut; ++i) c.mode.shape[lin.outputNames[i]] = y[i].real() * scale;
         candidates.push_back(c);

@@ -2,6 +2,8 @@
 #include "bench/forklift_model.h"
 #include "bench/modal_analysis.h"
 
+#include <algorithm>
+
 namespace forkbench {
 
 using namespace SimTK;
@@ -45,6 +47,26 @@ Evaluation evaluate(const ForkliftModel& model, State& s, const ElasticCoordinat
     for (int u : c.uFree) e.derivative.push_back(s.getUDot()[UIndex(u)]);
     e.outputs = calcOutputs(model, s, hubSensors);
     return e;
+}
+
+/// The truck as one rigid body on the chassis' free mobilizer (LinearisedModel).
+void setRigidTruck(const ForkliftModel& model, const State& s, const ElasticCoordinates& c, LinearisedModel& lin) {
+    const SimbodyMatterSubsystem& matter = model.matter();
+    const MobilizedBody& chassis = matter.getMobilizedBody(model.rootBody());
+    if (chassis.getNumU(s) != 6) return;
+    const int u0 = chassis.getFirstUIndex(s);
+    const auto first = std::find(c.uFree.begin(), c.uFree.end(), u0);
+    if (first == c.uFree.end() || c.uFree.end() - first < 6) return;
+    for (int k = 0; k < 6; ++k)
+        if (first[k] != u0 + k) return;
+    lin.chassisVelocity = static_cast<int>(first - c.uFree.begin());
+    const Vec3 origin = chassis.getBodyTransform(s) * chassis.getOutboardFrame(s).p();
+    const Vec3 centre = matter.calcSystemMassCenterLocationInGround(s);
+    const Inertia central = matter.calcSystemCentralInertiaInGround(s);
+    lin.truckMass = matter.calcSystemMass(s);
+    for (int k = 0; k < 3; ++k) lin.truckCentreOffset[k] = centre[k] - origin[k];
+    lin.truckRollInertia = central.getMoments()[0];
+    lin.truckPitchInertia = central.getMoments()[1];
 }
 
 }  // namespace
@@ -111,11 +133,7 @@ LinearisedModel linearise(const ForkliftModel& model, const State& equilibrium) 
                 lin.outputs[std::size_t(i) * lin.positions + j] = (ep.outputs[i] - em.outputs[i]) / (2 * h);
     }
 
-    const SimTK::MassProperties& chassisMass = model.matter().getMobilizedBody(model.rootBody()).getBodyMassProperties(s);
-    const Inertia central = chassisMass.calcCentralInertia();
-    lin.chassisInertia[0] = chassisMass.getMass();
-    lin.chassisInertia[1] = central.getMoments()[0];
-    lin.chassisInertia[2] = central.getMoments()[1];
+    setRigidTruck(model, s, c, lin);
 
     Matrix M;
     model.matter().calcM(s, M);

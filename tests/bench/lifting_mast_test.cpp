@@ -380,3 +380,50 @@ TEST(LiftCycle, OverTheBumpTheRaisedLoadOnTheRunningLiftStaysWithinTheReliefAndI
     EXPECT_NEAR(*std::min_element(lift.begin(), lift.end()), test.lift.start_height_m, 0.1);
     EXPECT_NEAR(*std::max_element(lift.begin(), lift.end()), test.lift.start_height_m, 0.1);
 }
+
+namespace {
+
+/// The linearised modes of `vehicle` set up as for the test in `folder` (its payload and
+/// lift), about the static equilibrium.
+std::vector<Mode> modesWithTheTestsLoad(const VehicleSpec& vehicle, const std::string& folder) {
+    const TestDefinition test = readTestDefinition(folder);
+    const ForkliftModel model(withTestLift(withPayload(vehicle, test.payload, folder), test, 0.0), test.obstacle);
+    return calcModes(linearise(model, calcStaticEquilibrium(model).state));
+}
+
+const Mode& labelled(const std::vector<Mode>& modes, const std::string& label) {
+    for (const Mode& m : modes)
+        if (m.label == label) return m;
+    throw std::runtime_error("no mode labelled " + label);
+}
+
+}  // namespace
+
+TEST(LiftingMast, WithTheLoadRaisedTheBodyLabelsStayOnTheTrucksResonancesAndTheLiftsOnItsColumns) {
+    // 4 t at 2 m: the load holds much of the truck's roll and pitch inertia, so a body label
+    // must weigh the whole truck's rigid motion, not the chassis' alone; on the running lift
+    // the load also bounces on its columns against the truck.
+    const VehicleSpec v = readVehicleSpec(kVehicle);
+    const std::vector<Mode> empty = calcModes(linearise(ForkliftModel(v, ObstacleDefinition{}),
+                                                        calcStaticEquilibrium(ForkliftModel(v, ObstacleDefinition{})).state));
+    const std::vector<Mode> welded = modesWithTheTestsLoad(v, kData + "/tests/traigo80-bump-11kmh-raised-load");
+    const std::vector<Mode> running = modesWithTheTestsLoad(v, kData + "/tests/traigo80-bump-11kmh-lift-raised");
+    for (const auto* modes : {&empty, &welded, &running})
+        for (const Mode& m : *modes) {
+            // A label names a resonance: below 1/sqrt(2) of critical damping only.
+            if (m.label != "other") EXPECT_LT(m.damping_ratio, 1 / std::sqrt(2.0)) << m.label << " " << m.frequency_hz;
+        }
+    for (const auto* modes : {&welded, &running}) {
+        // The raised load's height takes roll stiffness (m g h) and adds roll inertia: the
+        // loaded truck rolls lower than the empty one; likewise it pitches and bounces lower.
+        for (const char* body : {"roll", "pitch", "bounce"})
+            EXPECT_LT(labelled(*modes, body).frequency_hz, labelled(empty, body).frequency_hz) << body;
+    }
+    // The columns in series with the tyres: the running lift's truck bounce lies below the
+    // welded load's, and the column mode (stage and carriage moving together, the load
+    // against the truck) above it, while the chains' mode (stage against carriage) is not it.
+    const Mode& column = labelled(running, "mast_lift");
+    EXPECT_LT(labelled(running, "bounce").frequency_hz, labelled(welded, "bounce").frequency_hz);
+    EXPECT_GT(column.frequency_hz, labelled(welded, "bounce").frequency_hz);
+    EXPECT_GT(column.shape.at("lift_stage") * column.shape.at("lift_carriage"), 0.0);
+}
