@@ -25,7 +25,7 @@ add_library(forkbench_bench
   held_cylinder.cpp
   held_cylinder_law.cpp
   valve_flow.cpp
-  hydraulic_cylinder.cpp
+  hydraulic_circuit.cpp
   mast_spec.cpp
   mast_lift_spec.cpp
   lift_chain.cpp

@@ -34,7 +34,7 @@ void appendLiftSample(const ForkliftModel& model, const State& s, const Vector_<
     const ModelLift& lift = model.lift();
     if (!lift.runs) return;
     for (const auto& c : lift.cylinders) {
-        const HydraulicCylinder::Reading r = c.force->read(s);
+        const HydraulicCircuit::Reading r = c.read(s);
         put(r.force_N);
         put(r.pressure_Pa);
         put(r.extension_m);

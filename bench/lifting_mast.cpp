@@ -20,12 +20,13 @@ ModelLift addLiftMechanism(const VehicleSpec& spec, const SimbodyMatterSubsystem
     auto body = [&](const std::string& name) -> const MobilizedBody& { return matter.getMobilizedBody(bodies.at(name)); };
     auto inBody = [&](const std::string& name, const Vec3d& p) { return toBodyStation(origins, name, p); };
     const std::string& mast = spec.mast.body;
-    for (const LiftCylinderSpec& c : l.cylinders) {
-        auto* impl = new HydraulicCylinder(forces, body(mast), inBody(mast, c.base_point_m), body(l.stage),
-                                           inBody(l.stage, c.rod_point_m), l.cylinder, l.valve);
-        Force::Custom(forces, impl);  // the force subsystem owns impl
-        lift.cylinders.push_back({&c, impl});
-    }
+    std::vector<CylinderMount> mounts;
+    for (const LiftCylinderSpec& c : l.cylinders)
+        mounts.push_back({&body(mast), inBody(mast, c.base_point_m), &body(l.stage), inBody(l.stage, c.rod_point_m)});
+    auto* circuit = new HydraulicCircuit(forces, std::move(mounts), l.cylinder, l.valve);
+    Force::Custom(forces, circuit);  // the force subsystem owns it
+    lift.circuit = circuit;
+    for (std::size_t i = 0; i < l.cylinders.size(); ++i) lift.cylinders.push_back({&l.cylinders[i], circuit, i});
     for (const LiftChainSpec& c : l.chains) {
         auto* impl = new LiftChain(body(mast), inBody(mast, c.anchor_m), body(l.stage), inBody(l.stage, c.sheave_m),
                                    body(l.carriage), inBody(l.carriage, c.carriage_m), calcChainDesignLength_m(c),
@@ -57,7 +58,7 @@ void setLiftStart(const ModelLift& lift, const VehicleSpec& spec, const SimbodyM
     matter.getMobilizedBody(lift.stage).setOneQ(state, MobilizerQIndex(0), slides.stage_m);
     matter.getMobilizedBody(lift.carriage).setOneQ(state, MobilizerQIndex(0), slides.carriage_m);
     const double p = calcLiftStatics(spec).pressure_Pa;
-    for (const ModelLiftCylinder& c : lift.cylinders) c.force->setPressure(state, p);
+    lift.circuit->setPressure(state, p);
 }
 
 }  // namespace forkbench

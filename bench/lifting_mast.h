@@ -1,10 +1,10 @@
 #pragma once
 /// The lift of a duplex mast in the Simbody model (mast_lift_spec.h has the data and the
-/// statics): the lift cylinders from the mast to the inner stage, the chains from the mast
+/// statics): the lift cylinders from the mast to the inner stage on one hydraulic circuit, the chains from the mast
 /// over the stage's sheaves to the carriage, and the end stops of both slides. The slides
 /// themselves are the Slider joints withLiftSlides made.
 #include "bench/end_stop.h"
-#include "bench/hydraulic_cylinder.h"
+#include "bench/hydraulic_circuit.h"
 #include "bench/lift_chain.h"
 #include "bench/roller_friction.h"
 #include "bench/vehicle_spec.h"
@@ -15,9 +15,13 @@
 
 namespace forkbench {
 
+/// A lift cylinder: the `index`-th of the lift's circuit.
 struct ModelLiftCylinder {
     const LiftCylinderSpec* spec = nullptr;
-    const HydraulicCylinder* force = nullptr;
+    const HydraulicCircuit* circuit = nullptr;
+    std::size_t index = 0;
+    /// Needs Stage::Velocity.
+    HydraulicCircuit::Reading read(const SimTK::State& state) const { return circuit->read(state, index); }
 };
 
 struct ModelLiftChain {
@@ -30,6 +34,7 @@ struct ModelLift {
     SimTK::MobilizedBodyIndex stage, carriage;
     /// Their joints' heights at the design position (vehicle frame) [m].
     double stageJointZ_m = 0, carriageJointZ_m = 0;
+    const HydraulicCircuit* circuit = nullptr;  ///< the lift cylinders on their one hose
     std::vector<ModelLiftCylinder> cylinders;
     std::vector<ModelLiftChain> chains;
     const EndStop* stageStops = nullptr;

@@ -1,5 +1,5 @@
 #pragma once
-/// The lift cylinder's data and its valve as pure functions (hydraulic_cylinder.h has the
+/// The lift cylinder's data and its valve as pure functions (hydraulic_circuit.h has the
 /// column in the Simbody model): the valve's flow follows an orifice law from the command u
 /// in [-1, 1]:
 ///   u > 0 (lift):  Q = u Q_max sqrt(max(0, p_s - p) / dp_N)

@@ -94,7 +94,7 @@ TEST(LiftingMast, TheCylindersHoldTheStagePlusTwiceTheCarriageAndTheChainsTheCar
         const double handPressure = (Ws + 2 * Wc) / 2 / pistonArea(v);  // two cylinders
         // At rest the chassis pitches by a fraction of a degree: cos 0.5 deg = 0.99996.
         for (const auto& c : model.lift().cylinders)
-            EXPECT_NEAR(c.force->read(eq.state).pressure_Pa, handPressure, 0.002 * handPressure) << height;
+            EXPECT_NEAR(c.read(eq.state).pressure_Pa, handPressure, 0.002 * handPressure) << height;
         for (const auto& c : model.lift().chains)
             EXPECT_NEAR(c.force->read(eq.state).tension_N, Wc / 2, 0.002 * Wc / 2) << height;
         // The carriage where it was put: the start height less nothing but the chains' play.
@@ -114,7 +114,7 @@ TEST(LiftingMast, TheHeldColumnRingsWithTheLiftedMassAsTheCylinderSeesIt) {
     const ForkliftModel model(v, ObstacleDefinition{});
     State s = calcStaticEquilibrium(model).state;
     model.system().realize(s, Stage::Velocity);
-    const double x = model.lift().cylinders[0].force->read(s).extension_m;
+    const double x = model.lift().cylinders[0].read(s).extension_m;
     const MobilizedBody& stage = model.matter().getMobilizedBody(model.lift().stage);
     const MobilizedBody& carriage = model.matter().getMobilizedBody(model.lift().carriage);
     stage.setOneU(s, MobilizerUIndex(0), 1e-3);

@@ -7,7 +7,7 @@ forkbench_add_test_executable(bench_tests
     ${CMAKE_CURRENT_LIST_DIR}/mevea_2t_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/contact_law_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/lugre_friction_test.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/hydraulic_cylinder_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/hydraulic_circuit_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/tilting_mast_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/lifting_mast_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/roller_friction_test.cpp

@@ -1,8 +1,9 @@
-// The hydraulic cylinder against closed forms: the valve's orifice law, the static
+// The hydraulic circuit against closed forms: the valve's orifice law, the static
 // pressure m g / A of a held load, the column's frequency sqrt(A^2 beta / (V m)) / (2 pi),
-// the lifting speed Q / A at the orifice flow for the load's pressure, and the relief
-// valve letting an overload down at K_r (p - p_relief) / A.
-#include "bench/hydraulic_cylinder.h"
+// the lifting speed Q / A at the orifice flow for the load's pressure, the relief valve
+// letting an overload down at K_r (p - p_relief) / A, and two cylinders on one hose sharing
+// their oil.
+#include "bench/hydraulic_circuit.h"
 
 #include <gtest/gtest.h>
 
@@ -41,12 +42,12 @@ struct LiftRig {
     SimbodyMatterSubsystem matter{system};
     GeneralForceSubsystem forces{system};
     MobilizedBody::Slider load;
-    const HydraulicCylinder* cylinder = nullptr;
+    const HydraulicCircuit* cylinder = nullptr;
 
     LiftRig(double mass_kg, const HydraulicCylinderSpec& spec, ValveCommand command)
         : load(matter.Ground(), kXToZ, Body::Rigid(MassProperties(mass_kg, Vec3(0), UnitInertia(1))), kXToZ) {
         Force::UniformGravity(forces, matter, Vec3(0, 0, -kG));
-        auto* impl = new HydraulicCylinder(forces, matter.Ground(), Vec3(0), load, Vec3(0), spec, std::move(command));
+        auto* impl = new HydraulicCircuit(forces, {{&matter.Ground(), Vec3(0), &load, Vec3(0)}}, spec, std::move(command));
         Force::Custom(forces, impl);
         cylinder = impl;
         system.realizeTopology();
@@ -81,7 +82,7 @@ double speedOf(const LiftRig& rig, const State& s) { return rig.load.getOneU(s, 
 
 }  // namespace
 
-TEST(HydraulicCylinder, ValveCommandIsLinearBetweenItsPoints) {
+TEST(HydraulicCircuit, ValveCommandIsLinearBetweenItsPoints) {
     const ValveCommand u{{1.0, 2.0, 4.0}, {0.0, 1.0, -0.5}};
     EXPECT_EQ(u.at(0.5), 0.0);
     EXPECT_DOUBLE_EQ(u.at(1.5), 0.5);
@@ -89,7 +90,7 @@ TEST(HydraulicCylinder, ValveCommandIsLinearBetweenItsPoints) {
     EXPECT_DOUBLE_EQ(u.at(9.0), -0.5);
 }
 
-TEST(HydraulicCylinder, ValveFlowFollowsTheOrificeLaw) {
+TEST(HydraulicCircuit, ValveFlowFollowsTheOrificeLaw) {
     const HydraulicCylinderSpec s = liftCylinder();
     EXPECT_NEAR(calcValveFlow(s, 1.0, 15e6), 1.5e-3, 1e-15);          // p_s - p = dp_N
     EXPECT_NEAR(calcValveFlow(s, 0.5, 0.0), 0.5 * 1.5e-3 * 2.0, 1e-15);  // sqrt(20 / 5)
@@ -98,16 +99,16 @@ TEST(HydraulicCylinder, ValveFlowFollowsTheOrificeLaw) {
     EXPECT_NEAR(calcValveFlow(s, 0.0, 23e6), -1e-4, 1e-15);           // relief, 1 MPa over
 }
 
-TEST(HydraulicCylinder, AHeldLoadRestsAtItsStaticPressure) {
+TEST(HydraulicCircuit, AHeldLoadRestsAtItsStaticPressure) {
     const double m = 2000;
     const HydraulicCylinderSpec spec = liftCylinder();
     const LiftRig rig(m, spec, {});
     const State s = rig.stateAt(1.5, m * kG / spec.piston_area_m2, 0.0);
     EXPECT_NEAR(rig.load.getOneUDot(s, MobilizerUIndex(0)), 0.0, 1e-9);
-    EXPECT_NEAR(rig.cylinder->read(s).force_N, m * kG, 1e-6);
+    EXPECT_NEAR(rig.cylinder->read(s, 0).force_N, m * kG, 1e-6);
 }
 
-TEST(HydraulicCylinder, AHeldColumnRingsAtItsHydraulicFrequency) {
+TEST(HydraulicCircuit, AHeldColumnRingsAtItsHydraulicFrequency) {
     const double m = 2000, z0 = 1.5;
     const HydraulicCylinderSpec spec = liftCylinder();
     const LiftRig rig(m, spec, {});
@@ -134,7 +135,7 @@ TEST(HydraulicCylinder, AHeldColumnRingsAtItsHydraulicFrequency) {
     EXPECT_NEAR(1 / period, expected_hz, 0.002 * expected_hz);
 }
 
-TEST(HydraulicCylinder, FullCommandLiftsAtTheOrificeFlowForTheLoad) {
+TEST(HydraulicCircuit, FullCommandLiftsAtTheOrificeFlowForTheLoad) {
     const double m = 2000;
     HydraulicCylinderSpec spec = liftCylinder();
     spec.seal_damping_N_s_per_m = 2e4;
@@ -152,7 +153,7 @@ TEST(HydraulicCylinder, FullCommandLiftsAtTheOrificeFlowForTheLoad) {
     EXPECT_GT(v, 0.1);  // a real lifting speed, not a crawl
 }
 
-TEST(HydraulicCylinder, TheReliefValveLetsAnOverloadDown) {
+TEST(HydraulicCircuit, TheReliefValveLetsAnOverloadDown) {
     const HydraulicCylinderSpec spec = liftCylinder();
     const double A = spec.piston_area_m2;
     const double m = 1.1 * spec.relief_pressure_Pa * A / kG;  // 10 % above what relief holds
@@ -161,4 +162,49 @@ TEST(HydraulicCylinder, TheReliefValveLetsAnOverloadDown) {
     // Sinking steadily, the column carries the load: p = m g / A, so Q_r = K_r (m g / A - p_relief).
     const double expected = -spec.relief_gain_m3_per_s_Pa * (m * kG / A - spec.relief_pressure_Pa) / A;
     EXPECT_NEAR(speed, expected, 0.01 * std::abs(expected));
+}
+
+TEST(HydraulicCircuit, TwoCylindersOnOneHoseShareTheirOilAndTheirPressure) {
+    // Two loads, each on its own vertical cylinder, the cylinders teed to one closed valve:
+    // the heavier load sinks and pushes its oil into the lighter's cylinder, which rises (an
+    // Atwood machine with oil for the rope), the
+    // two pushes equal at every instant and the chambers' volume kept but for the oil's
+    // compression, dV = -V dp / beta (to first order). Started at the mean load's pressure.
+    const HydraulicCylinderSpec spec = liftCylinder();
+    const double A = spec.piston_area_m2, heavy = 2200, light = 1800;
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter(system);
+    GeneralForceSubsystem forces(system);
+    Force::UniformGravity(forces, matter, Vec3(0, 0, -kG));
+    const MobilizedBody::Slider a(matter.Ground(), kXToZ, Body::Rigid(MassProperties(heavy, Vec3(0), UnitInertia(1))), kXToZ);
+    const MobilizedBody::Slider b(matter.Ground(), Transform(kXToZ.R(), Vec3(0, 1, 0)),
+                                  Body::Rigid(MassProperties(light, Vec3(0), UnitInertia(1))), kXToZ);
+    auto* circuit = new HydraulicCircuit(forces, {{&matter.Ground(), Vec3(0), &a, Vec3(0)}, {&matter.Ground(), Vec3(0, 1, 0), &b, Vec3(0)}},
+                                         spec, {});
+    Force::Custom(forces, circuit);
+    system.realizeTopology();
+    State s = system.getDefaultState();
+    a.setOneQ(s, MobilizerQIndex(0), 1.5);
+    b.setOneQ(s, MobilizerQIndex(0), 1.5);
+    const double p0 = (heavy + light) * kG / (2 * A);
+    circuit->setPressure(s, p0);
+    RungeKuttaMersonIntegrator integ(system);
+    integ.setAccuracy(1e-9);
+    TimeStepper stepper(system, integ);
+    stepper.initialize(s);
+    stepper.stepTo(0.3);
+    const State& end = integ.getState();
+    system.realize(end, Stage::Velocity);
+    const HydraulicCircuit::Reading ra = circuit->read(end, 0), rb = circuit->read(end, 1);
+    // Incompressible, the pair is an Atwood machine: each moves (m_h - m_l) g / (m_h + m_l)
+    // t^2 / 2; the column's give only rings about that.
+    const double t = 0.3, atwood = 0.5 * (heavy - light) * kG / (heavy + light) * t * t;
+    EXPECT_NEAR(0.5 - ra.extension_m, atwood, 0.03 * atwood);
+    EXPECT_NEAR(rb.extension_m - 0.5, atwood, 0.03 * atwood);
+    EXPECT_EQ(ra.pressure_Pa, rb.pressure_Pa);
+    EXPECT_NEAR(ra.force_N, rb.force_N, 1e-9 * ra.force_N);
+    const double V = 2 * spec.dead_volume_m3 + A * (ra.extension_m + rb.extension_m);
+    const double V0 = 2 * (spec.dead_volume_m3 + A * 0.5);
+    const double dp = ra.pressure_Pa - p0;
+    EXPECT_NEAR(V - V0, -V0 * dp / spec.bulk_modulus_Pa, 0.05 * std::abs(V0 * dp / spec.bulk_modulus_Pa) + 1e-9);
 }
