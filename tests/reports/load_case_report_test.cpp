@@ -103,8 +103,9 @@ TEST_F(LoadCaseReportOfALiftRun, DurabilityCsvHoldsTheRecordsOwnExtremes) {
         EXPECT_NEAR(std::stod(row[2]), *hi, 1e-6 * std::max(1.0, std::abs(*hi))) << channel;
         EXPECT_NEAR(std::stod(row[3]), loads.time_s[static_cast<std::size_t>(hi - c->values.begin())], 1e-9) << channel;
         EXPECT_NEAR(std::stod(row[4]), *lo, 1e-6 * std::max(1.0, std::abs(*lo))) << channel;
-        // No rainflow range exceeds the record's span.
-        EXPECT_LE(std::stod(row[6]), (*hi - *lo) * (1 + 1e-9)) << channel;
+        // No rainflow range exceeds the record's span (the CSV's 9 significant digits round
+        // by up to 5e-9 of the value: the full span itself may print a hair above it).
+        EXPECT_LE(std::stod(row[6]), (*hi - *lo) * (1 + 1e-8)) << channel;
     }
     // The stage's bottom buffers took the lowered load: the stop force rises from zero.
     EXPECT_GT(std::stod(csvRow(fs::path(r.dataFolder) / "load_case_durability.csv", "stage_stop_F")[2]), 0.0);
