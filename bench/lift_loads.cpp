@@ -6,6 +6,33 @@ namespace forkbench {
 
 using namespace SimTK;
 
+namespace {
+
+/// The slides with their names in the channels, inner stage and carriage first (the duplex's
+/// order), then a triplex's middle stage.
+struct Slide {
+    const char* name;
+    MobilizedBodyIndex body;
+    double jointZ_m;
+    const std::array<GuideRollerSpec, 2>* rollers;
+    const EndStop* stops;
+    const RollerFriction* friction;
+};
+
+std::vector<Slide> slidesOf(const ForkliftModel& model) {
+    const ModelLift& lift = model.lift();
+    const MastLiftSpec& l = model.spec().mast.lift;
+    std::vector<Slide> s{
+        {"stage", lift.stage, lift.stageJointZ_m, &l.stage_rollers, lift.stageStops, lift.stageFriction},
+        {"carriage", lift.carriage, lift.carriageJointZ_m, &l.carriage_rollers, lift.carriageStops,
+         lift.carriageFriction}};
+    if (lift.triplex)
+        s.push_back({"middle", lift.middle, lift.middleJointZ_m, &l.middle.rollers, lift.middleStops, lift.middleFriction});
+    return s;
+}
+
+}  // namespace
+
 void addLiftChannels(const ForkliftModel& model, TimeHistory& h) {
     const ModelLift& lift = model.lift();
     if (!lift.runs) return;
@@ -14,17 +41,18 @@ void addLiftChannels(const ForkliftModel& model, TimeHistory& h) {
         h.add(c.spec->name + "_p", "Pa");
         h.add(c.spec->name + "_x", "m");
     }
-    for (const auto& c : lift.chains) h.add(c.spec->name + "_T", "N");
-    for (const char* n : {"stage_slide_m", "carriage_slide_m", "carriage_lift_m"}) h.add(n, "m");
-    h.add("stage_stop_F", "N");
-    h.add("carriage_stop_F", "N");
+    for (const auto* set : {&lift.chains, &lift.stageChains})
+        for (const auto& c : *set) h.add(c.spec->name + "_T", "N");
+    const std::vector<Slide> slides = slidesOf(model);
+    for (const Slide& s : slides) h.add(std::string(s.name) + "_slide_m", "m");
+    h.add("carriage_lift_m", "m");
+    for (const Slide& s : slides) h.add(std::string(s.name) + "_stop_F", "N");
     h.add("lift_stops_absorbed_J", "J");
-    for (const char* slide : {"stage", "carriage"})
+    for (const Slide& s : slides)
         for (const char* pair : {"lower", "upper"})
-            for (const char* axis : {"Fx", "Fy"}) h.add(std::string(slide) + "_rollers_" + pair + "_" + axis, "N");
+            for (const char* axis : {"Fx", "Fy"}) h.add(std::string(s.name) + "_rollers_" + pair + "_" + axis, "N");
     if (lift.stageFriction) {
-        h.add("stage_friction_F", "N");
-        h.add("carriage_friction_F", "N");
+        for (const Slide& s : slides) h.add(std::string(s.name) + "_friction_F", "N");
         h.add("lift_friction_dissipated_J", "J");
     }
 }
@@ -39,30 +67,37 @@ void appendLiftSample(const ForkliftModel& model, const State& s, const Vector_<
         put(r.pressure_Pa);
         put(r.extension_m);
     }
-    for (const auto& c : lift.chains) put(c.force->read(s).tension_N);
+    for (const auto* set : {&lift.chains, &lift.stageChains})
+        for (const auto& c : *set) put(c.force->read(s).tension_N);
     const SimbodyMatterSubsystem& matter = model.matter();
-    const double stage = matter.getMobilizedBody(lift.stage).getOneQ(s, MobilizerQIndex(0));
-    const double carriage = matter.getMobilizedBody(lift.carriage).getOneQ(s, MobilizerQIndex(0));
-    put(stage);
-    put(carriage);
-    put(stage + carriage);
-    const EndStop::Reading stageStop = lift.stageStops->read(s), carriageStop = lift.carriageStops->read(s);
-    put(stageStop.force_N);
-    put(carriageStop.force_N);
-    put(stageStop.absorbed_J + carriageStop.absorbed_J);
-    const MastLiftSpec& l = model.spec().mast.lift;
-    for (const RollerLoads& r :
-         {shareOverRollers(matter.getMobilizedBody(lift.stage), s, lift.stageJointZ_m, l.stage_rollers,
-                           reactions[lift.stage]),
-          shareOverRollers(matter.getMobilizedBody(lift.carriage), s, lift.carriageJointZ_m, l.carriage_rollers,
-                           reactions[lift.carriage])})
+    const std::vector<Slide> slides = slidesOf(model);
+    double height = 0;
+    for (const Slide& slide : slides) {
+        const double q = matter.getMobilizedBody(slide.body).getOneQ(s, MobilizerQIndex(0));
+        put(q);
+        height += q;
+    }
+    put(height);
+    double absorbed = 0;
+    for (const Slide& slide : slides) {
+        const EndStop::Reading r = slide.stops->read(s);
+        put(r.force_N);
+        absorbed += r.absorbed_J;
+    }
+    put(absorbed);
+    for (const Slide& slide : slides) {
+        const RollerLoads r =
+            shareOverRollers(matter.getMobilizedBody(slide.body), s, slide.jointZ_m, *slide.rollers, reactions[slide.body]);
         for (double v : {r.lowerFx, r.lowerFy, r.upperFx, r.upperFy}) put(v);
+    }
     if (lift.stageFriction) {
-        const RollerFriction::Reading stageRollers = lift.stageFriction->read(s);
-        const RollerFriction::Reading carriageRollers = lift.carriageFriction->read(s);
-        put(stageRollers.force_N);
-        put(carriageRollers.force_N);
-        put(stageRollers.dissipated_J + carriageRollers.dissipated_J);
+        double dissipated = 0;
+        for (const Slide& slide : slides) {
+            const RollerFriction::Reading r = slide.friction->read(s);
+            put(r.force_N);
+            dissipated += r.dissipated_J;
+        }
+        put(dissipated);
     }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-/// The lift of a duplex mast in the Simbody model (mast_lift_spec.h has the data and the
-/// statics): the lift cylinders from the mast to the inner stage on one hydraulic circuit, the chains from the mast
-/// over the stage's sheaves to the carriage, and the end stops of both slides. The slides
+/// The lift of a duplex or triplex mast in the Simbody model (mast_lift_spec.h has the data
+/// and the statics): the lift cylinders from the mast to the driven stage on one hydraulic
+/// circuit, the chains (the carriage's over the inner stage's sheaves, a triplex's inner stage
+/// on chains over the middle stage's), and the end stops of every slide. The slides
 /// themselves are the Slider joints withLiftSlides made.
 #include "bench/end_stop.h"
 #include "bench/hydraulic_circuit.h"
@@ -31,17 +32,23 @@ struct ModelLiftChain {
 
 struct ModelLift {
     bool runs = false;                  ///< false: no lift or a fixed one (nothing below is set)
-    SimTK::MobilizedBodyIndex stage, carriage;
+    bool triplex = false;               ///< with a middle stage (the middle* members)
+    SimTK::MobilizedBodyIndex stage, carriage, middle;
     /// Their joints' heights at the design position (vehicle frame) [m].
-    double stageJointZ_m = 0, carriageJointZ_m = 0;
+    double stageJointZ_m = 0, carriageJointZ_m = 0, middleJointZ_m = 0;
     const HydraulicCircuit* circuit = nullptr;  ///< the lift cylinders on their one hose
     std::vector<ModelLiftCylinder> cylinders;
-    std::vector<ModelLiftChain> chains;
+    std::vector<ModelLiftChain> chains;       ///< the carriage's
+    std::vector<ModelLiftChain> stageChains;  ///< a triplex's inner stage's
     const EndStop* stageStops = nullptr;
     const EndStop* carriageStops = nullptr;
+    const EndStop* middleStops = nullptr;
     /// The guide rollers' friction on each slide; null without mast.lift.roller_friction.
     const RollerFriction* stageFriction = nullptr;
     const RollerFriction* carriageFriction = nullptr;
+    const RollerFriction* middleFriction = nullptr;
+    /// The stage the cylinders push (the middle one of a triplex).
+    SimTK::MobilizedBodyIndex driven() const { return triplex ? middle : stage; }
 };
 
 /// The lift's forces when it runs. `bodies` and `origins` are the model's bodies by name and

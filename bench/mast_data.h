@@ -25,14 +25,18 @@ struct TiltCylinderSpec {
     Vec3d mast_point_m{0, 0, 0};        ///< on the mast body, vehicle frame
 };
 
-/// The lift of a duplex mast ("mast.lift", data-format.md 2.9c): the inner stage slides in
-/// the mast along the mast's axis (z of the mast body, vertical at the design position),
-/// pushed by the lift cylinders from the mast's foot; the carriage slides in the inner stage,
-/// hung on chains anchored to the mast and passed over sheaves at the inner stage's top, so
-/// it rises twice as fast as the stage (2:1). "fixed": the stage and carriage stay welded as
-/// the joints list gives them (the study's strapped mast); "duplex": they slide. A lift cycle
-/// test always runs the lift.
-enum class LiftModel { Fixed, Duplex };
+/// The lift of a duplex or triplex mast ("mast.lift", data-format.md 2.9c), every slide along
+/// the mast's axis (z of the mast body, vertical at the design position). Duplex: the inner
+/// stage slides in the mast, pushed by the lift cylinders from the mast's foot; the carriage
+/// slides in the inner stage, hung on chains anchored to the mast and passed over sheaves at
+/// the inner stage's top, so it rises twice as fast as the stage (2:1). Triplex: a middle
+/// stage slides in the mast, pushed by the cylinders; the inner stage slides in the middle
+/// one, hung on chains from the mast over the middle stage's sheaves; the carriage hangs on
+/// chains from the middle stage over the inner stage's: each slide moves in its guide as far
+/// as the one below it, the carriage rises three times as fast as the middle stage (3:1).
+/// "fixed": the stages and carriage stay welded as the joints list gives them (the study's
+/// strapped mast). A lift cycle test always runs the lift.
+enum class LiftModel { Fixed, Duplex, Triplex };
 
 /// A lift cylinder from the mast's foot to the inner stage's crosshead.
 struct LiftCylinderSpec {
@@ -41,13 +45,15 @@ struct LiftCylinderSpec {
     Vec3d rod_point_m{0, 0, 0};         ///< on the inner stage
 };
 
-/// A lift chain: from its anchor on the mast up over the sheave on the inner stage and down
-/// to the carriage; two straight strands, a unilateral elastic tie (it never pushes).
+/// A lift chain: from its anchor on the sheave's guide (the mast; a triplex's carriage chains:
+/// the middle stage) up over the sheave on the stage that slides in it and down to the body
+/// that slides in that stage (the carriage; a triplex's stage chains: the inner stage); two
+/// straight strands, a unilateral elastic tie (it never pushes).
 struct LiftChainSpec {
     std::string name;                   ///< its loads.csv prefix, e.g. "chain_L"
-    Vec3d anchor_m{0, 0, 0};            ///< on the mast
-    Vec3d sheave_m{0, 0, 0};            ///< on the inner stage: where both strands leave it
-    Vec3d carriage_m{0, 0, 0};          ///< on the carriage
+    Vec3d anchor_m{0, 0, 0};
+    Vec3d sheave_m{0, 0, 0};            ///< where both strands leave the sheave
+    Vec3d end_m{0, 0, 0};               ///< on the hung body
 };
 
 /// The end stops of a slide: an IMPACT buffer, F = K d^e + Cmax step(d, 0, 0, dmax, 1) dd/dt,
@@ -78,18 +84,31 @@ struct RollerFrictionSpec {
     bool present() const { return coefficient > 0; }
 };
 
+/// A triplex's middle stage ("mast.lift.middle_stage"): its slide in the mast, guide rollers
+/// and the chains the inner stage hangs on.
+struct MiddleStageSpec {
+    std::string body;
+    double bottom_m = 0, travel_m = 0;  ///< its slide's ends, as the stage's
+    std::array<GuideRollerSpec, 2> rollers;
+    std::vector<LiftChainSpec> chains;  ///< from the mast over its sheaves to the inner stage
+};
+
 struct MastLiftSpec {
     bool present = false;               ///< the vehicle file describes a lift
     LiftModel model = LiftModel::Fixed;
+    /// The layout the file describes: a middle stage makes it a triplex (the model a test
+    /// runs it with).
+    LiftModel layout = LiftModel::Duplex;
+    MiddleStageSpec middle;             ///< a triplex's
     std::string stage = "inner_mast";   ///< the inner stage's body
     std::string carriage = "carriage";
     /// The slides' ends, from the design positions: the stage's in the mast and the
     /// carriage's in the stage (bottom <= 0 <= travel); the end stops act beyond them.
     double stage_bottom_m = 0, stage_travel_m = 0;
     double carriage_bottom_m = 0, carriage_travel_m = 0;
-    std::vector<LiftCylinderSpec> cylinders;
+    std::vector<LiftCylinderSpec> cylinders;  ///< from the mast to the driven stage
     HydraulicCylinderSpec cylinder;     ///< every lift cylinder's; valve figures per cylinder
-    std::vector<LiftChainSpec> chains;
+    std::vector<LiftChainSpec> chains;  ///< the carriage's
     double chain_axial_stiffness_N = 0; ///< EA of one chain
     double chain_damping_N_s_per_m = 0;
     EndStopSpec end_stop;               ///< every slide end's
@@ -100,7 +119,14 @@ struct MastLiftSpec {
     double start_height_m = 0;
     ValveCommand valve;
 
-    bool runs() const { return present && model == LiftModel::Duplex; }
+    bool runs() const { return present && model != LiftModel::Fixed; }
+    bool triplex() const { return layout == LiftModel::Triplex; }
+    /// The stage the cylinders push: the middle one of a triplex, else the inner one.
+    const std::string& driven() const { return triplex() ? middle.body : stage; }
+    /// The carriage's rise per unit of the driven stage's: 2 (duplex), 3 (triplex).
+    double liftRatio() const { return triplex() ? 3.0 : 2.0; }
+    /// How far the carriage can rise: each slide moves as far as the driven one.
+    double reach_m() const;
 };
 
 /// A tilting mast's lateral compliance: the mast's bending and torsion sideways and its pivot

@@ -92,15 +92,58 @@ double subtreeWeight_N(const VehicleSpec& spec, const std::string& body) {
     return w;
 }
 
+/// The chains of one set: each from its anchor up over the sheave and down to the hung body,
+/// both strands hanging from the sheave over the whole travel: the sheave's slide at its
+/// bottom still above the anchor, the hung body at its top still below the sheave.
+std::vector<LiftChainSpec> readChains(const JsonObject& o, const std::string& key, const std::string& endKey,
+                                      double sheaveBottom_m, double endTop_m) {
+    std::vector<LiftChainSpec> chains;
+    for (const JsonObject& c : o.getObjectArray(key)) {
+        LiftChainSpec s;
+        s.name = c.getString("name");
+        s.anchor_m = c.getVec3("anchor_m");
+        s.sheave_m = c.getVec3("sheave_m");
+        s.end_m = c.getVec3(endKey);
+        c.rejectUnknownKeys();
+        if (!(s.sheave_m[2] + sheaveBottom_m > s.anchor_m[2] && s.sheave_m[2] - endTop_m > s.end_m[2]))
+            throw InputError(o.where(key) + "[" + std::to_string(chains.size()) + "] " + quoteForMessage(s.name) +
+                             ": the sheave must stay above the anchor and the " + endKey +
+                             " point over the slides' travel");
+        chains.push_back(s);
+    }
+    if (chains.empty()) throw InputError(o.where(key) + ": a running lift hangs its stages on chains");
+    return chains;
+}
+
 }  // namespace
+
+double MastLiftSpec::reach_m() const {
+    const double driven = triplex() ? std::min(middle.travel_m, stage_travel_m) : stage_travel_m;
+    return liftRatio() * std::min(driven, carriage_travel_m);
+}
 
 void readMastLiftSpec(const JsonObject& o, VehicleSpec& spec) {
     MastLiftSpec& l = spec.mast.lift;
     l.present = true;
-    l.model = o.getChoice("model", {"fixed", "duplex"}, "fixed") == "duplex" ? LiftModel::Duplex : LiftModel::Fixed;
+    const std::string model = o.getChoice("model", {"fixed", "duplex", "triplex"}, "fixed");
+    const auto middle = o.findObject("middle_stage");
+    l.layout = middle ? LiftModel::Triplex : LiftModel::Duplex;
+    if (model == "duplex" && middle)
+        throw InputError(o.where("model") + ": \"duplex\" with a middle_stage; a middle stage makes it \"triplex\"");
+    if (model == "triplex" && !middle)
+        throw InputError(o.where("model") + ": \"triplex\" needs its middle_stage (mast.lift.middle_stage)");
+    l.model = model == "fixed" ? LiftModel::Fixed : l.layout;
     l.stage = o.getString("stage", "inner_mast");
     l.carriage = o.getString("carriage", "carriage");
-    requireHungOn(spec, l.stage, spec.mast.body, o.where("stage"));
+    if (middle) {
+        l.middle.body = middle->getString("body");
+        requireHungOn(spec, l.middle.body, spec.mast.body, middle->where("body"));
+        const std::array<double, 2> travel = readTravel(*middle, "travel_m");
+        l.middle.bottom_m = travel[0];
+        l.middle.travel_m = travel[1];
+        l.middle.rollers = readRollers(*middle, "rollers", l.middle.body, spec.mast.body);
+    }
+    requireHungOn(spec, l.stage, l.triplex() ? l.middle.body : spec.mast.body, o.where("stage"));
     requireHungOn(spec, l.carriage, l.stage, o.where("carriage"));
     const std::array<double, 2> stageTravel = readTravel(o, "stage_travel_m");
     const std::array<double, 2> carriageTravel = readTravel(o, "carriage_travel_m");
@@ -123,10 +166,12 @@ void readMastLiftSpec(const JsonObject& o, VehicleSpec& spec) {
                                   quoteForMessage(s.name);
         if (!((s.rod_point_m[2] - s.base_point_m[2]) / L > 0.999))
             throw InputError(where + ": the cylinder must run up along the mast's axis (z), from base_point_m to rod_point_m");
-        const double low = L + l.stage_bottom_m - l.cylinder.retracted_length_m;
-        const double high = L + l.stage_travel_m - l.cylinder.retracted_length_m;
+        const double bottom = l.triplex() ? l.middle.bottom_m : l.stage_bottom_m;
+        const double top = l.triplex() ? l.middle.travel_m : l.stage_travel_m;
+        const double low = L + bottom - l.cylinder.retracted_length_m;
+        const double high = L + top - l.cylinder.retracted_length_m;
         if (low < 0 || high > stroke)
-            throw InputError(where + ": over the stage's travel it would extend from " + formatSignificant(low, 4) +
+            throw InputError(where + ": over the driven stage's travel it would extend from " + formatSignificant(low, 4) +
                              " to " + formatSignificant(high, 4) + " m, outside its stroke 0 to " +
                              formatSignificant(stroke, 4) + " m (lift_cylinder.stroke_m, retracted_length_m)");
         l.cylinders.push_back(s);
@@ -138,23 +183,14 @@ void readMastLiftSpec(const JsonObject& o, VehicleSpec& spec) {
     l.chain_damping_N_s_per_m = chain.getNumber("damping_N_s_per_m", 0.0, 1e8);
     chain.allow("source");
     chain.rejectUnknownKeys();
-    for (const JsonObject& c : o.getObjectArray("chains")) {
-        LiftChainSpec s;
-        s.name = c.getString("name");
-        s.anchor_m = c.getVec3("anchor_m");
-        s.sheave_m = c.getVec3("sheave_m");
-        s.carriage_m = c.getVec3("carriage_m");
-        c.rejectUnknownKeys();
-        // Lowered to the stage's bottom, both strands must still hang down from the sheave.
-        const double reach = s.sheave_m[2] + l.stage_bottom_m;
-        if (!(reach > s.anchor_m[2] && reach > s.carriage_m[2]))
-            throw InputError(o.where("chains") + "[" + std::to_string(l.chains.size()) + "] " + quoteForMessage(s.name) +
-                             ": the sheave must sit above the anchor and the carriage point");
-        l.chains.push_back(s);
+    l.chains = readChains(o, "chains", "carriage_m", l.stage_bottom_m, l.carriage_travel_m);
+    if (middle) {
+        l.middle.chains = readChains(*middle, "chains", "stage_m", l.middle.bottom_m, l.stage_travel_m);
+        middle->allow("source");
+        middle->rejectUnknownKeys();
     }
-    if (l.chains.empty()) throw InputError(o.where("chains") + ": a duplex lift hangs its carriage on chains");
     l.end_stop = readEndStop(o.getObject("end_stop"));
-    l.stage_rollers = readRollers(o, "stage_rollers", l.stage, spec.mast.body);
+    l.stage_rollers = readRollers(o, "stage_rollers", l.stage, l.triplex() ? l.middle.body : spec.mast.body);
     l.carriage_rollers = readRollers(o, "carriage_rollers", l.carriage, l.stage);
     if (const auto friction = o.findObject("roller_friction")) l.roller_friction = readRollerFriction(*friction);
     o.allow("source");
@@ -168,27 +204,46 @@ LiftStatics calcLiftStatics(const VehicleSpec& spec) {
     s.carriedWeight_N = subtreeWeight_N(spec, l.carriage);
     s.stageWeight_N = subtreeWeight_N(spec, l.stage) - s.carriedWeight_N;
     s.chainTension_N = s.carriedWeight_N / static_cast<double>(l.chains.size());
-    s.cylinderPush_N = (s.stageWeight_N + 2 * s.carriedWeight_N) / static_cast<double>(l.cylinders.size());
-    s.pressure_Pa = s.cylinderPush_N / l.cylinder.piston_area_m2;
     s.chainStretch_m = s.chainTension_N * calcChainDesignLength_m(l.chains.front()) / l.chain_axial_stiffness_N;
+    const double n = static_cast<double>(l.cylinders.size());
+    if (l.triplex()) {
+        // The inner stage hangs on its chains with the carriage's chains' sheave (2 W_c);
+        // the middle stage takes its chains' sheave (2 T_s n_s) and is pulled up by the
+        // carriage's chains' anchors (W_c): the push is W_m + 2 W_s + 3 W_c, the weights by
+        // the rates they rise at (1, 2, 3) as virtual work has it.
+        s.middleWeight_N = subtreeWeight_N(spec, l.middle.body) - s.stageWeight_N - s.carriedWeight_N;
+        s.stageChainTension_N = (s.stageWeight_N + 2 * s.carriedWeight_N) / static_cast<double>(l.middle.chains.size());
+        s.stageChainStretch_m =
+            s.stageChainTension_N * calcChainDesignLength_m(l.middle.chains.front()) / l.chain_axial_stiffness_N;
+        s.cylinderPush_N = (s.middleWeight_N + 2 * s.stageWeight_N + 3 * s.carriedWeight_N) / n;
+    } else {
+        s.cylinderPush_N = (s.stageWeight_N + 2 * s.carriedWeight_N) / n;
+    }
+    s.pressure_Pa = s.cylinderPush_N / l.cylinder.piston_area_m2;
     return s;
 }
 
 double calcChainDesignLength_m(const LiftChainSpec& c) {
-    return calcDistance_m(c.anchor_m, c.sheave_m) + calcDistance_m(c.sheave_m, c.carriage_m);
+    return calcDistance_m(c.anchor_m, c.sheave_m) + calcDistance_m(c.sheave_m, c.end_m);
 }
 
 LiftSlides calcStartSlides(const VehicleSpec& spec) {
-    // Loaded, the carriage hangs the chains' stretch d below the stage's half of the lift:
-    // height h = s + c with s - c = d (a chain's length grows with s and shrinks with c).
-    const double d = calcLiftStatics(spec).chainStretch_m, h = spec.mast.lift.start_height_m;
-    return {(h + d) / 2, (h - d) / 2};
+    // A chain's length grows with its sheave's slide and shrinks with its hung body's: loaded
+    // by d, the hung body slides d less than the sheave's. Duplex: h = s + c, s - c = d.
+    // Triplex: s = m - d_s, c = s - d_c, h = m + s + c.
+    const LiftStatics st = calcLiftStatics(spec);
+    const double h = spec.mast.lift.start_height_m, d = st.chainStretch_m;
+    if (!spec.mast.lift.triplex()) return {(h + d) / 2, (h - d) / 2, 0};
+    const double m = (h + 2 * st.stageChainStretch_m + d) / 3;
+    const double s = m - st.stageChainStretch_m;
+    return {s, s - d, m};
 }
 
 VehicleSpec withLiftSlides(VehicleSpec spec) {
     const MastLiftSpec& l = spec.mast.lift;
     if (!l.runs()) return spec;
-    for (const std::string* body : {&l.stage, &l.carriage}) {
+    for (const std::string* body : {&l.middle.body, &l.stage, &l.carriage}) {
+        if (body->empty()) continue;  // no middle stage
         JointSpec* j = findJointHanging(spec, *body);
         j->type = JointType::Slider;
         j->axis = {0, 0, 1};
@@ -204,12 +259,11 @@ VehicleSpec withTestLift(const VehicleSpec& vehicle, const TestDefinition& test,
     if (!l.present)
         throw InputError(where + ": the vehicle has no lift to run (" + spec.file +
                          ": mast.lift: a \"lift\" section in \"mast\")");
-    l.model = LiftModel::Duplex;
+    l.model = l.layout;
     l.valve = {};
     for (double t : test.lift.valve_time_s) l.valve.time_s.push_back(t + recordStart_s);
     l.valve.command = test.lift.valve_command;
-    // The carriage rises with the stage and in it, each by half.
-    const double reach = 2 * std::min(l.stage_travel_m, l.carriage_travel_m);
+    const double reach = l.reach_m();
     if (test.lift.start_height_m > reach)
         throw InputError(where + ".start_height_m: value " + formatNumber(test.lift.start_height_m) +
                          " m is beyond the lift's reach " + formatNumber(reach) + " m (" + spec.file +

@@ -78,10 +78,11 @@ struct LinearisedModel {
     /// the fore-aft axis through the pivot [kg m^2].
     int mastLateralOutput = -1;
     double mastLateralInertia = 0;
-    /// A running lift: the index of its "lift_stage" output ("lift_carriage" follows; -1: none)
-    /// and the slides' mass-matrix block, row-major {stage, carriage}.
+    /// A running lift: the index of its "lift_stage" output ("lift_carriage" follows, then a
+    /// triplex's "lift_middle"; -1: none) and the slides' mass-matrix block in that order.
     int liftOutput = -1;
-    double liftMass[4] = {0, 0, 0, 0};
+    int liftSlides = 0;                 ///< 2, a triplex 3 ("lift_middle" after the carriage)
+    std::vector<double> liftMass;       ///< liftSlides x liftSlides, row-major
 };
 
 /// @param state the static equilibrium (realized or not).

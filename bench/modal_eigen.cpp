@@ -23,9 +23,12 @@ struct Candidate {
 
 /// The slides' kinetic-energy share at unit modal mass: y_l^H M_l y_l over their block.
 double calcLiftShare(const LinearisedModel& lin, const Eigen::VectorXcd& y) {
-    const cd s = y[lin.liftOutput], c = y[lin.liftOutput + 1];
-    const double* M = lin.liftMass;
-    return (std::conj(s) * (M[0] * s + M[1] * c) + std::conj(c) * (M[2] * s + M[3] * c)).real();
+    const int n = lin.liftSlides;
+    cd e = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            e += std::conj(y[lin.liftOutput + i]) * lin.liftMass[std::size_t(i) * n + j] * y[lin.liftOutput + j];
+    return e.real();
 }
 
 /// Rigid plane z = h + theta_x y - theta_y x through the hub displacements (least squares).

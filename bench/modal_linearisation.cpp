@@ -15,6 +15,13 @@ struct Evaluation {
     std::vector<double> outputs;
 };
 
+/// A running lift's slides in the outputs' order: stage, carriage, a triplex's middle stage.
+std::vector<MobilizedBodyIndex> liftSlides(const ModelLift& lift) {
+    std::vector<MobilizedBodyIndex> s{lift.stage, lift.carriage};
+    if (lift.triplex) s.push_back(lift.middle);
+    return s;
+}
+
 /// Vertical position of the hub sensors and the chassis' heave, roll and pitch.
 std::vector<double> calcOutputs(const ForkliftModel& model, const State& s, const std::vector<int>& hubSensors) {
     std::vector<double> y;
@@ -34,7 +41,7 @@ std::vector<double> calcOutputs(const ForkliftModel& model, const State& s, cons
         if (model.spec().mast.sways()) y.push_back(mast.getOneQ(s, 0));
     }
     if (model.lift().runs)
-        for (MobilizedBodyIndex slide : {model.lift().stage, model.lift().carriage})
+        for (MobilizedBodyIndex slide : liftSlides(model.lift()))
             y.push_back(model.matter().getMobilizedBody(slide).getOneQ(s, MobilizerQIndex(0)));
     return y;
 }
@@ -107,6 +114,8 @@ LinearisedModel linearise(const ForkliftModel& model, const State& equilibrium) 
         lin.liftOutput = static_cast<int>(lin.outputNames.size());
         lin.outputNames.push_back("lift_stage");
         lin.outputNames.push_back("lift_carriage");
+        if (model.lift().triplex) lin.outputNames.push_back("lift_middle");
+        lin.liftSlides = model.lift().triplex ? 3 : 2;
     }
     const int nOut = static_cast<int>(lin.outputNames.size());
 
@@ -148,10 +157,11 @@ LinearisedModel linearise(const ForkliftModel& model, const State& equilibrium) 
         if (lin.mastLateralOutput >= 0) lin.mastLateralInertia = M(u, u);  // about the fore-aft axis
     }
     if (lin.liftOutput >= 0) {
-        const int us = model.matter().getMobilizedBody(model.lift().stage).getFirstUIndex(s);
-        const int uc = model.matter().getMobilizedBody(model.lift().carriage).getFirstUIndex(s);
-        const double block[4] = {M(us, us), M(us, uc), M(uc, us), M(uc, uc)};
-        std::copy(block, block + 4, lin.liftMass);
+        std::vector<int> u;
+        for (MobilizedBodyIndex slide : liftSlides(model.lift()))
+            u.push_back(model.matter().getMobilizedBody(slide).getFirstUIndex(s));
+        for (int i : u)
+            for (int j : u) lin.liftMass.push_back(M(i, j));
     }
     return lin;
 }

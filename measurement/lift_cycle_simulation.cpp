@@ -13,7 +13,9 @@ namespace forkbench {
 LiftCycleFeatures calcLiftCycleFeatures(const LiftCycleResult& run, const VehicleSpec& vehicle) {
     const TimeHistory& h = run.loads;
     const std::vector<double>& lift = h.get("carriage_lift_m").values;
-    const std::vector<double>& stage = h.get("stage_slide_m").values;
+    const MastLiftSpec& l = vehicle.mast.lift;
+    // The driven stage's slide: the one the cylinders push.
+    const std::vector<double>& stage = h.get(l.triplex() ? "middle_slide_m" : "stage_slide_m").values;
     LiftCycleFeatures f;
     f.startLift_m = lift.front();
     f.endLift_m = lift.back();
@@ -28,19 +30,21 @@ LiftCycleFeatures calcLiftCycleFeatures(const LiftCycleResult& run, const Vehicl
     f.chainRatio = stageRise > 1e-3 ? (lift[static_cast<std::size_t>(hi - stage.begin())] -
                                        lift[static_cast<std::size_t>(lo - stage.begin())]) / stageRise
                                     : std::numeric_limits<double>::quiet_NaN();
+    f.designChainRatio = l.liftRatio();
     f.staticPressureHand_Pa = calcLiftStatics(vehicle).pressure_Pa;
-    const MastLiftSpec& l = vehicle.mast.lift;
     f.startPressure_Pa = h.get(l.cylinders.front().name + "_p").values.front();
     for (const LiftCylinderSpec& c : l.cylinders)
         for (double p : h.get(c.name + "_p").values) f.peakPressure_Pa = std::max(f.peakPressure_Pa, p);
     f.minChainTension_N = std::numeric_limits<double>::infinity();
-    for (const LiftChainSpec& c : l.chains)
-        for (double T : h.get(c.name + "_T").values) {
-            f.minChainTension_N = std::min(f.minChainTension_N, T);
-            f.maxChainTension_N = std::max(f.maxChainTension_N, T);
-        }
-    for (const char* stop : {"stage_stop_F", "carriage_stop_F"})
-        for (double F : h.get(stop).values) f.peakStopForce_N = std::max(f.peakStopForce_N, std::abs(F));
+    for (const auto* set : {&l.chains, &l.middle.chains})
+        for (const LiftChainSpec& c : *set)
+            for (double T : h.get(c.name + "_T").values) {
+                f.minChainTension_N = std::min(f.minChainTension_N, T);
+                f.maxChainTension_N = std::max(f.maxChainTension_N, T);
+            }
+    for (const char* stop : {"stage_stop_F", "carriage_stop_F", "middle_stop_F"})
+        if (const Channel* c = h.find(stop))
+            for (double F : c->values) f.peakStopForce_N = std::max(f.peakStopForce_N, std::abs(F));
     f.stopsAbsorbed_J = h.get("lift_stops_absorbed_J").values.back();
     for (const auto& st : vehicle.stations) {
         const std::vector<double>& fz = h.get("hub_" + st.name + "_Fz").values;

@@ -16,14 +16,15 @@ struct LiftCycleFeatures {
     /// The carriage's fastest rise and fall over the record [m/s] (central differences of
     /// the lift at the samples; the fall as a positive speed).
     double maxLiftSpeed_mps = 0, maxLoweringSpeed_mps = 0;
-    /// The carriage's rise over the stage's between the record's lowest and highest stage
-    /// positions: the chain ratio (2 for a duplex lift); NaN when the stage does not move.
-    double chainRatio = 0;
+    /// The carriage's rise over the driven stage's (the one the cylinders push) between the
+    /// record's lowest and highest positions of that stage: the chain ratio (2 for a duplex
+    /// lift, 3 for a triplex: designChainRatio); NaN when the stage does not move.
+    double chainRatio = 0, designChainRatio = 2;
     /// Static lift pressure by hand (mast_lift_spec.h) and the model's at the record's start.
     double staticPressureHand_Pa = 0, startPressure_Pa = 0;
     double peakPressure_Pa = 0;                  ///< over every lift cylinder
     double minChainTension_N = 0, maxChainTension_N = 0;
-    double peakStopForce_N = 0;                  ///< |F| of either slide's end stops
+    double peakStopForce_N = 0;                  ///< |F| of any slide's end stops
     double stopsAbsorbed_J = 0;                  ///< at the record's end
     std::map<std::string, double> peakHubFz_N;   ///< per station
 };

@@ -76,11 +76,11 @@ std::vector<LoadCaseCheck> checkLoadCase(const LoadCaseInputs& in) {
     if (!in.names.chains.empty())
         checks.push_back({"chains only pull", "lowest " + formatFixed(slackest / 1000, 3) + " kN (" + slackChain + ")",
                           ">= 0", slackest >= 0});
-    // The chain ratio is the design's (chains over a sheave on the stage); a lift cycle's summary has it.
-    const double ratio = number(in, {"lift", "chain_ratio"});
+    // The chain ratio is the design's (2 duplex, 3 triplex); a lift cycle's summary has both.
+    const double ratio = number(in, {"lift", "chain_ratio"}), design = number(in, {"lift", "design_chain_ratio"});
     if (std::isfinite(ratio))
-        checks.push_back(relative("chain ratio: carriage travel / stage travel", ratio, 2.0, 0.02, "",
-                                  1.0, 3));
+        checks.push_back(relative("chain ratio: carriage travel / driven stage's travel", ratio,
+                                  std::isfinite(design) ? design : 2.0, 0.02, "", 1.0, 3));
     if (const Channel* w = in.run.loads->find("lift_stops_absorbed_J"); w && !w->values.empty()) {
         const auto [least, absorbed] = std::minmax_element(w->values.begin(), w->values.end());
         checks.push_back({"end stops only absorb work", formatFixed(*least, 2) + " to " + formatFixed(*absorbed, 2) + " J",

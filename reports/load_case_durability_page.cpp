@@ -21,7 +21,8 @@ std::vector<std::string> listDurabilityChannels(const LoadCaseInputs& in) {
         names.push_back(l + "_p");
     }
     for (const auto& chain : in.names.chains) names.push_back(chain + "_T");
-    for (const char* part : {"stage_stop_F", "carriage_stop_F", "stage_rollers_lower_Fx", "stage_rollers_upper_Fx",
+    for (const char* part : {"middle_stop_F", "stage_stop_F", "carriage_stop_F", "middle_rollers_lower_Fx",
+                             "middle_rollers_upper_Fx", "stage_rollers_lower_Fx", "stage_rollers_upper_Fx",
                              "carriage_rollers_lower_Fx", "carriage_rollers_upper_Fx"})
         names.push_back(part);
     return names;

@@ -82,12 +82,12 @@ void drawLoadCaseLiftPage(PdfDocument& doc, const LoadCaseContext& c) {
     const double top = drawPageFrame(
         doc, c.footerLine(), c.pageCount, "Mast: the lift",
         "The stage's slide in the mast, the carriage's in the stage and the carriage's lift above its start (the "
-        "chains over the stage's sheaves make the carriage move twice the stage); the lift cylinders' pressure, "
+        "chains over the stages' sheaves make the carriage move twice the stage, a triplex's three times the middle stage); the lift cylinders' pressure, "
         "their force and the chain tensions (chains only pull: zero is a slack chain); the end stops' buffer forces "
         "and, when the vehicle has it, the guide rollers' friction on each slide.",
         {"loads.csv"});
     drawPanels(doc, top,
-               {{curves(loads, {"carriage_lift_m", "stage_slide_m", "carriage_slide_m"}, 1.0), "lift and slides",
+               {{curves(loads, {"carriage_lift_m", "middle_slide_m", "stage_slide_m", "carriage_slide_m"}, 1.0), "lift and slides",
                  "position [m]"},
                 {curves(loads, perName(in.names.liftCylinders, "", "_p"), 1e-6), "lift cylinder pressure",
                  "pressure [MPa]"},
@@ -97,7 +97,8 @@ void drawLoadCaseLiftPage(PdfDocument& doc, const LoadCaseContext& c) {
                      return names;
                  }()),
                  "lift cylinder forces and chain tensions", "force [kN]"},
-                {curves(loads, {"stage_stop_F", "carriage_stop_F", "stage_friction_F", "carriage_friction_F"}),
+                {curves(loads, {"middle_stop_F", "stage_stop_F", "carriage_stop_F", "middle_friction_F", "stage_friction_F",
+                                "carriage_friction_F"}),
                  "end stops and the rollers' friction (along each slide)", "force [kN]"}},
                loads);
 }
@@ -121,11 +122,11 @@ void drawLoadCaseMastPage(PdfDocument& doc, const LoadCaseContext& c) {
                {{interface, "mast on the chassis, forks on the carriage, tilt cylinders", "force [kN]"},
                 {curves(loads, {"mast_My", "forks_My"}), "pitch moments My: the mast on the chassis, the forks on the carriage",
                  "moment [kN m]"},
-                {curves(loads, {"stage_rollers_lower_Fx", "stage_rollers_upper_Fx", "carriage_rollers_lower_Fx",
-                                "carriage_rollers_upper_Fx"}),
+                {curves(loads, {"middle_rollers_lower_Fx", "middle_rollers_upper_Fx", "stage_rollers_lower_Fx",
+                                "stage_rollers_upper_Fx", "carriage_rollers_lower_Fx", "carriage_rollers_upper_Fx"}),
                  "roller loads, fore-aft", "force [kN]"},
-                {curves(loads, {"stage_rollers_lower_Fy", "stage_rollers_upper_Fy", "carriage_rollers_lower_Fy",
-                                "carriage_rollers_upper_Fy"}),
+                {curves(loads, {"middle_rollers_lower_Fy", "middle_rollers_upper_Fy", "stage_rollers_lower_Fy",
+                                "stage_rollers_upper_Fy", "carriage_rollers_lower_Fy", "carriage_rollers_upper_Fy"}),
                  "roller loads, lateral", "force [kN]"}},
                loads);
 }

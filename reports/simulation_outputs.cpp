@@ -112,6 +112,7 @@ json makeLiftCycleSummary(const VehicleSpec& vehicle, const TestDefinition& test
                        {"max_lift_speed_mps", f.maxLiftSpeed_mps},
                        {"max_lowering_speed_mps", f.maxLoweringSpeed_mps},
                        {"chain_ratio", numberOrNull(f.chainRatio)},
+                       {"design_chain_ratio", f.designChainRatio},
                        {"static_pressure_hand_Pa", f.staticPressureHand_Pa},
                        {"start_pressure_Pa", f.startPressure_Pa},
                        {"peak_pressure_Pa", f.peakPressure_Pa},

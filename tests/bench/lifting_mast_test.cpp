@@ -9,12 +9,14 @@
 #include "bench/modal_analysis.h"
 #include "bench/payload.h"
 #include "bench/static_equilibrium.h"
+#include "bench/vehicle_file.h"
 #include "common/errors.h"
 #include "common/json_input.h"
 #include "common/test_definition.h"
 #include "measurement/braking_simulation.h"
 #include "measurement/lift_cycle_simulation.h"
 #include "measurement/simulation.h"
+#include "tests/support/triplex_vehicle.h"
 
 #include <gtest/gtest.h>
 
@@ -426,4 +428,103 @@ TEST(LiftingMast, WithTheLoadRaisedTheBodyLabelsStayOnTheTrucksResonancesAndTheL
     EXPECT_LT(labelled(running, "bounce").frequency_hz, labelled(welded, "bounce").frequency_hz);
     EXPECT_GT(column.frequency_hz, labelled(welded, "bounce").frequency_hz);
     EXPECT_GT(column.shape.at("lift_stage") * column.shape.at("lift_carriage"), 0.0);
+}
+
+namespace {
+
+nlohmann::json triplexTraigoJson() { return testing_vehicles::triplexTraigoJson(kVehicle); }
+
+VehicleSpec triplexTraigo() { return readVehicleSpecText(triplexTraigoJson().dump(), kVehicle); }
+
+}  // namespace
+
+TEST(TriplexLift, ItsCylindersHoldTheStagesByTheRatesTheyRiseAtAndEachChainSetItsHungLoad) {
+    // Virtual work: the cylinders push the middle stage (rate 1), the inner stage rises twice
+    // as fast, the carriage three times: n F = W_m + 2 W_s + 3 W_c. The carriage's chains hold
+    // W_c, the inner stage's chains the inner stage and the carriage chains' sheave: W_s + 2 W_c.
+    for (double height : {0.4, 2.5}) {
+        PayloadDefinition load;
+        load.mass_kg = 2000;
+        load.com_m = {1.32, 0, 0.64};
+        load.inertia_kgm2 = {333, 407, 407};
+        VehicleSpec v = withPayload(triplexTraigo(), load, "test.json: payload");
+        v.mast.lift.model = LiftModel::Triplex;
+        v.mast.lift.start_height_m = height;
+        const ForkliftModel model(v, ObstacleDefinition{});
+        ASSERT_TRUE(model.lift().runs && model.lift().triplex);
+        EquilibriumResult eq = calcStaticEquilibrium(model);
+        model.system().realize(eq.state, Stage::Acceleration);
+        const double g = v.gravity_mps2;
+        const double Wc = (boxMass(v, {"carriage", "forks"}) + 2000) * g, Ws = boxMass(v, {"inner_mast"}) * g,
+                     Wm = boxMass(v, {"middle_mast"}) * g;
+        const double hand = (Wm + 2 * Ws + 3 * Wc) / 2 / pistonArea(v);
+        for (const auto& c : model.lift().cylinders) EXPECT_NEAR(c.read(eq.state).pressure_Pa, hand, 0.002 * hand) << height;
+        for (const auto& c : model.lift().chains) EXPECT_NEAR(c.force->read(eq.state).tension_N, Wc / 2, 0.002 * Wc / 2) << height;
+        ASSERT_EQ(model.lift().stageChains.size(), 2u);
+        for (const auto& c : model.lift().stageChains)
+            EXPECT_NEAR(c.force->read(eq.state).tension_N, (Ws + 2 * Wc) / 2, 0.002 * (Ws + 2 * Wc) / 2) << height;
+        // The carriage where it was put, less the chains' settling.
+        const MobilizedBody& m = model.matter().getMobilizedBody(model.lift().middle);
+        const MobilizedBody& s = model.matter().getMobilizedBody(model.lift().stage);
+        const MobilizedBody& c = model.matter().getMobilizedBody(model.lift().carriage);
+        const double lift = m.getOneQ(eq.state, MobilizerQIndex(0)) + s.getOneQ(eq.state, MobilizerQIndex(0)) +
+                            c.getOneQ(eq.state, MobilizerQIndex(0));
+        EXPECT_NEAR(lift, height, 0.01) << height;
+    }
+}
+
+TEST(TriplexLift, TheCarriageRisesThreeTimesAsFastAsTheMiddleStageAtTheValvesFlow) {
+    // The bundled lift cycle on the triplex: the chain ratio 3, the pressure at rest the hand
+    // statics, and lifting steadily at full command the carriage at 3 v_m with v_m the
+    // cylinders' speed at the valve's flow for A p = the static push + the rollers' friction
+    // mu (N_m + N_s + N_c) / n (every slide moves at v_m in its guide) + c v_m.
+    const TestDefinition test = readTestDefinition(kData + "/tests/traigo80-lift-cycle-2t");
+    const VehicleSpec vehicle = triplexTraigo();
+    const LiftCycleOutcome o = simulateLiftCycle(vehicle, test);
+    const LiftCycleFeatures& f = o.features;
+    EXPECT_NEAR(f.chainRatio, 3.0, 0.015);
+    EXPECT_EQ(f.designChainRatio, 3.0);
+    EXPECT_NEAR(f.startPressure_Pa, f.staticPressureHand_Pa, 0.002 * f.staticPressureHand_Pa);
+    const double g = vehicle.gravity_mps2;
+    const double hand = (boxMass(vehicle, {"middle_mast"}) + 2 * boxMass(vehicle, {"inner_mast"}) +
+                         3 * (boxMass(vehicle, {"carriage", "forks"}) + 2000)) * g / 2 / pistonArea(vehicle);
+    EXPECT_NEAR(f.staticPressureHand_Pa, hand, 1e-9 * hand);
+    const HydraulicCylinderSpec& c = vehicle.mast.lift.cylinder;
+    const double A = c.piston_area_m2;
+    const TimeHistory& h = o.run.loads;
+    const std::size_t k1 = 3000, k2 = 4000;  // 3 to 4 s: the valve fully open since 1 s
+    double rollerLoads = 0;
+    for (const char* slide : {"middle", "stage", "carriage"})
+        for (const char* pair : {"lower", "upper"})
+            for (const char* axis : {"Fx", "Fy"})
+                rollerLoads += std::abs(h.get(std::string(slide) + "_rollers_" + pair + "_" + axis).values[(k1 + k2) / 2]);
+    const double push = hand * A + vehicle.mast.lift.roller_friction.coefficient * rollerLoads / 2;
+    double v = 0;
+    for (int i = 0; i < 50; ++i) v = calcValveFlow(c, 1.0, (push + c.seal_damping_N_s_per_m * v) / A) / A;
+    const std::vector<double>& lift = h.get("carriage_lift_m").values;
+    EXPECT_NEAR((lift[k2] - lift[k1]) / (h.time_s[k2] - h.time_s[k1]), 3 * v, 0.01 * 3 * v);
+    EXPECT_GT(f.minChainTension_N, 0.0);  // every chain, both sets, stays taut
+    EXPECT_GT(f.maxLift_m, 1.0);
+    EXPECT_LT(f.endLift_m, f.maxLift_m - 0.3);
+}
+
+TEST(TriplexLift, ItsDataMustHangTheStagesInOrder) {
+    auto error = [](const std::function<void(nlohmann::json&)>& edit) {
+        nlohmann::json doc = triplexTraigoJson();
+        edit(doc);
+        try {
+            readVehicleSpecText(doc.dump(), kVehicle);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    std::string msg = error([](nlohmann::json& d) { d["mast"]["lift"]["model"] = "duplex"; });
+    EXPECT_NE(msg.find("mast.lift.model"), std::string::npos) << msg;
+    msg = error([](nlohmann::json& d) { d["mast"]["lift"].erase("middle_stage"); });
+    EXPECT_NE(msg.find("mast.lift"), std::string::npos) << msg;  // the inner stage hangs on no mast joint
+    msg = error([](nlohmann::json& d) { d["mast"]["lift"]["middle_stage"]["chains"][0]["sheave_m"] = {0.45, 0.35, 1.2}; });
+    EXPECT_NE(msg.find("mast.lift.middle_stage.chains[0] \"stage_chain_L\""), std::string::npos) << msg;
+    msg = error([](nlohmann::json& d) { d["mast"]["lift"]["middle_stage"]["travel_m"] = {0.1, 1.0}; });
+    EXPECT_NE(msg.find("mast.lift.middle_stage.travel_m"), std::string::npos) << msg;
 }

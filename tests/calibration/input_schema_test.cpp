@@ -8,6 +8,7 @@
 #include "common/test_definition.h"
 #include "tests/scratch_dir.h"
 #include "tests/support/json_schema.h"
+#include "tests/support/triplex_vehicle.h"
 
 #include <gtest/gtest.h>
 
@@ -119,6 +120,22 @@ TEST(InputSchemas, EveryBundledVehicleAndSubsystemFileValidates) {
         covered.insert(file);
     }
     EXPECT_GE(covered.size(), 6u) << "two vehicles, two bodies files and the alternative tyre contacts";
+}
+
+TEST(InputSchemas, TheTriplexLiftDataValidateAndReadAndTheirTyposAreRejectedByBoth) {
+    // No bundled truck has a triplex mast: the tests' variant of the Traigo 80 stands in.
+    const fs::path entry = kData / "vehicles" / "traigo80" / "vehicle.json";
+    const nlohmann::json good = testing_vehicles::triplexTraigoJson(entry.string());
+    auto read = [&](const nlohmann::json& doc) { readVehicleSpecText(doc.dump(), entry.string()); };
+    EXPECT_EQ(schema("vehicle.schema.json").errors(good), "");
+    EXPECT_EQ(readerError([&] { read(good); }), "");
+    expectBothReject("vehicle.schema.json", good, read,
+                     {{"an unknown key in the middle stage",
+                       [](nlohmann::json& d) { d["mast"]["lift"]["middle_stage"]["colour"] = "red"; },
+                       {"mast.lift.middle_stage.colour", "unknown field"}},
+                      {"a stage chain without its stage point",
+                       [](nlohmann::json& d) { d["mast"]["lift"]["middle_stage"]["chains"][0].erase("stage_m"); },
+                       {"stage_m", "missing"}}});
 }
 
 TEST(InputSchemas, EveryBundledTestDefinitionValidates) {
