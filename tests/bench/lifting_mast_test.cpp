@@ -62,6 +62,15 @@ double boxMass(const VehicleSpec& v, std::initializer_list<const char*> bodies) 
 
 double pistonArea(const VehicleSpec& v) { return v.mast.lift.cylinder.piston_area_m2; }
 
+/// A 2 t payload on the forks (the bundled lift cycle's).
+PayloadDefinition twoTonnes() {
+    PayloadDefinition load;
+    load.mass_kg = 2000;
+    load.com_m = {1.32, 0, 0.64};
+    load.inertia_kgm2 = {333, 407, 407};
+    return load;
+}
+
 }  // namespace
 
 TEST(LiftingMast, ItsFixedLiftIsTheWeldedMastExactly) {
@@ -81,11 +90,7 @@ TEST(LiftingMast, ItsFixedLiftIsTheWeldedMastExactly) {
 
 TEST(LiftingMast, TheCylindersHoldTheStagePlusTwiceTheCarriageAndTheChainsTheCarriage) {
     for (double height : {0.0, 1.2}) {
-        PayloadDefinition load;
-        load.mass_kg = 2000;
-        load.com_m = {1.32, 0, 0.64};
-        load.inertia_kgm2 = {333, 407, 407};
-        VehicleSpec v = withPayload(liftingTraigo(), load, "test.json: payload");
+        VehicleSpec v = withPayload(liftingTraigo(), twoTonnes(), "test.json: payload");
         v.mast.lift.start_height_m = height;
         const ForkliftModel model(v, ObstacleDefinition{});
         ASSERT_TRUE(model.lift().runs);
@@ -443,11 +448,7 @@ TEST(TriplexLift, ItsCylindersHoldTheStagesByTheRatesTheyRiseAtAndEachChainSetIt
     // as fast, the carriage three times: n F = W_m + 2 W_s + 3 W_c. The carriage's chains hold
     // W_c, the inner stage's chains the inner stage and the carriage chains' sheave: W_s + 2 W_c.
     for (double height : {0.4, 2.5}) {
-        PayloadDefinition load;
-        load.mass_kg = 2000;
-        load.com_m = {1.32, 0, 0.64};
-        load.inertia_kgm2 = {333, 407, 407};
-        VehicleSpec v = withPayload(triplexTraigo(), load, "test.json: payload");
+        VehicleSpec v = withPayload(triplexTraigo(), twoTonnes(), "test.json: payload");
         v.mast.lift.model = LiftModel::Triplex;
         v.mast.lift.start_height_m = height;
         const ForkliftModel model(v, ObstacleDefinition{});
@@ -527,4 +528,27 @@ TEST(TriplexLift, ItsDataMustHangTheStagesInOrder) {
     EXPECT_NE(msg.find("mast.lift.middle_stage.chains[0] \"stage_chain_L\""), std::string::npos) << msg;
     msg = error([](nlohmann::json& d) { d["mast"]["lift"]["middle_stage"]["travel_m"] = {0.1, 1.0}; });
     EXPECT_NE(msg.find("mast.lift.middle_stage.travel_m"), std::string::npos) << msg;
+}
+
+TEST(TriplexLift, OverTheBumpItsRaisedLoadRestsOnTheHandStaticsAndEveryChainOnlyPulls) {
+    // The bundled raised-load bump (4 t at 2 m, valve closed) on the triplex: at rest the
+    // column holds (W_m + 2 W_s + 3 W_c) / (n A); over the bump every chain of both sets stays
+    // at or above zero and the load keeps its height to within the columns' and chains' give.
+    const TestDefinition test = readTestDefinition(kData + "/tests/traigo80-bump-11kmh-lift-raised");
+    const VehicleSpec v = triplexTraigo();
+    const SimulationOutcome o = simulateBumpTest(v, test);
+    const TimeHistory& h = o.run.loads;
+    const double g = v.gravity_mps2;
+    const double Wc = (boxMass(v, {"carriage", "forks"}) + test.payload.mass_kg) * g;
+    const double hand = (boxMass(v, {"middle_mast"}) * g + 2 * boxMass(v, {"inner_mast"}) * g + 3 * Wc) /
+                        (static_cast<double>(v.mast.lift.cylinders.size()) * pistonArea(v));
+    EXPECT_NEAR(h.get("lift_L_p").values.front(), hand, 0.005 * hand);
+    for (const char* chain : {"chain_L_T", "chain_R_T", "stage_chain_L_T", "stage_chain_R_T"}) {
+        const std::vector<double>& t = h.get(chain).values;
+        EXPECT_GE(*std::min_element(t.begin(), t.end()), 0.0) << chain;
+    }
+    const std::vector<double>& lift = h.get("carriage_lift_m").values;
+    EXPECT_NEAR(*std::min_element(lift.begin(), lift.end()), test.lift.start_height_m, 0.1);
+    EXPECT_NEAR(*std::max_element(lift.begin(), lift.end()), test.lift.start_height_m, 0.1);
+    EXPECT_EQ(labelled(o.modes, "mast_lift").shape.count("lift_middle"), 1u);
 }
