@@ -36,10 +36,11 @@ int runModes(const ModesArgs& a) {
 void addModesCommand(CLI::App& root, CommandAction& action) {
     auto args = std::make_shared<ModesArgs>();
     CLI::App* cmd = root.add_subcommand(
-        "modes", "Static equilibrium and linearised modes below 30 Hz (and a tilting mast's tilt mode wherever it "
-                 "lies): damped and undamped frequency, damping ratio, shape (hub vertical motion, chassis heave, "
-                 "roll, pitch, a tilting mast's tilt) and label (bounce, pitch, roll, mast_tilt, other). Writes "
-                 "modes.json.");
+        "modes", "Static equilibrium and linearised modes below 30 Hz (and the mast's labelled modes wherever they "
+                 "lie): damped and undamped frequency, damping ratio, shape (hub vertical motion, chassis heave, "
+                 "roll, pitch, a tilting mast's tilt and sway, a running lift's slides) and label (bounce, pitch, "
+                 "roll, mast_tilt, mast_lateral, mast_lift, other; only a resonance, damped below 1/sqrt(2) of "
+                 "critical, takes one). Writes modes.json.");
     addVehicleOption(*cmd, args->vehicle);
     addOutFolderOption(*cmd, args->out);
     cmd->callback([args, &action] { action = [args] { return runModes(*args); }; });

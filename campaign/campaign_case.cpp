@@ -52,7 +52,6 @@ PreparedCase prepareCase(const CampaignCase& c, const std::string& planFile) {
         const VehicleSpec read = readVehicleSpecText(p.vehicleJson.dump(), c.vehicleFile);
         p.vehicle = c.overrides.empty() ? read : applyParameterValues(read, c.overrides, where + ".overrides");
         p.test = readTestDefinitionText(p.testJson.dump(), c.testFolder);
-        requireBumpTest(p.test, "a campaign case (its table holds the bump test's figures)");
     } catch (const InputError& e) {
         const std::string message = e.what();
         throw InputError(message.rfind(planFile, 0) == 0 ? message : where + ": " + message);

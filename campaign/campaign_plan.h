@@ -1,7 +1,7 @@
 #pragma once
 /// A campaign plan (docs/interface.md, "campaign"; docs/schema/campaign-plan.schema.json):
-/// a list of cases, or a design of experiments that makes them. Every case is one bump
-/// run: a vehicle file, a test (its test.json), the vehicle's subsystem sections swapped
+/// a list of cases, or a design of experiments that makes them. Every case is one run of
+/// its test (all of one kind: campaign_run.h): a vehicle file, a test (its test.json), the vehicle's subsystem sections swapped
 /// for other files, overrides of calibration parameters (calibration_spec.h names) and of
 /// test fields. Paths are relative to the plan's folder.
 #include "calibration/parameter_map.h"
@@ -13,7 +13,7 @@
 
 namespace forkbench {
 
-/// The test fields a case may override: "speed_kmh" (the obstacle's x_position_m scales
+/// The test fields a case may override: "speed_kmh" (bump and braking; a bump test's obstacle x_position_m scales
 /// with it, so the front impact stays at front_impact_time_s) and "obstacle.height_m"
 /// (trapezoid obstacles).
 inline const std::vector<std::string> kCampaignTestFields{"speed_kmh", "obstacle.height_m"};

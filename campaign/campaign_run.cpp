@@ -33,25 +33,36 @@ namespace fs = std::filesystem;
 /// where it runs, so a design of many cases never holds every vehicle in memory at once.
 struct CheckedCase {
     std::string inputFingerprint;
+    TestKind kind = TestKind::Bump;              ///< its test's: the table's columns
     double speed_kmh = 0, obstacleHeight_m = 0;  ///< the test fields' values (the table's inputs)
 };
 
 CheckedCase checkCase(const CampaignCase& c, const std::string& planFile) {
     const PreparedCase p = prepareCase(c, planFile);
-    return {p.inputFingerprint, p.test.speed_kmh, p.test.obstacle.height_m};
+    return {p.inputFingerprint, p.test.kind, p.test.speed_kmh, p.test.obstacle.height_m};
+}
+
+/// The one test kind of the plan's cases: the table holds one kind's figures.
+TestKind campaignKind(const CampaignPlan& plan, const std::vector<CheckedCase>& checked) {
+    for (std::size_t i = 1; i < checked.size(); ++i)
+        if (checked[i].kind != checked[0].kind)
+            throw InputError(plan.file + ": " + plan.cases[i].field + ": a " + toString(checked[i].kind) + " test (" +
+                             plan.cases[i].testFolder + ") among " + toString(checked[0].kind) +
+                             " tests: a campaign's table holds one test kind's figures");
+    return checked.empty() ? TestKind::Bump : checked[0].kind;
 }
 
 /// One row of the table, as result.json keeps it.
 struct CaseRow {
     std::string status = "failed";
-    std::vector<std::string> results;  ///< caseResultColumns(), empty for a failed case
+    std::vector<std::string> results;  ///< caseResultColumns(kind), empty for a failed case
     std::string message;
     double wall_s = 0;
 };
 
 nlohmann::json rowJson(const CampaignCase& c, const PreparedCase& p, const CaseRow& row) {
     nlohmann::json results = nlohmann::json::object();
-    for (std::size_t k = 0; k < row.results.size(); ++k) results[caseResultColumns()[k]] = row.results[k];
+    for (std::size_t k = 0; k < row.results.size(); ++k) results[caseResultColumns(p.test.kind)[k]] = row.results[k];
     return {{"case", c.id},
             {"status", row.status},
             {"input_fingerprint", p.inputFingerprint},
@@ -91,7 +102,8 @@ std::optional<CaseRow> finishedRow(const std::string& folder, const CheckedCase&
         row.status = j.at("status").get<std::string>();
         row.message = j.at("message").get<std::string>();
         if (row.status == "ok")
-            for (const std::string& column : caseResultColumns()) row.results.push_back(j.at("results").at(column).get<std::string>());
+            for (const std::string& column : caseResultColumns(p.kind))
+                row.results.push_back(j.at("results").at(column).get<std::string>());
         const fs::path timing = fs::path(folder) / "timing.json";
         if (fs::is_regular_file(timing)) row.wall_s = readJsonFile(timing.string()).value("wall_time_s", 0.0);
         return row;
@@ -109,9 +121,26 @@ CaseRow runCase(const CampaignCase& c, const std::string& planFile, const std::s
     removeSimulationOutputs(folder);
     writeJsonFile((fs::path(folder) / "case.json").string(), caseJson(c, p));
     try {
-        const SimulationOutcome o = simulateBumpTest(p.vehicle, p.test);
-        writeSimulationOutputs(folder, p.vehicle, p.test, o);
-        row.results = caseResultCells(extractCaseResults(p.vehicle, o));
+        switch (p.test.kind) {
+            case TestKind::Bump: {
+                const SimulationOutcome o = simulateBumpTest(p.vehicle, p.test);
+                writeSimulationOutputs(folder, p.vehicle, p.test, o);
+                row.results = caseResultCells(p.vehicle, o);
+                break;
+            }
+            case TestKind::Braking: {
+                const BrakingOutcome o = simulateBrakingTest(p.vehicle, p.test);
+                writeBrakingOutputs(folder, p.vehicle, p.test, o);
+                row.results = caseResultCells(p.vehicle, o);
+                break;
+            }
+            case TestKind::LiftCycle: {
+                const LiftCycleOutcome o = simulateLiftCycle(p.vehicle, p.test);
+                writeLiftCycleOutputs(folder, p.vehicle, p.test, o);
+                row.results = caseResultCells(p.vehicle, o);
+                break;
+            }
+        }
         row.status = "ok";
     } catch (const std::exception& e) {  // a failed case is a row, not a lost campaign
         row.message = e.what();
@@ -127,10 +156,12 @@ std::string testFieldCell(const std::string& name, const CheckedCase& c) {
     return formatNumber(name == "speed_kmh" ? c.speed_kmh : c.obstacleHeight_m);
 }
 
-std::string tableText(const CampaignPlan& plan, const std::vector<CheckedCase>& checked, const std::vector<CaseRow>& rows) {
+std::string tableText(const CampaignPlan& plan, const std::vector<CheckedCase>& checked, const std::vector<CaseRow>& rows,
+                      TestKind kind) {
+    const std::vector<std::string>& columns = caseResultColumns(kind);
     std::string text = "case,status";
     for (const std::string& name : plan.inputNames) text += "," + name;
-    for (const std::string& column : caseResultColumns()) text += "," + column;
+    for (const std::string& column : columns) text += "," + column;
     text += ",message\n";
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const CampaignCase& c = plan.cases[i];
@@ -142,7 +173,7 @@ std::string tableText(const CampaignPlan& plan, const std::vector<CheckedCase>& 
                     if (v.name == name) cell = formatNumber(v.value);
             text += "," + cell;
         }
-        for (std::size_t k = 0; k < caseResultColumns().size(); ++k)
+        for (std::size_t k = 0; k < columns.size(); ++k)
             text += "," + (k < rows[i].results.size() ? rows[i].results[k] : std::string());
         text += "," + asCsvCell(rows[i].message) + "\n";
     }
@@ -150,12 +181,12 @@ std::string tableText(const CampaignPlan& plan, const std::vector<CheckedCase>& 
 }
 
 /// Per case the sensitivity outputs' values, NaN where a case failed or left a cell empty.
-std::vector<std::vector<double>> outputValues(const std::vector<CaseRow>& rows) {
-    const std::vector<std::string>& columns = caseResultColumns();
+std::vector<std::vector<double>> outputValues(const std::vector<CaseRow>& rows, TestKind kind) {
+    const std::vector<std::string>& columns = caseResultColumns(kind);
     std::vector<std::vector<double>> out;
     for (const CaseRow& row : rows) {
         std::vector<double> v;
-        for (const SensitivityOutput& output : sensitivityOutputs()) {
+        for (const SensitivityOutput& output : campaignSensitivityOutputs(kind)) {
             const std::size_t k =
                 static_cast<std::size_t>(std::find(columns.begin(), columns.end(), output.column) - columns.begin());
             const bool present = row.status == "ok" && k < row.results.size() && !row.results[k].empty();
@@ -169,7 +200,7 @@ std::vector<std::vector<double>> outputValues(const std::vector<CaseRow>& rows) 
 /// The output folder, the cases run here or handed to the worker ranks (remote_work.h),
 /// the table.
 CampaignSummary runCases(const CampaignOptions& o, const CampaignPlan& plan, const std::vector<CheckedCase>& checked,
-                         const Stopwatch& clock) {
+                         TestKind kind, const Stopwatch& clock) {
     auto say = [&](const std::string& m) {
         if (o.progress) o.progress(m);
     };
@@ -206,7 +237,8 @@ CampaignSummary runCases(const CampaignOptions& o, const CampaignPlan& plan, con
         ++done;
         say("case " + plan.cases[i].id + " (" + std::to_string(done) + "/" + std::to_string(toRun.size()) + "): " +
             rows[i].status +
-            (rows[i].status == "ok" ? ", pk1 " + rows[i].results[0] + " m/s^2" : ": " + rows[i].message) + ", " +
+            (rows[i].status == "ok" ? ", " + caseResultColumns(kind)[0] + " " + rows[i].results[0] : ": " + rows[i].message) +
+            ", " +
             formatFixed(rows[i].wall_s, 1) + " s");
     };
     const std::string context = remoteContext({{"plan", o.planFile}, {"out", o.outFolder}});
@@ -220,9 +252,9 @@ CampaignSummary runCases(const CampaignOptions& o, const CampaignPlan& plan, con
         report(i);
     });
     for (const CaseRow& r : rows) summary.failed += r.status != "ok";
-    writeFileAtomically((fs::path(o.outFolder) / "campaign.csv").string(), tableText(plan, checked, rows));
+    writeFileAtomically((fs::path(o.outFolder) / "campaign.csv").string(), tableText(plan, checked, rows, kind));
     if (plan.method == "saltelli") {
-        const nlohmann::json sensitivity = sensitivityJson(plan, outputValues(rows));
+        const nlohmann::json sensitivity = sensitivityJson(plan, campaignSensitivityOutputs(kind), outputValues(rows, kind));
         writeJsonFile((fs::path(o.outFolder) / "sensitivity.json").string(), sensitivity);
         writeSensitivityReport(sensitivity, (fs::path(o.outFolder) / "sensitivity.pdf").string(), o.generator);
     }
@@ -243,7 +275,7 @@ CampaignSummary runCampaign(const CampaignOptions& o) {
     // Every case is built before anything runs: a bad override is a bad plan, found now.
     std::vector<CheckedCase> checked;
     for (const CampaignCase& c : plan.cases) checked.push_back(checkCase(c, plan.file));
-    return runCases(o, plan, checked, clock);
+    return runCases(o, plan, checked, campaignKind(plan, checked), clock);
 }
 
 std::string runCampaignCaseTask(const std::string& context, const std::string& payload) {

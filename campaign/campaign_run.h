@@ -3,12 +3,14 @@
 /// folder (the simulate outputs, case.json, result.json), and one table of all of them.
 ///
 ///   <out>/campaign.csv          one row per case in plan order: case, status (ok | failed),
-///                               the inputs the plan varies, the results (case_results.h),
+///                               the inputs the plan varies, the results of the cases' one
+///                               test kind (case_results.h; a plan mixing kinds is refused),
 ///                               message (why a case failed; commas replaced)
 ///   <out>/timing.json           wall time of the campaign and of each case
 ///   <out>/sensitivity.json      a Saltelli design's Sobol indices (sensitivity_output.h)
 ///   <out>/sensitivity.pdf       their bar charts (reports/sensitivity_report.h)
-///   <out>/cases/<id>/           channels.csv, loads.csv, summary.json, timing.json (simulate's),
+///   <out>/cases/<id>/           simulate's files for the kind (channels.csv, loads.csv,
+///                               summary.json, timing.json; a braking run's motion.csv),
 ///                               case.json (the case's inputs), result.json (its row, written
 ///                               last: a case with one is finished)
 ///

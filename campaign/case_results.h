@@ -1,11 +1,18 @@
 #pragma once
-/// The campaign table's figures of one case, from its simulation: the study's peaks, the
-/// body lines (linearised pitch mode and the lines identified from the simulated hub
-/// signals), the largest hub force and where, the front axle's first lift-off, and the
-/// damage-equivalent load of the hub vertical forces.
+/// The campaign table's figures of one case, from its simulation; a campaign's cases all run
+/// one test kind and the table's result columns are that kind's (docs/interface.md 3.13):
+/// - bump: the study's peaks, the body lines (linearised pitch mode and the lines identified
+///   from the simulated hub signals), the largest hub force and where, the front axle's first
+///   lift-off, and the damage-equivalent load of the hub vertical forces;
+/// - braking: the stopping distance, the mean fully developed and the peak deceleration, and
+///   the hub figures;
+/// - lift cycle: the highest lift and its fastest rise, the peak lift pressure, the chains'
+///   largest tension, the end stops' largest force, and the hub figures.
+#include "common/test_definition.h"
+#include "measurement/braking_simulation.h"
+#include "measurement/lift_cycle_simulation.h"
 #include "measurement/simulation.h"
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,21 +23,13 @@ namespace forkbench {
 inline constexpr double kCampaignDelExponent = 5.0;
 inline constexpr double kCampaignDelCycles = 1e6;
 
-struct CaseResults {
-    double pk1_mps2 = 0, pk2_mps2 = 0;
-    std::optional<double> pitchModal_hz, pitchLine_hz, bounceLine_hz;
-    double hubPeak_N = 0;
-    std::string hubPeakStation;
-    std::optional<double> frontLiftoff_s;  ///< record time of the first front lift-off
-    double hubDel_N = 0;                   ///< the largest of the stations' Fz DELs
-};
+/// The table's result columns of a kind, in order (after case, status and the inputs).
+const std::vector<std::string>& caseResultColumns(TestKind kind);
 
-/// @throws InputError when loads.csv lacks a station's hub channels.
-CaseResults extractCaseResults(const VehicleSpec& vehicle, const SimulationOutcome& outcome);
-
-/// The table's result columns, in order (after case, status and the inputs).
-const std::vector<std::string>& caseResultColumns();
 /// The cells of those columns; empty cells for a value that is not there.
-std::vector<std::string> caseResultCells(const CaseResults& r);
+/// @throws InputError when loads.csv lacks a station's hub channels.
+std::vector<std::string> caseResultCells(const VehicleSpec& vehicle, const SimulationOutcome& bump);
+std::vector<std::string> caseResultCells(const VehicleSpec& vehicle, const BrakingOutcome& braking);
+std::vector<std::string> caseResultCells(const VehicleSpec& vehicle, const LiftCycleOutcome& lift);
 
 }  // namespace forkbench

@@ -1,15 +1,25 @@
 #include "campaign/sensitivity_output.h"
 
+#include "campaign/case_results.h"
 #include "campaign/sobol_indices.h"
 #include "common/errors.h"
 
 namespace forkbench {
 
-nlohmann::json sensitivityJson(const CampaignPlan& plan, const std::vector<std::vector<double>>& values) {
+std::vector<SensitivityOutput> campaignSensitivityOutputs(TestKind kind) {
+    const std::vector<std::string>& columns = caseResultColumns(kind);
+    std::vector<SensitivityOutput> out;
+    for (const SensitivityOutput& o : sensitivityOutputs())
+        if (std::find(columns.begin(), columns.end(), o.column) != columns.end()) out.push_back(o);
+    return out;
+}
+
+nlohmann::json sensitivityJson(const CampaignPlan& plan, const std::vector<SensitivityOutput>& outputList,
+                               const std::vector<std::vector<double>>& values) {
     const SensitivityStudy& study = plan.sensitivity;
     const int p = static_cast<int>(study.parameters.size());
     nlohmann::json outputs = nlohmann::json::object();
-    for (std::size_t k = 0; k < sensitivityOutputs().size(); ++k) {
+    for (std::size_t k = 0; k < outputList.size(); ++k) {
         std::vector<double> f;
         for (const std::vector<double>& row : values) f.push_back(row.at(k));
         nlohmann::json entry;
@@ -29,7 +39,7 @@ nlohmann::json sensitivityJson(const CampaignPlan& plan, const std::vector<std::
         } catch (const InputError& e) {
             entry = {{"error", e.what()}};
         }
-        outputs[sensitivityOutputs()[k].column] = entry;
+        outputs[outputList[k].column] = entry;
     }
     return {{"method",
              "Sobol indices from Saltelli's design (N (p + 2) runs on a 2p-dimensional Sobol sequence): first order "

@@ -131,7 +131,12 @@ const std::vector<SensitivityOutput>& sensitivityOutputs() {
         {"pitch_line_hz", "pitch line (front and rear in antiphase)"},
         {"bounce_line_hz", "bounce line (front and rear in phase)"},
         {"hub_peak_N", "largest hub force"},
-        {"hub_del_m5_N", "hub vertical force DEL (m = 5, 1e6 cycles)"}};
+        {"hub_del_m5_N", "hub vertical force DEL (m = 5, 1e6 cycles)"},
+        {"stopping_distance_m", "stopping distance"},
+        {"mean_deceleration_mps2", "mean fully developed deceleration"},
+        {"max_lift_m", "highest lift"},
+        {"peak_pressure_Pa", "peak lift pressure"},
+        {"max_chain_tension_N", "largest chain tension"}};
     return outputs;
 }
 

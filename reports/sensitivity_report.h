@@ -12,8 +12,10 @@
 namespace forkbench {
 
 /// The campaign table's results a sensitivity study analyses, in the order an engineer reads
-/// them, with what each is for the charts' titles: pk1, pk2, both body lines, the hub peak
-/// and the hub DEL.
+/// them, with what each is for the charts' titles: a bump campaign's pk1, pk2 and both body
+/// lines, a braking campaign's stopping distance and mean deceleration, a lift-cycle
+/// campaign's highest lift, peak pressure and largest chain tension, and every kind's hub
+/// peak and hub DEL (a campaign analyses those among its kind's columns).
 struct SensitivityOutput {
     std::string column;  ///< as campaign.csv names it
     std::string description;

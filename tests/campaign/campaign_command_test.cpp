@@ -315,3 +315,89 @@ TEST_F(CampaignCommand, UnderMpirunAKilledMpirunEndsEveryRankAndAResumeCompletes
     killAndResume(*this, "launcher", false, [&](pid_t job, const fs::path&) { ::kill(job, SIGKILL); });
 #endif
 }
+
+namespace {
+
+/// A row of campaign.csv as cells (no quoted commas in these tables' numbers).
+std::vector<std::string> cellsOf(const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    return cells;
+}
+
+const std::string kBrakingTest = std::string(FORKBENCH_DATA_DIR) + "/tests/traigo80-braking-16kmh-raised-load";
+
+}  // namespace
+
+TEST_F(CampaignCommand, ABrakingCampaignTabulatesTheStopAndItsDistanceFollowsThePedalsRamp) {
+    // Two speeds of the bundled braking test. With the pedal ramped to full over tau and then
+    // a steady deceleration a (the case's own mean fully developed deceleration), the distance
+    // from the application is v^2 / (2 a) + v tau / 2 - a tau^2 / 24; a does not depend on
+    // the speed (the brakes' torque limits it, not the speed).
+    const std::string p = plan(aCase("v12", R"(, "overrides": {"speed_kmh": 12})", kBrakingTest) + "," +
+                               aCase("v16", "", kBrakingTest));
+    const auto r = run({"campaign", "--plan", p, "--out", (dir / "out").string()}, "braking");
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::istringstream lines(testing_files::readFileText(dir / "out" / "campaign.csv"));
+    std::string header;
+    std::getline(lines, header);
+    EXPECT_EQ(header, "case,status,speed_kmh,stopping_distance_m,mean_deceleration_mps2,peak_deceleration_mps2,"
+                      "hub_peak_N,hub_peak_station,hub_del_m5_N,message");
+    const double tau = readJsonFile(kBrakingTest + "/test.json")["braking"]["rise_time_s"].get<double>();
+    std::vector<double> decelerations;
+    for (std::string line; std::getline(lines, line);) {
+        const std::vector<std::string> c = cellsOf(line);
+        ASSERT_GE(c.size(), 9u) << line;
+        EXPECT_EQ(c[1], "ok") << line;
+        const double v = std::stod(c[2]) / 3.6, d = std::stod(c[3]), a = std::stod(c[4]);
+        EXPECT_NEAR(d, v * v / (2 * a) + v * tau / 2 - a * tau * tau / 24, 0.01 * d) << line;
+        EXPECT_GE(std::stod(c[5]), a) << line;  // the peak at least the mean
+        decelerations.push_back(a);
+    }
+    ASSERT_EQ(decelerations.size(), 2u);
+    EXPECT_NEAR(decelerations[0], decelerations[1], 0.01 * decelerations[1]);
+    EXPECT_TRUE(fs::exists(dir / "out" / "cases" / "v12" / "motion.csv"));
+}
+
+TEST_F(CampaignCommand, APlanMixingTestKindsOrGivingALiftCycleASpeedIsABadPlan) {
+    const std::string mixed = plan(aCase("bump", "", shortTest()) + "," + aCase("brake", "", kBrakingTest));
+    const auto r = run({"campaign", "--plan", mixed, "--out", (dir / "out").string()}, "mixed");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("plan.json: cases[1]: a braking test"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("among bump tests"), std::string::npos) << r.err;
+    const std::string lift = std::string(FORKBENCH_DATA_DIR) + "/tests/traigo80-lift-cycle-2t";
+    const auto s = run({"campaign", "--plan", plan(aCase("lift", R"(, "overrides": {"speed_kmh": 5})", lift)), "--out",
+                        (dir / "out").string()},
+                       "lift");
+    EXPECT_EQ(s.code, 2);
+    // The overridden test.json is read again: the test reader names the field and why.
+    EXPECT_NE(s.err.find("plan.json: cases[0]: "), std::string::npos) << s.err;
+    EXPECT_NE(s.err.find("speed_kmh: a lift cycle is run standing"), std::string::npos) << s.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_F(CampaignCommand, ALiftCycleCampaignTabulatesTheLiftAndTheStopThatTakesALoweredLoad) {
+    // The bundled lift cycle reaches no end; lowered onto the stage's bottom buffers, the
+    // drained column leaves them the stage and everything it carries (forks, carriage,
+    // payload) at rest, and the landing hits harder than that.
+    const std::string data = std::string(FORKBENCH_DATA_DIR) + "/tests/";
+    const std::string p = plan(aCase("cycle", "", data + "traigo80-lift-cycle-2t") + "," +
+                               aCase("stop", "", data + "traigo80-lowering-onto-stop-2t"));
+    const auto r = run({"campaign", "--plan", p, "--out", (dir / "out").string()}, "lift");
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::istringstream lines(testing_files::readFileText(dir / "out" / "campaign.csv"));
+    std::string header, cycle, stop;
+    std::getline(lines, header);
+    std::getline(lines, cycle);
+    std::getline(lines, stop);
+    EXPECT_EQ(header, "case,status,max_lift_m,max_lift_speed_mps,peak_pressure_Pa,max_chain_tension_N,"
+                      "peak_stop_force_N,hub_peak_N,hub_peak_station,hub_del_m5_N,message");
+    const VehicleSpec v = readVehicleSpec(synthetic::kBundledVehicle);
+    double carried = readJsonFile(data + "traigo80-lowering-onto-stop-2t/test.json")["payload"]["mass_kg"].get<double>();
+    for (const char* body : {"inner_mast", "carriage", "forks"})
+        for (const SolidPart& part : v.body(body).parts) carried += part.mass_kg;
+    EXPECT_EQ(std::stod(cellsOf(cycle).at(6)), 0.0) << cycle;
+    EXPECT_GT(std::stod(cellsOf(stop).at(6)), carried * v.gravity_mps2) << stop;
+    EXPECT_GT(std::stod(cellsOf(cycle).at(2)), 1.0) << cycle;  // lifted above a metre
+}
