@@ -29,6 +29,17 @@ nlohmann::json overriddenTestJson(const CampaignCase& c, const std::string& wher
                 t["obstacle"]["x_position_m"].is_number())
                 t["obstacle"]["x_position_m"] = t["obstacle"]["x_position_m"].get<double>() * v.value / old;
             t["speed_kmh"] = v.value;
+        } else if (v.name == "payload.mass_kg") {
+            if (!t.contains("payload") || !t["payload"].is_object())
+                throw InputError(field + ": the test carries no payload (" + c.testFolder + "/test.json: payload)");
+            const double old = t["payload"].value("mass_kg", 0.0);
+            if (!(v.value > 0) || !(old > 0))
+                throw InputError(field + ": " + formatNumber(v.value) + " kg, expected above 0");
+            // The same load, denser: its inertia about its own centre scales with the mass.
+            if (t["payload"].contains("inertia_kgm2") && t["payload"]["inertia_kgm2"].is_array())
+                for (auto& i : t["payload"]["inertia_kgm2"])
+                    if (i.is_number()) i = i.get<double>() * v.value / old;
+            t["payload"]["mass_kg"] = v.value;  // the test reader checks its range
         } else {  // obstacle.height_m
             if (!t.contains("obstacle") || t["obstacle"].value("shape", "") != "trapezoid")
                 throw InputError(field + ": only a trapezoid obstacle takes a height (" + c.testFolder + "/test.json)");

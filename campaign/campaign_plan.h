@@ -13,10 +13,11 @@
 
 namespace forkbench {
 
-/// The test fields a case may override: "speed_kmh" (bump and braking; a bump test's obstacle x_position_m scales
-/// with it, so the front impact stays at front_impact_time_s) and "obstacle.height_m"
-/// (trapezoid obstacles).
-inline const std::vector<std::string> kCampaignTestFields{"speed_kmh", "obstacle.height_m"};
+/// The test fields a case may override: "speed_kmh" (bump and braking; a bump test's
+/// obstacle x_position_m scales with it, so the front impact stays at front_impact_time_s),
+/// "obstacle.height_m" (trapezoid obstacles) and "payload.mass_kg" (a test with a payload;
+/// its inertia scales with the mass, its centre of mass stays).
+inline const std::vector<std::string> kCampaignTestFields{"speed_kmh", "obstacle.height_m", "payload.mass_kg"};
 bool isCampaignTestField(const std::string& name);
 
 struct CampaignCase {

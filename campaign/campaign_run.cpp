@@ -34,12 +34,12 @@ namespace fs = std::filesystem;
 struct CheckedCase {
     std::string inputFingerprint;
     TestKind kind = TestKind::Bump;              ///< its test's: the table's columns
-    double speed_kmh = 0, obstacleHeight_m = 0;  ///< the test fields' values (the table's inputs)
+    double speed_kmh = 0, obstacleHeight_m = 0, payload_kg = 0;  ///< the test fields' values (the table's inputs)
 };
 
 CheckedCase checkCase(const CampaignCase& c, const std::string& planFile) {
     const PreparedCase p = prepareCase(c, planFile);
-    return {p.inputFingerprint, p.test.kind, p.test.speed_kmh, p.test.obstacle.height_m};
+    return {p.inputFingerprint, p.test.kind, p.test.speed_kmh, p.test.obstacle.height_m, p.test.payload.mass_kg};
 }
 
 /// The one test kind of the plan's cases: the table holds one kind's figures.
@@ -153,7 +153,9 @@ CaseRow runCase(const CampaignCase& c, const std::string& planFile, const std::s
 
 /// A test field's value in the case's test (the file's where the case does not override it).
 std::string testFieldCell(const std::string& name, const CheckedCase& c) {
-    return formatNumber(name == "speed_kmh" ? c.speed_kmh : c.obstacleHeight_m);
+    if (name == "speed_kmh") return formatNumber(c.speed_kmh);
+    if (name == "payload.mass_kg") return formatNumber(c.payload_kg);
+    return formatNumber(c.obstacleHeight_m);
 }
 
 std::string tableText(const CampaignPlan& plan, const std::vector<CheckedCase>& checked, const std::vector<CaseRow>& rows,

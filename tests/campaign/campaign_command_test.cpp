@@ -401,3 +401,32 @@ TEST_F(CampaignCommand, ALiftCycleCampaignTabulatesTheLiftAndTheStopThatTakesALo
     EXPECT_GT(std::stod(cellsOf(stop).at(6)), carried * v.gravity_mps2) << stop;
     EXPECT_GT(std::stod(cellsOf(cycle).at(2)), 1.0) << cycle;  // lifted above a metre
 }
+
+TEST_F(CampaignCommand, APayloadOverrideChangesTheLiftPressureAtRestByItsWeightOverThePistons) {
+    // Duplex statics, p = (W_s + 2 W_c) / (n A) with n = 2 cylinders: a payload heavier by dm
+    // raises the pressure at rest by 2 dm g / (2 A) = dm g / A.
+    const std::string lift = std::string(FORKBENCH_DATA_DIR) + "/tests/traigo80-lift-cycle-2t";
+    const std::string p = plan(aCase("light", R"(, "overrides": {"payload.mass_kg": 1000})", lift) + "," + aCase("file", "", lift));
+    const auto r = run({"campaign", "--plan", p, "--out", (dir / "out").string()}, "payload");
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::istringstream lines(testing_files::readFileText(dir / "out" / "campaign.csv"));
+    std::string header, light, file;
+    std::getline(lines, header);
+    std::getline(lines, light);
+    std::getline(lines, file);
+    EXPECT_EQ(header.rfind("case,status,payload.mass_kg,max_lift_m,", 0), 0u) << header;
+    EXPECT_EQ(light.rfind("light,ok,1000,", 0), 0u) << light;
+    EXPECT_EQ(file.rfind("file,ok,2000,", 0), 0u) << file;  // the test's own payload
+    auto startPressure = [&](const char* c) {
+        return readJsonFile((dir / "out" / "cases" / c / "summary.json").string())["lift"]["start_pressure_Pa"].get<double>();
+    };
+    const VehicleSpec v = readVehicleSpec(synthetic::kBundledVehicle);
+    const double hand = 1000 * v.gravity_mps2 / v.mast.lift.cylinder.piston_area_m2;
+    EXPECT_NEAR(startPressure("file") - startPressure("light"), hand, 0.005 * hand);
+    // No payload to make heavier: a bad plan.
+    const auto bad = run({"campaign", "--plan", plan(aCase("bump", R"(, "overrides": {"payload.mass_kg": 500})", shortTest())),
+                          "--out", (dir / "bad").string()},
+                         "nopayload");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("cases[0].overrides.payload.mass_kg: the test carries no payload"), std::string::npos) << bad.err;
+}
