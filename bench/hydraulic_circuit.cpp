@@ -16,12 +16,14 @@ void HydraulicCircuit::realizeTopology(State& state) const {
     oilIndex_ = state.allocateZ(subsystem_, Vector(1, spec_.dead_volume_m3 * static_cast<double>(cylinders_.size())));
 }
 
+double HydraulicCircuit::chamberVolume_m3(double length_m) const {
+    return spec_.dead_volume_m3 + spec_.piston_area_m2 * (length_m - spec_.retracted_length_m);
+}
+
 double HydraulicCircuit::volume_m3(const State& state) const {
     double v = 0;
-    for (const CylinderMount& c : cylinders_) {
-        const Vec3 d = c.body2->getBodyTransform(state) * c.s2_B - c.body1->getBodyTransform(state) * c.s1_B;
-        v += spec_.dead_volume_m3 + spec_.piston_area_m2 * (d.norm() - spec_.retracted_length_m);
-    }
+    for (const CylinderMount& c : cylinders_)
+        v += chamberVolume_m3((c.body2->getBodyTransform(state) * c.s2_B - c.body1->getBodyTransform(state) * c.s1_B).norm());
     return v;
 }
 
@@ -56,7 +58,7 @@ void HydraulicCircuit::calcForce(const State& state, Vector_<SpatialVec>& bodyFo
     double volume = 0;
     for (const CylinderMount& c : cylinders_) {
         ends.push_back(calcCylinderEnds(state, *c.body1, c.s1_B, *c.body2, c.s2_B));
-        volume += spec_.dead_volume_m3 + spec_.piston_area_m2 * (ends.back().line.length_m - spec_.retracted_length_m);
+        volume += chamberVolume_m3(ends.back().line.length_m);
     }
     const double push = spec_.piston_area_m2 * pressure_Pa(state, volume);
     for (const CylinderEnds& e : ends)

@@ -55,8 +55,6 @@ public:
         double flow_m3_per_s = 0; ///< into the circuit, relief included
     };
     Reading read(const SimTK::State& state, std::size_t cylinder) const;
-    std::size_t cylinderCount() const { return cylinders_.size(); }
-    const HydraulicCylinderSpec& spec() const { return spec_; }
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
@@ -67,6 +65,8 @@ public:
     void realizeDynamics(const SimTK::State& state) const override;
 
 private:
+    /// One chamber's volume at the attachment distance `length_m`.
+    double chamberVolume_m3(double length_m) const;
     /// The chambers' volume from the positions alone. Needs Stage::Position.
     double volume_m3(const SimTK::State& state) const;
     double pressure_Pa(const SimTK::State& state, double volume_m3) const;

@@ -6,33 +6,6 @@ namespace forkbench {
 
 using namespace SimTK;
 
-namespace {
-
-/// The slides with their names in the channels, inner stage and carriage first (the duplex's
-/// order), then a triplex's middle stage.
-struct Slide {
-    const char* name;
-    MobilizedBodyIndex body;
-    double jointZ_m;
-    const std::array<GuideRollerSpec, 2>* rollers;
-    const EndStop* stops;
-    const RollerFriction* friction;
-};
-
-std::vector<Slide> slidesOf(const ForkliftModel& model) {
-    const ModelLift& lift = model.lift();
-    const MastLiftSpec& l = model.spec().mast.lift;
-    std::vector<Slide> s{
-        {"stage", lift.stage, lift.stageJointZ_m, &l.stage_rollers, lift.stageStops, lift.stageFriction},
-        {"carriage", lift.carriage, lift.carriageJointZ_m, &l.carriage_rollers, lift.carriageStops,
-         lift.carriageFriction}};
-    if (lift.triplex)
-        s.push_back({"middle", lift.middle, lift.middleJointZ_m, &l.middle.rollers, lift.middleStops, lift.middleFriction});
-    return s;
-}
-
-}  // namespace
-
 void addLiftChannels(const ForkliftModel& model, TimeHistory& h) {
     const ModelLift& lift = model.lift();
     if (!lift.runs) return;
@@ -43,16 +16,16 @@ void addLiftChannels(const ForkliftModel& model, TimeHistory& h) {
     }
     for (const auto* set : {&lift.chains, &lift.stageChains})
         for (const auto& c : *set) h.add(c.spec->name + "_T", "N");
-    const std::vector<Slide> slides = slidesOf(model);
-    for (const Slide& s : slides) h.add(std::string(s.name) + "_slide_m", "m");
+    const std::vector<ModelSlide>& slides = lift.slides;
+    for (const ModelSlide& s : slides) h.add(std::string(s.name) + "_slide_m", "m");
     h.add("carriage_lift_m", "m");
-    for (const Slide& s : slides) h.add(std::string(s.name) + "_stop_F", "N");
+    for (const ModelSlide& s : slides) h.add(std::string(s.name) + "_stop_F", "N");
     h.add("lift_stops_absorbed_J", "J");
-    for (const Slide& s : slides)
+    for (const ModelSlide& s : slides)
         for (const char* pair : {"lower", "upper"})
             for (const char* axis : {"Fx", "Fy"}) h.add(std::string(s.name) + "_rollers_" + pair + "_" + axis, "N");
-    if (lift.stageFriction) {
-        for (const Slide& s : slides) h.add(std::string(s.name) + "_friction_F", "N");
+    if (lift.hasFriction()) {
+        for (const ModelSlide& s : slides) h.add(std::string(s.name) + "_friction_F", "N");
         h.add("lift_friction_dissipated_J", "J");
     }
 }
@@ -70,29 +43,29 @@ void appendLiftSample(const ForkliftModel& model, const State& s, const Vector_<
     for (const auto* set : {&lift.chains, &lift.stageChains})
         for (const auto& c : *set) put(c.force->read(s).tension_N);
     const SimbodyMatterSubsystem& matter = model.matter();
-    const std::vector<Slide> slides = slidesOf(model);
+    const std::vector<ModelSlide>& slides = lift.slides;
     double height = 0;
-    for (const Slide& slide : slides) {
+    for (const ModelSlide& slide : slides) {
         const double q = matter.getMobilizedBody(slide.body).getOneQ(s, MobilizerQIndex(0));
         put(q);
         height += q;
     }
     put(height);
     double absorbed = 0;
-    for (const Slide& slide : slides) {
+    for (const ModelSlide& slide : slides) {
         const EndStop::Reading r = slide.stops->read(s);
         put(r.force_N);
         absorbed += r.absorbed_J;
     }
     put(absorbed);
-    for (const Slide& slide : slides) {
+    for (const ModelSlide& slide : slides) {
         const RollerLoads r =
             shareOverRollers(matter.getMobilizedBody(slide.body), s, slide.jointZ_m, *slide.rollers, reactions[slide.body]);
         for (double v : {r.lowerFx, r.lowerFy, r.upperFx, r.upperFy}) put(v);
     }
-    if (lift.stageFriction) {
+    if (lift.hasFriction()) {
         double dissipated = 0;
-        for (const Slide& slide : slides) {
+        for (const ModelSlide& slide : slides) {
             const RollerFriction::Reading r = slide.friction->read(s);
             put(r.force_N);
             dissipated += r.dissipated_J;

@@ -16,12 +16,7 @@ ModelLift addLiftMechanism(const VehicleSpec& spec, const SimbodyMatterSubsystem
     lift.triplex = l.triplex();
     lift.stage = bodies.at(l.stage);
     lift.carriage = bodies.at(l.carriage);
-    lift.stageJointZ_m = origins.at(l.stage)[2];
-    lift.carriageJointZ_m = origins.at(l.carriage)[2];
-    if (lift.triplex) {
-        lift.middle = bodies.at(l.middle.body);
-        lift.middleJointZ_m = origins.at(l.middle.body)[2];
-    }
+    if (lift.triplex) lift.middle = bodies.at(l.middle.body);
     auto body = [&](const std::string& name) -> const MobilizedBody& { return matter.getMobilizedBody(bodies.at(name)); };
     auto inBody = [&](const std::string& name, const Vec3d& p) { return toBodyStation(origins, name, p); };
     const std::string& mast = spec.mast.body;
@@ -44,26 +39,25 @@ ModelLift addLiftMechanism(const VehicleSpec& spec, const SimbodyMatterSubsystem
             out.push_back({&c, impl});
         }
     };
-    addChains(l.chains, lift.triplex ? l.middle.body : mast, l.stage, l.carriage, lift.chains);
+    addChains(l.chains, l.stageGuide(mast), l.stage, l.carriage, lift.chains);
     if (lift.triplex) addChains(l.middle.chains, mast, l.middle.body, l.stage, lift.stageChains);
-    auto addStops = [&](const std::string& slide, double bottom, double travel) {
-        auto* impl = new EndStop(forces, body(slide), bottom, travel, l.end_stop);
-        Force::Custom(forces, impl);
-        return impl;
+    // Each slide's end stops, then (with the section) every slide's rollers' friction.
+    auto addSlide = [&](const char* name, const std::string& slide, double bottom, double travel,
+                        const std::array<GuideRollerSpec, 2>& rollers) {
+        auto* stops = new EndStop(forces, body(slide), bottom, travel, l.end_stop);
+        Force::Custom(forces, stops);
+        lift.slides.push_back({name, bodies.at(slide), origins.at(slide)[2], &rollers, stops, nullptr});
     };
-    lift.stageStops = addStops(l.stage, l.stage_bottom_m, l.stage_travel_m);
-    lift.carriageStops = addStops(l.carriage, l.carriage_bottom_m, l.carriage_travel_m);
-    if (lift.triplex) lift.middleStops = addStops(l.middle.body, l.middle.bottom_m, l.middle.travel_m);
-    if (l.roller_friction.present()) {
-        auto addFriction = [&](const std::string& slide, double jointZ_m, const std::array<GuideRollerSpec, 2>& rollers) {
-            auto* impl = new RollerFriction(forces, body(slide), jointZ_m, rollers, l.roller_friction);
-            Force::Custom(forces, impl);
-            return impl;
-        };
-        lift.stageFriction = addFriction(l.stage, lift.stageJointZ_m, l.stage_rollers);
-        lift.carriageFriction = addFriction(l.carriage, lift.carriageJointZ_m, l.carriage_rollers);
-        if (lift.triplex) lift.middleFriction = addFriction(l.middle.body, lift.middleJointZ_m, l.middle.rollers);
-    }
+    addSlide("stage", l.stage, l.stage_bottom_m, l.stage_travel_m, l.stage_rollers);
+    addSlide("carriage", l.carriage, l.carriage_bottom_m, l.carriage_travel_m, l.carriage_rollers);
+    if (lift.triplex) addSlide("middle", l.middle.body, l.middle.bottom_m, l.middle.travel_m, l.middle.rollers);
+    if (l.roller_friction.present())
+        for (ModelSlide& s : lift.slides) {
+            auto* friction = new RollerFriction(forces, matter.getMobilizedBody(s.body), s.jointZ_m, *s.rollers,
+                                                l.roller_friction);
+            Force::Custom(forces, friction);
+            s.friction = friction;
+        }
     return lift;
 }
 

@@ -30,25 +30,28 @@ struct ModelLiftChain {
     const LiftChain* force = nullptr;
 };
 
+/// One slide of the lift: the sliding body, its guide rollers, end stops and friction.
+struct ModelSlide {
+    const char* name = "";                  ///< its loads.csv prefix: "stage", "carriage", "middle"
+    SimTK::MobilizedBodyIndex body;
+    double jointZ_m = 0;                    ///< its joint's height at the design position (vehicle frame)
+    const std::array<GuideRollerSpec, 2>* rollers = nullptr;
+    const EndStop* stops = nullptr;
+    const RollerFriction* friction = nullptr;  ///< null without mast.lift.roller_friction
+};
+
 struct ModelLift {
     bool runs = false;                  ///< false: no lift or a fixed one (nothing below is set)
-    bool triplex = false;               ///< with a middle stage (the middle* members)
-    SimTK::MobilizedBodyIndex stage, carriage, middle;
-    /// Their joints' heights at the design position (vehicle frame) [m].
-    double stageJointZ_m = 0, carriageJointZ_m = 0, middleJointZ_m = 0;
+    bool triplex = false;               ///< with a middle stage
+    SimTK::MobilizedBodyIndex stage, carriage, middle;  ///< middle: a triplex's
+    /// Every slide, in the channels' and the modes' order: the inner stage, the carriage, a
+    /// triplex's middle stage.
+    std::vector<ModelSlide> slides;
     const HydraulicCircuit* circuit = nullptr;  ///< the lift cylinders on their one hose
     std::vector<ModelLiftCylinder> cylinders;
     std::vector<ModelLiftChain> chains;       ///< the carriage's
     std::vector<ModelLiftChain> stageChains;  ///< a triplex's inner stage's
-    const EndStop* stageStops = nullptr;
-    const EndStop* carriageStops = nullptr;
-    const EndStop* middleStops = nullptr;
-    /// The guide rollers' friction on each slide; null without mast.lift.roller_friction.
-    const RollerFriction* stageFriction = nullptr;
-    const RollerFriction* carriageFriction = nullptr;
-    const RollerFriction* middleFriction = nullptr;
-    /// The stage the cylinders push (the middle one of a triplex).
-    SimTK::MobilizedBodyIndex driven() const { return triplex ? middle : stage; }
+    bool hasFriction() const { return !slides.empty() && slides.front().friction; }
 };
 
 /// The lift's forces when it runs. `bodies` and `origins` are the model's bodies by name and

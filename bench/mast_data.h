@@ -123,6 +123,9 @@ struct MastLiftSpec {
     bool triplex() const { return layout == LiftModel::Triplex; }
     /// The stage the cylinders push: the middle one of a triplex, else the inner one.
     const std::string& driven() const { return triplex() ? middle.body : stage; }
+    /// The body the inner stage slides in (a triplex's middle stage, else the mast body
+    /// `mast`): its rollers' guide and the carriage chains' anchor.
+    const std::string& stageGuide(const std::string& mast) const { return triplex() ? middle.body : mast; }
     /// The carriage's rise per unit of the driven stage's: 2 (duplex), 3 (triplex).
     double liftRatio() const { return triplex() ? 3.0 : 2.0; }
     /// How far the carriage can rise: each slide moves as far as the driven one.

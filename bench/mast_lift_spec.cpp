@@ -143,7 +143,7 @@ void readMastLiftSpec(const JsonObject& o, VehicleSpec& spec) {
         l.middle.travel_m = travel[1];
         l.middle.rollers = readRollers(*middle, "rollers", l.middle.body, spec.mast.body);
     }
-    requireHungOn(spec, l.stage, l.triplex() ? l.middle.body : spec.mast.body, o.where("stage"));
+    requireHungOn(spec, l.stage, l.stageGuide(spec.mast.body), o.where("stage"));
     requireHungOn(spec, l.carriage, l.stage, o.where("carriage"));
     const std::array<double, 2> stageTravel = readTravel(o, "stage_travel_m");
     const std::array<double, 2> carriageTravel = readTravel(o, "carriage_travel_m");
@@ -190,7 +190,7 @@ void readMastLiftSpec(const JsonObject& o, VehicleSpec& spec) {
         middle->rejectUnknownKeys();
     }
     l.end_stop = readEndStop(o.getObject("end_stop"));
-    l.stage_rollers = readRollers(o, "stage_rollers", l.stage, l.triplex() ? l.middle.body : spec.mast.body);
+    l.stage_rollers = readRollers(o, "stage_rollers", l.stage, l.stageGuide(spec.mast.body));
     l.carriage_rollers = readRollers(o, "carriage_rollers", l.carriage, l.stage);
     if (const auto friction = o.findObject("roller_friction")) l.roller_friction = readRollerFriction(*friction);
     o.allow("source");

@@ -15,13 +15,6 @@ struct Evaluation {
     std::vector<double> outputs;
 };
 
-/// A running lift's slides in the outputs' order: stage, carriage, a triplex's middle stage.
-std::vector<MobilizedBodyIndex> liftSlides(const ModelLift& lift) {
-    std::vector<MobilizedBodyIndex> s{lift.stage, lift.carriage};
-    if (lift.triplex) s.push_back(lift.middle);
-    return s;
-}
-
 /// Vertical position of the hub sensors and the chassis' heave, roll and pitch.
 std::vector<double> calcOutputs(const ForkliftModel& model, const State& s, const std::vector<int>& hubSensors) {
     std::vector<double> y;
@@ -41,8 +34,8 @@ std::vector<double> calcOutputs(const ForkliftModel& model, const State& s, cons
         if (model.spec().mast.sways()) y.push_back(mast.getOneQ(s, 0));
     }
     if (model.lift().runs)
-        for (MobilizedBodyIndex slide : liftSlides(model.lift()))
-            y.push_back(model.matter().getMobilizedBody(slide).getOneQ(s, MobilizerQIndex(0)));
+        for (const ModelSlide& slide : model.lift().slides)
+            y.push_back(model.matter().getMobilizedBody(slide.body).getOneQ(s, MobilizerQIndex(0)));
     return y;
 }
 
@@ -112,10 +105,8 @@ LinearisedModel linearise(const ForkliftModel& model, const State& equilibrium) 
     }
     if (model.lift().runs) {
         lin.liftOutput = static_cast<int>(lin.outputNames.size());
-        lin.outputNames.push_back("lift_stage");
-        lin.outputNames.push_back("lift_carriage");
-        if (model.lift().triplex) lin.outputNames.push_back("lift_middle");
-        lin.liftSlides = model.lift().triplex ? 3 : 2;
+        for (const ModelSlide& slide : model.lift().slides) lin.outputNames.push_back(std::string("lift_") + slide.name);
+        lin.liftSlides = static_cast<int>(model.lift().slides.size());
     }
     const int nOut = static_cast<int>(lin.outputNames.size());
 
@@ -158,8 +149,8 @@ LinearisedModel linearise(const ForkliftModel& model, const State& equilibrium) 
     }
     if (lin.liftOutput >= 0) {
         std::vector<int> u;
-        for (MobilizedBodyIndex slide : liftSlides(model.lift()))
-            u.push_back(model.matter().getMobilizedBody(slide).getFirstUIndex(s));
+        for (const ModelSlide& slide : model.lift().slides)
+            u.push_back(model.matter().getMobilizedBody(slide.body).getFirstUIndex(s));
         for (int i : u)
             for (int j : u) lin.liftMass.push_back(M(i, j));
     }

@@ -418,7 +418,9 @@ TEST(LiftingMast, WithTheLoadRaisedTheBodyLabelsStayOnTheTrucksResonancesAndTheL
     for (const auto* modes : {&empty, &welded, &running})
         for (const Mode& m : *modes) {
             // A label names a resonance: below 1/sqrt(2) of critical damping only.
-            if (m.label != "other") EXPECT_LT(m.damping_ratio, 1 / std::sqrt(2.0)) << m.label << " " << m.frequency_hz;
+            if (m.label != "other") {
+                EXPECT_LT(m.damping_ratio, 1 / std::sqrt(2.0)) << m.label << " " << m.frequency_hz;
+            }
         }
     for (const auto* modes : {&welded, &running}) {
         // The raised load's height takes roll stiffness (m g h) and adds roll inertia: the
