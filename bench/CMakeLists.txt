@@ -26,6 +26,7 @@ add_library(forkbench_bench
   held_cylinder_law.cpp
   valve_flow.cpp
   hydraulic_circuit.cpp
+  step_interpolation.cpp
   mast_spec.cpp
   mast_lift_spec.cpp
   lift_chain.cpp

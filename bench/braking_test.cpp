@@ -54,7 +54,8 @@ BrakingTestResult runBrakingTest(const ForkliftModel& model, const TestDefinitio
 
     const std::size_t n = test.sampleCount();
     const long total = static_cast<long>(n) + 2 * pad;
-    RecordSampler record(model, result.equilibrium, static_cast<std::size_t>(total));
+    RecordSampler record(model, result.equilibrium, static_cast<std::size_t>(total),
+                         firstSample + static_cast<double>(total - 1) * dt);
     Channel speed{"speed_mps", "m/s", {}}, distance{"distance_m", "m", {}}, deceleration{"deceleration_mps2", "m/s^2", {}};
     double x0 = 0;
     say("record (brakes on at " + std::to_string(test.braking.start_s).substr(0, 5) + " s)");

@@ -120,7 +120,8 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     const std::size_t n = test.sampleCount();
     const long pad = std::lround(options.padding_s * fs);
     const long total = static_cast<long>(n) + 2 * pad;
-    RecordSampler record(model, rest, static_cast<std::size_t>(total));
+    RecordSampler record(model, rest, static_cast<std::size_t>(total),
+                         recordStart + static_cast<double>(total - 1 - pad) * dt);
     say("record");
     for (long k = 0; k < total; ++k) {
         const double t = recordStart + static_cast<double>(k - pad) * dt;

@@ -105,11 +105,21 @@ std::shared_ptr<const BushingLaw> makeBushingLaw(const BushingLawSpec& spec) {
     throw std::logic_error("BushingLawType out of range");
 }
 
-BushingForce::BushingForce(const MobilizedBody& parent, const Transform& X_PA, const MobilizedBody& child,
-                           const Transform& X_CB, std::shared_ptr<const BushingLaw> law)
-    : parent_(parent), X_PA_(X_PA), child_(child), X_CB_(X_CB), law_(std::move(law)) {}
+BushingForce::BushingForce(const GeneralForceSubsystem& forces, const MobilizedBody& parent, const Transform& X_PA,
+                           const MobilizedBody& child, const Transform& X_CB, std::shared_ptr<const BushingLaw> law)
+    : subsystem_(forces.getMySubsystemIndex()), parent_(parent), X_PA_(X_PA), child_(child), X_CB_(X_CB),
+      law_(std::move(law)) {}
+
+void BushingForce::realizeTopology(State& state) const {
+    // Copied from a blank: inlining Rotation's default constructor into the new Value trips a
+    // false -Warray-bounds in GCC 12.
+    static const BushingSample blank;
+    sampleIndex_ = state.allocateLazyCacheEntry(subsystem_, Stage::Velocity, new Value<BushingSample>(blank));
+}
 
 BushingSample BushingForce::calcSample(const State& state) const {
+    if (state.isCacheValueRealized(subsystem_, sampleIndex_))
+        return Value<BushingSample>::downcast(state.getCacheEntry(subsystem_, sampleIndex_));
     return calcSample(state, parent_.getBodyTransform(state), child_.getBodyTransform(state));
 }
 
@@ -140,7 +150,9 @@ BushingSample BushingForce::calcSample(const State& state, const Transform& X_GP
 void BushingForce::calcForce(const State& state, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const {
     const Transform& X_GP = parent_.getBodyTransform(state);
     const Transform& X_GC = child_.getBodyTransform(state);
-    const BushingSample s = calcSample(state, X_GP, X_GC);
+    BushingSample& s = Value<BushingSample>::updDowncast(state.updCacheEntry(subsystem_, sampleIndex_));
+    s = calcSample(state, X_GP, X_GC);
+    state.markCacheValueRealized(subsystem_, sampleIndex_);
     const Vec3 f_G = s.R_GA * s.load.force_A;
     const Vec3 m_G = s.R_GA * s.load.moment_A;
     // Spatial forces about each body origin, in Ground; the parent gets the reaction at

@@ -73,13 +73,14 @@ struct BushingSample {
 
 class BushingForce : public SimTK::Force::Custom::Implementation {
 public:
-    BushingForce(const SimTK::MobilizedBody& parent, const SimTK::Transform& X_PA,
-                 const SimTK::MobilizedBody& child, const SimTK::Transform& X_CB,
+    BushingForce(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& parent,
+                 const SimTK::Transform& X_PA, const SimTK::MobilizedBody& child, const SimTK::Transform& X_CB,
                  std::shared_ptr<const BushingLaw> law);
 
-    /// Needs Stage::Velocity.
+    /// Needs Stage::Velocity. Once the state's forces are realized, the sample they used.
     BushingSample calcSample(const SimTK::State& state) const;
 
+    void realizeTopology(SimTK::State& state) const override;
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
@@ -90,6 +91,10 @@ private:
     BushingSample calcSample(const SimTK::State& state, const SimTK::Transform& X_GP,
                              const SimTK::Transform& X_GC) const;
 
+    SimTK::SubsystemIndex subsystem_;
+    // The sample calcForce used (it depends on positions and velocities only), for the
+    // record's interface loads. Set once in realizeTopology (Simbody's pattern).
+    mutable SimTK::CacheEntryIndex sampleIndex_;
     const SimTK::MobilizedBody& parent_;
     SimTK::Transform X_PA_;
     const SimTK::MobilizedBody& child_;

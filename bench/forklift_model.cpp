@@ -120,7 +120,7 @@ std::vector<ModelBushing> addBushings(const VehicleSpec& spec, const SimbodyMatt
         const MobilizedBody& c = matter.getMobilizedBody(tree.bodies.at(b.child));
         const Transform X_PA(toBodyStation(tree.origins, b.parent, b.location_m));
         const Transform X_CB(toBodyStation(tree.origins, b.child, b.location_m));
-        auto* impl = new BushingForce(p, X_PA, c, X_CB, makeBushingLaw(b.law));
+        auto* impl = new BushingForce(forces, p, X_PA, c, X_CB, makeBushingLaw(b.law));
         Force::Custom(forces, impl);  // the force subsystem owns impl
         bushings.push_back({&b, impl, p.getMobilizedBodyIndex(), c.getMobilizedBodyIndex()});
     }

@@ -50,6 +50,7 @@ std::vector<InterfaceLoad> InterfaceLoads::calcLoads(const State& s) const {
 
 std::vector<InterfaceLoad> InterfaceLoads::calcLoads(const State& s, const Vector_<SpatialVec>& reactions) const {
     std::vector<InterfaceLoad> out;
+    out.reserve(model_.bushings().size() + model_.joints().size());
     for (std::size_t i = 0; i < model_.bushings().size(); ++i) {
         const ModelBushing& b = model_.bushings()[i];
         if (b.spec->load_name.empty() && b.spec->child_frame_load_name.empty()) continue;

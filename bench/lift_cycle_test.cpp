@@ -36,7 +36,8 @@ LiftCycleResult runLiftCycleTest(const ForkliftModel& model, const TestDefinitio
 
     const std::size_t n = test.sampleCount();
     const long total = static_cast<long>(n) + 2 * pad;
-    RecordSampler record(model, result.equilibrium, static_cast<std::size_t>(total));
+    RecordSampler record(model, result.equilibrium, static_cast<std::size_t>(total),
+                         firstSample + static_cast<double>(total - 1) * dt);
     say("record (lift cycle, " + std::to_string(test.record_length_s).substr(0, 5) + " s)");
     for (long k = 0; k < total; ++k) {
         record.sampleAt(stepper, integ, firstSample + static_cast<double>(k) * dt, options.maxSteps);

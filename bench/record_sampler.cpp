@@ -7,8 +7,9 @@ namespace forkbench {
 
 using namespace SimTK;
 
-RecordSampler::RecordSampler(const ForkliftModel& model, const State& atRest, std::size_t samples)
-    : model_(model), sensors_(model, atRest), loads_(model) {
+RecordSampler::RecordSampler(const ForkliftModel& model, const State& atRest, std::size_t samples,
+                             double lastSample_s)
+    : model_(model), sensors_(model, atRest), loads_(model), steps_(model.system(), lastSample_s) {
     sensors_.addChannels(rawChannels_);
     loads_.addChannels(rawLoads_);
     for (TimeHistory* h : {&rawChannels_, &rawLoads_}) {  // no reallocation while recording
@@ -18,9 +19,7 @@ RecordSampler::RecordSampler(const ForkliftModel& model, const State& atRest, st
 }
 
 const State& RecordSampler::sampleAt(TimeStepper& stepper, Integrator& integ, double t, long maxSteps) {
-    advanceTo(stepper, integ, t, maxSteps);
-    const State& sample = integ.getState();  // realized in place: a copy costs as much as a step
-    model_.system().realize(sample, Stage::Acceleration);
+    const State& sample = steps_.stateAt(stepper, integ, t, maxSteps);
     const std::vector<TyreContactSample> contacts = model_.contacts().calcContacts(sample);
     checkSane(model_, sample, contacts);
     rawChannels_.time_s.push_back(t);

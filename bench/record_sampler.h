@@ -1,23 +1,24 @@
 #pragma once
-/// The rig's record of a dynamic run, shared by the bump and the braking test: at each
-/// sample the integrator steps there, the state is realized in place (a copy costs as much
-/// as a step), checked for divergence, and the sensor channels and interface loads are
-/// appended; at the end the channels get the rig's zero-phase low-pass and both are cut
-/// to the record window inside the padding.
+/// The rig's record of a dynamic run, shared by the bump, braking and lift-cycle tests: at
+/// each sample the state there (step_interpolation.h) is checked for divergence, and the
+/// sensor channels and interface loads are appended; at the end the channels get the rig's
+/// zero-phase low-pass and both are cut to the record window inside the padding.
 #include "bench/accelerometers.h"
 #include "bench/forklift_model.h"
 #include "bench/interface_loads.h"
+#include "bench/step_interpolation.h"
 #include "loads/time_history.h"
 
 namespace forkbench {
 
 class RecordSampler {
 public:
-    /// `atRest`: the equilibrium the accelerometers measure from; `samples`: padding included.
-    RecordSampler(const ForkliftModel& model, const SimTK::State& atRest, std::size_t samples);
+    /// `atRest`: the equilibrium the accelerometers measure from; `samples`: padding
+    /// included; `lastSample_s`: the time of the last one (the integrator stops there).
+    RecordSampler(const ForkliftModel& model, const SimTK::State& atRest, std::size_t samples, double lastSample_s);
 
-    /// Steps to `t` and records the sample there. Returns the state, realized to
-    /// Acceleration, valid until the next step.
+    /// Steps past `t` (later than the previous sample) and records the sample there.
+    /// Returns the state, realized to Acceleration, valid until the next sample.
     /// @throws ComputationError when the integration fails or the state diverges.
     const SimTK::State& sampleAt(SimTK::TimeStepper& stepper, SimTK::Integrator& integ, double t, long maxSteps);
 
@@ -33,6 +34,7 @@ private:
     const ForkliftModel& model_;
     const Accelerometers sensors_;
     const InterfaceLoads loads_;
+    StepInterpolation steps_;
     TimeHistory rawChannels_, rawLoads_;
 };
 

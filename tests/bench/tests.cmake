@@ -11,6 +11,7 @@ forkbench_add_test_executable(bench_tests
     ${CMAKE_CURRENT_LIST_DIR}/tilting_mast_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/lifting_mast_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/roller_friction_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/step_interpolation_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/tmeasy_longitudinal_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/wheel_drop_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/spring_mass_modes_test.cpp

@@ -1,0 +1,61 @@
+#include "bench/step_interpolation.h"
+
+#include "bench/run_integration.h"
+
+#include <cmath>
+
+namespace forkbench {
+
+using namespace SimTK;
+
+StepInterpolation::StepInterpolation(const System& system, double horizon_s) : system_(system), horizon_s_(horizon_s) {}
+
+void StepInterpolation::takeStepEnd(const State& s) {
+    system_.realize(s, Stage::Acceleration);  // a no-op for the integrator's returned states
+    std::swap(yA_, yB_);
+    std::swap(ydotA_, ydotB_);
+    tA_ = tB_;
+    tB_ = s.getTime();
+    yB_ = s.getY();
+    ydotB_ = s.getYDot();
+}
+
+const State& StepInterpolation::stateAt(TimeStepper& stepper, Integrator& integ, double t, long maxSteps) {
+    if (!started_) {
+        integ.setReturnEveryInternalStep(true);
+        stepper.setReportAllSignificantStates(true);
+        scratch_ = integ.getState();  // the one copy: the discrete variables stay as they are
+        takeStepEnd(integ.getState());
+        tA_ = tB_;
+        started_ = true;
+    }
+    while (tB_ < t) {
+        // CPodes sizes its first step after an initialize by the report time it is given:
+        // the next sample, as when it reports every sample. Sized by the horizon instead, the
+        // first step is far too long, and the path that follows shifts with the parameters
+        // ten times as much (pk1 jitters by 0.1 % under 0.02 % parameter changes).
+        advanceTo(stepper, integ, stepped_ ? horizon_s_ : t, maxSteps);
+        if (integ.getTime() > tB_) {  // else: a start of interval, no time passed
+            takeStepEnd(integ.getState());
+            stepped_ = true;
+        }
+    }
+    // At a step end (within rounding): the integrator's state itself, already realized.
+    if (std::abs(t - tB_) <= 1e-12 * std::max(1.0, std::abs(tB_))) return integ.getState();
+
+    const double h = tB_ - tA_, s = (t - tA_) / h, s2 = s * s, s3 = s2 * s;
+    const double hA = 2 * s3 - 3 * s2 + 1, hdA = (s3 - 2 * s2 + s) * h, hB = 3 * s2 - 2 * s3, hdB = (s3 - s2) * h;
+    scratch_.updTime() = t;
+    Vector& y = scratch_.updY();
+    for (int i = 0; i < y.size(); ++i) y[i] = hA * yA_[i] + hdA * ydotA_[i] + hB * yB_[i] + hdB * ydotB_[i];
+    // As the integrator prepares its own interpolated states: prescribed motion (the
+    // driven wheels) overrides the interpolated q and u where it applies.
+    system_.realize(scratch_, Stage::Time);
+    system_.prescribeQ(scratch_);
+    system_.realize(scratch_, Stage::Position);
+    system_.prescribeU(scratch_);
+    system_.realize(scratch_, Stage::Acceleration);
+    return scratch_;
+}
+
+}  // namespace forkbench
