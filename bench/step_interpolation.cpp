@@ -3,6 +3,8 @@
 #include "bench/run_integration.h"
 
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 namespace forkbench {
 
@@ -29,6 +31,13 @@ const State& StepInterpolation::stateAt(TimeStepper& stepper, Integrator& integ,
         tA_ = tB_;
         started_ = true;
     }
+    const double tol = 1e-12 * std::max(1.0, std::abs(t));
+    if (t > horizon_s_ + tol || (started_ && t < tA_ - tol)) {
+        std::ostringstream msg;
+        msg << "StepInterpolation: t = " << t << " s lies outside [" << tA_ << ", " << horizon_s_
+            << "] s (the last step's start and the horizon)";
+        throw std::logic_error(msg.str());
+    }
     while (tB_ < t) {
         // CPodes sizes its first step after an initialize by the report time it is given:
         // the next sample, as when it reports every sample. Sized by the horizon instead, the
@@ -41,7 +50,7 @@ const State& StepInterpolation::stateAt(TimeStepper& stepper, Integrator& integ,
         }
     }
     // At a step end (within rounding): the integrator's state itself, already realized.
-    if (std::abs(t - tB_) <= 1e-12 * std::max(1.0, std::abs(tB_))) return integ.getState();
+    if (std::abs(t - tB_) <= tol) return integ.getState();
 
     const double h = tB_ - tA_, s = (t - tA_) / h, s2 = s * s, s3 = s2 * s;
     const double hA = 2 * s3 - 3 * s2 + 1, hdA = (s3 - 2 * s2 + s) * h, hB = 3 * s2 - 2 * s3, hdB = (s3 - s2) * h;

@@ -3,12 +3,14 @@
 // steps. The samples' position, speed and (realized, not interpolated) acceleration stray
 // from the cosine no more than the integrator's own step-end states do, they differ from
 // the integrator's own report-time states by less than either strays from the cosine, and
-// a prescribed speed holds exactly in every sample.
+// a prescribed speed holds exactly in every sample; a time beyond the horizon or before
+// the last step is refused.
 #include "bench/step_interpolation.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 using namespace forkbench;
 using namespace SimTK;
@@ -98,4 +100,7 @@ TEST(StepInterpolation, AgreesWithTheIntegratorsOwnReportStates) {
         ownError = std::max(ownError, b.errors(own)[0]);
     }
     EXPECT_LT(difference, ownError);
+    // Neither beyond the horizon nor back before the last step.
+    EXPECT_THROW(steps.stateAt(stepperA, *integA, 0.6, 0), std::logic_error);
+    EXPECT_THROW(steps.stateAt(stepperA, *integA, 0.1, 0), std::logic_error);
 }
