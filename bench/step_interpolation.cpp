@@ -32,7 +32,7 @@ const State& StepInterpolation::stateAt(TimeStepper& stepper, Integrator& integ,
         started_ = true;
     }
     const double tol = 1e-12 * std::max(1.0, std::abs(t));
-    if (t > horizon_s_ + tol || (started_ && t < tA_ - tol)) {
+    if (t > horizon_s_ + tol || t < tA_ - tol) {
         std::ostringstream msg;
         msg << "StepInterpolation: t = " << t << " s lies outside [" << tA_ << ", " << horizon_s_
             << "] s (the last step's start and the horizon)";
