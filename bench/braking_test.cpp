@@ -55,13 +55,13 @@ BrakingTestResult runBrakingTest(const ForkliftModel& model, const TestDefinitio
     const std::size_t n = test.sampleCount();
     const long total = static_cast<long>(n) + 2 * pad;
     RecordSampler record(model, result.equilibrium, static_cast<std::size_t>(total),
-                         firstSample + static_cast<double>(total - 1) * dt);
+                         firstSample + static_cast<double>(total - 1) * dt, stepper, integ, options.maxSteps);
     Channel speed{"speed_mps", "m/s", {}}, distance{"distance_m", "m", {}}, deceleration{"deceleration_mps2", "m/s^2", {}};
     double x0 = 0;
     say("record (brakes on at " + std::to_string(test.braking.start_s).substr(0, 5) + " s)");
     for (long k = 0; k < total; ++k) {
         const double t = firstSample + static_cast<double>(k) * dt;
-        const State& sample = record.sampleAt(stepper, integ, t, options.maxSteps);
+        const State& sample = record.sampleAt(t);
         if (k >= pad && k < pad + static_cast<long>(n)) {
             const SimbodyMatterSubsystem& matter = model.matter();
             const double x = matter.calcSystemMassCenterLocationInGround(sample)[0];

@@ -121,11 +121,11 @@ BumpTestResult runBumpTest(const ForkliftModel& model, const TestDefinition& tes
     const long pad = std::lround(options.padding_s * fs);
     const long total = static_cast<long>(n) + 2 * pad;
     RecordSampler record(model, rest, static_cast<std::size_t>(total),
-                         recordStart + static_cast<double>(total - 1 - pad) * dt);
+                         recordStart + static_cast<double>(total - 1 - pad) * dt, stepper, integ, options.maxSteps);
     say("record");
     for (long k = 0; k < total; ++k) {
         const double t = recordStart + static_cast<double>(k - pad) * dt;
-        const State& sample = record.sampleAt(stepper, integ, t, options.maxSteps);
+        const State& sample = record.sampleAt(t);
         if (options.onSample) options.onSample(sample);
         if (k % static_cast<long>(fs / 2) == 0)
             say("recorded " + std::to_string(static_cast<int>(100.0 * k / total)) + " %");

@@ -37,10 +37,10 @@ LiftCycleResult runLiftCycleTest(const ForkliftModel& model, const TestDefinitio
     const std::size_t n = test.sampleCount();
     const long total = static_cast<long>(n) + 2 * pad;
     RecordSampler record(model, result.equilibrium, static_cast<std::size_t>(total),
-                         firstSample + static_cast<double>(total - 1) * dt);
+                         firstSample + static_cast<double>(total - 1) * dt, stepper, integ, options.maxSteps);
     say("record (lift cycle, " + std::to_string(test.record_length_s).substr(0, 5) + " s)");
     for (long k = 0; k < total; ++k) {
-        record.sampleAt(stepper, integ, firstSample + static_cast<double>(k) * dt, options.maxSteps);
+        record.sampleAt(firstSample + static_cast<double>(k) * dt);
         if (k % static_cast<long>(fs) == 0) say("recorded " + std::to_string(static_cast<int>(100.0 * k / total)) + " %");
     }
     record.finish(static_cast<std::size_t>(pad), n, fs, test.lowpass_hz, options.lowpassOrder, result.channels,

@@ -8,8 +8,9 @@ namespace forkbench {
 using namespace SimTK;
 
 RecordSampler::RecordSampler(const ForkliftModel& model, const State& atRest, std::size_t samples,
-                             double lastSample_s)
-    : model_(model), sensors_(model, atRest), loads_(model), steps_(model.system(), lastSample_s) {
+                             double lastSample_s, TimeStepper& stepper, Integrator& integ, long maxSteps)
+    : model_(model), sensors_(model, atRest), loads_(model),
+      steps_(model.system(), stepper, integ, lastSample_s, maxSteps) {
     sensors_.addChannels(rawChannels_);
     loads_.addChannels(rawLoads_);
     for (TimeHistory* h : {&rawChannels_, &rawLoads_}) {  // no reallocation while recording
@@ -18,8 +19,8 @@ RecordSampler::RecordSampler(const ForkliftModel& model, const State& atRest, st
     }
 }
 
-const State& RecordSampler::sampleAt(TimeStepper& stepper, Integrator& integ, double t, long maxSteps) {
-    const State& sample = steps_.stateAt(stepper, integ, t, maxSteps);
+const State& RecordSampler::sampleAt(double t) {
+    const State& sample = steps_.stateAt(t);
     const std::vector<TyreContactSample> contacts = model_.contacts().calcContacts(sample);
     checkSane(model_, sample, contacts);
     rawChannels_.time_s.push_back(t);

@@ -15,12 +15,15 @@ class RecordSampler {
 public:
     /// `atRest`: the equilibrium the accelerometers measure from; `samples`: padding
     /// included; `lastSample_s`: the time of the last one (the integrator stops there).
-    RecordSampler(const ForkliftModel& model, const SimTK::State& atRest, std::size_t samples, double lastSample_s);
+    /// The record steps `integ`, just initialized through `stepper`, with at most `maxSteps`
+    /// integrator steps in the run (0: no limit).
+    RecordSampler(const ForkliftModel& model, const SimTK::State& atRest, std::size_t samples, double lastSample_s,
+                  SimTK::TimeStepper& stepper, SimTK::Integrator& integ, long maxSteps);
 
     /// Steps past `t` (later than the previous sample) and records the sample there.
     /// Returns the state, realized to Acceleration, valid until the next sample.
     /// @throws ComputationError when the integration fails or the state diverges.
-    const SimTK::State& sampleAt(SimTK::TimeStepper& stepper, SimTK::Integrator& integ, double t, long maxSteps);
+    const SimTK::State& sampleAt(double t);
 
     /// The recorded time of the last sample [s].
     double lastTime() const { return rawChannels_.time_s.back(); }

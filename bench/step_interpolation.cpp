@@ -10,7 +10,15 @@ namespace forkbench {
 
 using namespace SimTK;
 
-StepInterpolation::StepInterpolation(const System& system, double horizon_s) : system_(system), horizon_s_(horizon_s) {}
+StepInterpolation::StepInterpolation(const System& system, TimeStepper& stepper, Integrator& integ, double horizon_s,
+                                     long maxSteps)
+    : system_(system), stepper_(stepper), integ_(integ), horizon_s_(horizon_s), maxSteps_(maxSteps) {
+    integ_.setReturnEveryInternalStep(true);
+    stepper_.setReportAllSignificantStates(true);
+    scratch_ = integ_.getState();  // the one copy: the discrete variables stay as they are
+    takeStepEnd(integ_.getState());
+    tA_ = tB_;
+}
 
 void StepInterpolation::takeStepEnd(const State& s) {
     system_.realize(s, Stage::Acceleration);  // a no-op for the integrator's returned states
@@ -22,15 +30,7 @@ void StepInterpolation::takeStepEnd(const State& s) {
     ydotB_ = s.getYDot();
 }
 
-const State& StepInterpolation::stateAt(TimeStepper& stepper, Integrator& integ, double t, long maxSteps) {
-    if (!started_) {
-        integ.setReturnEveryInternalStep(true);
-        stepper.setReportAllSignificantStates(true);
-        scratch_ = integ.getState();  // the one copy: the discrete variables stay as they are
-        takeStepEnd(integ.getState());
-        tA_ = tB_;
-        started_ = true;
-    }
+const State& StepInterpolation::stateAt(double t) {
     const double tol = 1e-12 * std::max(1.0, std::abs(t));
     if (t > horizon_s_ + tol || t < tA_ - tol) {
         std::ostringstream msg;
@@ -43,14 +43,14 @@ const State& StepInterpolation::stateAt(TimeStepper& stepper, Integrator& integ,
         // the next sample, as when it reports every sample. Sized by the horizon instead, the
         // first step is far too long, and the path that follows shifts with the parameters
         // ten times as much (pk1 jitters by 0.1 % under 0.02 % parameter changes).
-        advanceTo(stepper, integ, stepped_ ? horizon_s_ : t, maxSteps);
-        if (integ.getTime() > tB_) {  // else: a start of interval, no time passed
-            takeStepEnd(integ.getState());
+        advanceTo(stepper_, integ_, stepped_ ? horizon_s_ : t, maxSteps_);
+        if (integ_.getTime() > tB_) {  // else: a start of interval, no time passed
+            takeStepEnd(integ_.getState());
             stepped_ = true;
         }
     }
     // At a step end (within rounding): the integrator's state itself, already realized.
-    if (std::abs(t - tB_) <= tol) return integ.getState();
+    if (std::abs(t - tB_) <= tol) return integ_.getState();
 
     const double h = tB_ - tA_, s = (t - tA_) / h, s2 = s * s, s3 = s2 * s;
     const double hA = 2 * s3 - 3 * s2 + 1, hdA = (s3 - 2 * s2 + s) * h, hB = 3 * s2 - 2 * s3, hdB = (s3 - s2) * h;

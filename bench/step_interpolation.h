@@ -16,23 +16,27 @@ namespace forkbench {
 
 class StepInterpolation {
 public:
-    /// `horizon_s`: the last time that will be asked for (the integrator never steps
-    /// beyond it). From the first call on, the integrator returns at each internal step
+    /// Steps `integ` (just initialized through `stepper`) on from its state; `horizon_s`:
+    /// the last time that will be asked for (the integrator never steps beyond it);
+    /// `maxSteps` as advanceTo's. From here on the integrator returns at each internal step
     /// and the stepper reports each of them.
-    StepInterpolation(const SimTK::System& system, double horizon_s);
+    StepInterpolation(const SimTK::System& system, SimTK::TimeStepper& stepper, SimTK::Integrator& integ,
+                      double horizon_s, long maxSteps);
 
-    /// The state at `t` (not before the previous call's), realized through
-    /// Stage::Acceleration; valid until the next call.
-    /// @throws ComputationError as advanceTo does.
-    const SimTK::State& stateAt(SimTK::TimeStepper& stepper, SimTK::Integrator& integ, double t, long maxSteps);
+    /// The state at `t`, realized through Stage::Acceleration; valid until the next call.
+    /// @throws ComputationError as advanceTo does; std::logic_error for a `t` beyond the
+    /// horizon or before the last step's start.
+    const SimTK::State& stateAt(double t);
 
 private:
     void takeStepEnd(const SimTK::State& s);
 
     const SimTK::System& system_;
+    SimTK::TimeStepper& stepper_;
+    SimTK::Integrator& integ_;
     const double horizon_s_;
-    bool started_ = false;
-    bool stepped_ = false;  ///< the integrator has stepped since the first call
+    const long maxSteps_;
+    bool stepped_ = false;  ///< the integrator has stepped since construction
     SimTK::State scratch_;  ///< the integrator's state once (discrete variables), then interpolants
     double tA_ = 0, tB_ = 0;
     SimTK::Vector yA_, ydotA_, yB_, ydotB_;

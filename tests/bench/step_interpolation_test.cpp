@@ -61,12 +61,12 @@ TEST(StepInterpolation, SamplesBetweenStepsAreAsGoodAsTheStepEnds) {
     TimeStepper stepper(rig.system, *integ);
     stepper.initialize(rig.start);
     const double fs = 2000, last = 1.0;
-    StepInterpolation steps(rig.system, last);
+    StepInterpolation steps(rig.system, stepper, *integ, last, 0);
     Vec3 samples(0), stepEnds(0);
     long count = 0;
     for (long k = 0; k <= std::lround(last * fs); ++k, ++count) {
         const double t = static_cast<double>(k) / fs;
-        const State& s = steps.stateAt(stepper, *integ, t, 0);
+        const State& s = steps.stateAt(t);
         ASSERT_NEAR(s.getTime(), t, 1e-12);
         samples = elementMax(samples, rig.errors(s));
         stepEnds = elementMax(stepEnds, rig.errors(integ->getState()));
@@ -88,11 +88,11 @@ TEST(StepInterpolation, AgreesWithTheIntegratorsOwnReportStates) {
     TimeStepper stepperA(a.system, *integA), stepperB(b.system, *integB);
     stepperA.initialize(a.start);
     stepperB.initialize(b.start);
-    StepInterpolation steps(a.system, 0.5);
+    StepInterpolation steps(a.system, stepperA, *integA, 0.5, 0);
     double difference = 0, ownError = 0;
     for (long k = 1; k <= 1000; ++k) {
         const double t = static_cast<double>(k) / 2000;
-        const State& s = steps.stateAt(stepperA, *integA, t, 0);
+        const State& s = steps.stateAt(t);
         stepperB.stepTo(t);
         const State& own = integB->getState();
         difference = std::max(difference, std::abs(a.mass.getOneQ(s, MobilizerQIndex(0)) -
@@ -101,6 +101,6 @@ TEST(StepInterpolation, AgreesWithTheIntegratorsOwnReportStates) {
     }
     EXPECT_LT(difference, ownError);
     // Neither beyond the horizon nor back before the last step.
-    EXPECT_THROW(steps.stateAt(stepperA, *integA, 0.6, 0), std::logic_error);
-    EXPECT_THROW(steps.stateAt(stepperA, *integA, 0.1, 0), std::logic_error);
+    EXPECT_THROW(steps.stateAt(0.6), std::logic_error);
+    EXPECT_THROW(steps.stateAt(0.1), std::logic_error);
 }
