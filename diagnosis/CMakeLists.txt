@@ -14,6 +14,7 @@ add_library(forkbench_diagnosis
   diagnosis_data.cpp
   diagnosis_symptoms.cpp
   diagnosis_candidate.cpp
+  screening_refinement.cpp
   heldout_comparison.cpp
   diagnosis_base_parameters.cpp
   diagnosis_verdict.cpp

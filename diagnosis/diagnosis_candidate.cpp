@@ -1,6 +1,7 @@
 #include "diagnosis/diagnosis_candidate.h"
 #include "diagnosis/diagnosis_settings.h"
 #include "diagnosis/remote_candidate_evaluation.h"
+#include "diagnosis/screening_refinement.h"
 #include "bench/extensions/model_extension.h"
 #include "calibration/optimizer.h"
 #include "measurement/simulation.h"
@@ -277,13 +278,32 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
     });
     for (std::size_t i = 0; i < design.size(); ++i)
         if (first[i] != i) screened[i] = {screened[first[i]].first, true};
+    std::vector<ScreenedPoint> tried;
     for (std::size_t i = 0; i < design.size(); ++i) {
         const double objective = account(screened[i]).objective;
+        tried.push_back({design[i], objective});
         if (objective < bestScreened) {
             bestScreened = objective;
             problem.start = design[i];
         }
     }
+    // The screening's lines refined (screening_refinement.h): each pass tries, line by line,
+    // the parabola's vertex where it predicts a point better than the best so far.
+    std::vector<std::size_t> addedAxes;
+    for (std::size_t i = 0; i < model.parameters().size(); ++i)
+        if (model.parameters()[i].extension) addedAxes.push_back(i);
+    const auto lines = screeningLines(tried, addedAxes);
+    for (int pass = 0; pass < kDiagnosisSettings.screeningRefinements; ++pass)
+        for (const auto& [through, axis] : lines) {
+            const auto vertex = parabolicLineVertex(tried, through, axis, bestScreened, options.xTolerance);
+            if (!vertex) continue;
+            const double objective = evaluateOne(vertex->z).objective;
+            tried.push_back({vertex->z, objective});
+            if (objective < bestScreened) {
+                bestScreened = objective;
+                problem.start = vertex->z;
+            }
+        }
     problem.constraintCount = 0;
     problem.jobs = 1;
     problem.evaluate = [&](int, const std::vector<std::vector<double>>& points) {

@@ -8,7 +8,8 @@
 /// 3. Every extension of the catalogue that applies (ModelExtension::whyNotApplicable; none
 ///    the vehicle already has) is calibrated with the same base parameters, warm-started
 ///    from the base fit, after a screening at six levels per added parameter
-///    (screeningDesign, diagnosis_candidate.h; the levels in diagnosis_settings.h). Candidates run in
+///    (screeningDesign, diagnosis_candidate.h; the levels in diagnosis_settings.h) and the
+///    parabolic refinement of its lines (screening_refinement.h). Candidates run in
 ///    parallel on --jobs threads; each is serial and deterministic, so the result does not
 ///    depend on --jobs.
 /// 4. Every model is measured on the held-out data (the even runs), and the verdict follows

@@ -95,6 +95,13 @@ struct DiagnosisSettings {
     /// diagnosis_candidate.h.
     std::array<double, 6> screeningLevels{0.125, 0.25, 0.375, 0.625, 0.75, 0.875};
 
+    /// Passes of successive parabolic interpolation along each screened line before the
+    /// local fit (screening_refinement.h): the first puts a point in a valley that lies
+    /// between two levels, the second narrows it with the first's point in its bracket; a
+    /// pass tries a line only where its parabola predicts a point better than the best so
+    /// far, so it costs at most a few evaluations per candidate.
+    int screeningRefinements = 2;
+
     /// The compared window opens this long before the front impact [s], so the rising edge
     /// of the first impact is compared whole (as the calibration's signal objective,
     /// calibration_settings.h), and closes at least this long before the end of the

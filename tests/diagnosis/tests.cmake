@@ -5,6 +5,7 @@ forkbench_add_test_executable(diagnosis_tests
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_data_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_candidate_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/screening_refinement_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/heldout_comparison_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_base_parameters_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diagnosis_verdict_test.cpp
