@@ -19,10 +19,18 @@ DiagnosisData makeDiagnosisData(const MeasuredDataset& dataset, double wheelbase
     const double recordEnd_s = static_cast<double>(d.test.sampleCount()) * step;
     d.windows = calcFeatureWindows(d.test, wheelbase_m, recordEnd_s);
     d.evalTest = d.test;
-    if (evalRecord_s > 0 && evalRecord_s < d.test.record_length_s)
-        d.evalTest.record_length_s = std::round(evalRecord_s * d.test.sample_rate_hz) / d.test.sample_rate_hz;
+    // Nothing after the compared window enters a fit, so without a shorter record asked for
+    // the evaluations end there, after the filters' margin (the held-out assessment still
+    // simulates the whole record). Rounded up to a sample, so the window keeps its end.
+    const double windowEnd_s = d.windows.rearImpact_s + windowEndAfterRear_s;
+    const double evalLength_s =
+        evalRecord_s > 0
+            ? std::round(evalRecord_s * d.test.sample_rate_hz) / d.test.sample_rate_hz
+            : std::ceil((windowEnd_s + kDiagnosisSettings.recordEndMargin_s) * d.test.sample_rate_hz - 1e-9) /
+                  d.test.sample_rate_hz;
+    if (evalLength_s < d.test.record_length_s) d.evalTest.record_length_s = evalLength_s;
     const double begin_s = d.windows.frontImpact_s - kDiagnosisSettings.windowBeginBeforeFront_s;
-    const double end_s = std::min(d.windows.rearImpact_s + windowEndAfterRear_s, d.evalTest.record_length_s - kDiagnosisSettings.recordEndMargin_s);
+    const double end_s = std::min(windowEnd_s, d.evalTest.record_length_s - kDiagnosisSettings.recordEndMargin_s);
     if (!(begin_s >= 0 && end_s > d.windows.rearImpact_s + 0.2)) {
         std::ostringstream msg;
         msg << d.test.folder << "/test.json: the diagnosis window [" << begin_s << ", " << end_s

@@ -45,7 +45,9 @@ struct DiagnosisData {
     std::string source;
 };
 
-/// @param evalRecord_s  length of the record evaluations simulate; 0: the whole record.
+/// @param evalRecord_s  length of the record evaluations simulate; 0: up to the compared
+///   window's end and the filters' margin (DiagnosisSettings::recordEndMargin_s), or the
+///   whole record if it is shorter.
 /// @param windowEndAfterRear_s  the window closes at t_r + this, or earlier at the end of
 ///   the evaluated record less 0.05 s (the rig filter's margin).
 /// @throws InputError with fewer than two runs (nothing to hold out) or a record too short

@@ -60,7 +60,9 @@ struct DiagnosisSettings {
     long stepBudgetFactor = 10;
 
     /// The record --fast simulates [s]: it holds the pk1 and pk2 windows of the bundled
-    /// tests; 0 (the full diagnosis) simulates the whole record.
+    /// tests. The full diagnosis's evaluations simulate up to the compared window's end and
+    /// recordEndMargin_s (nothing later enters a fit: 2.38 s of the bundled test's 5 s); its
+    /// held-out assessment simulates the whole record.
     double fastRecord_s = 2.6;
 
     /// The compared window closes this long after the rear impact [s] (or earlier at the end

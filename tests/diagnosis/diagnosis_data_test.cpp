@@ -47,6 +47,19 @@ TEST(DiagnosisData, OddRunsAreFittedEvenRunsHeldOut) {
     EXPECT_LE(d.average.time_s[d.end - 1], 2.6 - 0.05 + 1e-9);
 }
 
+TEST(DiagnosisData, TheFullDiagnosisEvaluatesUpToTheWindowsEndAndTheFilterMargin) {
+    const DiagnosisData d = makeDiagnosisData(constantRuns(3), 1.5, 0, 0.8);
+    // The bundled test: t_r = t_f + wheelbase / speed; the window closes at t_r + 0.8 s and
+    // the evaluated record 0.05 s later (at a sample), well before the 5 s record's end.
+    const double tr = d.test.front_impact_time_s + 1.5 / (d.test.speed_kmh / 3.6);
+    EXPECT_NEAR(d.windows.rearImpact_s, tr, 1e-9);
+    EXPECT_NEAR(d.evalTest.record_length_s, tr + 0.85, 1.0 / d.test.sample_rate_hz);
+    EXPECT_GE(d.evalTest.record_length_s, tr + 0.85 - 1e-9);
+    EXPECT_DOUBLE_EQ(d.test.record_length_s, 5.0);  // the assessment's record stays whole
+    EXPECT_NEAR(d.average.time_s[d.end], tr + 0.8, 1.0 / d.test.sample_rate_hz);
+    EXPECT_EQ(d.split.samples, d.evalTest.sampleCount());
+}
+
 TEST(DiagnosisData, OneRunLeavesNothingToHoldOut) {
     try {
         makeDiagnosisData(constantRuns(1), 1.5, 0, 0.8);
