@@ -5,12 +5,12 @@
 /// fixed fractions of its range, at two base starts. Where the base fit has bent its
 /// parameters to make up for the missing effect (a stiffer ground contact for a progressive
 /// tyre), the candidate's best screened point is the warm start, neutral: the effect "fits
-/// worse" there, the local fit cannot leave it (a warm base parameter moves 2 % per
-/// iteration, its valley is about 2 % wide), and the valley of the true effect at the file's
+/// worse" there, the local fit cannot leave it (a warm base parameter's first step is 1 %,
+/// its valley about 2 % wide), and the valley of the true effect at the file's
 /// base values lies between two levels. Measured on a progressive tyre of exponent 1.65
 /// (fit mean square, (m/s^2)^2): warm start neutral 0.44; at the file's values, levels 1.5
-/// and 1.75 give 2.23 and 0.89, the effect's true value about 0.05. A parabola through a
-/// line's lowest level and its neighbours puts its vertex in that valley.
+/// and 1.75 give 2.23 and 0.89. A parabola through a line's lowest level and its neighbours
+/// puts its vertex in that valley: 0.096 at exponent 1.658.
 ///
 /// A line is the set of evaluated points that differ from one another only in one added
 /// parameter's coordinate. A vertex is tried only where its predicted objective beats the
