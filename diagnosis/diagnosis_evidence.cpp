@@ -1,5 +1,6 @@
 #include "diagnosis/diagnosis_evidence.h"
 #include "diagnosis/diagnosis_settings.h"
+#include "diagnosis/diagnosis_verdict.h"
 #include "common/number_format.h"
 
 #include <algorithm>
@@ -94,6 +95,10 @@ std::vector<std::string> evidenceLines(const DiagnosisData& data, const Assessme
                       numberText(best->gain_pct) + " % (per run " + numberText(best->runs.gain_pct.mean) + " +- " +
                       numberText(best->runs.gain_pct.standardError) + " %, t = " + numberText(best->runs.t) +
                       "), BIC " + criterionText(best->criterion) + " vs base " + criterionText(base.criterion));
+        const VerdictNumbers numbers{best->criterion, best->gain_pct, best->runs.t, best->checks.pass()};
+        for (const std::string& why :
+             statisticalShortfalls(numbers, {kDiagnosisSettings.minimumGain_pct, tCritical}, base.criterion))
+            out.push_back(best->id + ": " + why);
         for (const std::string& why : best->checks.reasons()) out.push_back(best->id + ": " + why);
     } else {
         out.push_back("no candidate extension could be evaluated");

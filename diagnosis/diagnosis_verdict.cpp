@@ -1,4 +1,5 @@
 #include "diagnosis/diagnosis_verdict.h"
+#include "diagnosis/diagnosis_settings.h"
 
 #include <boost/math/distributions/students_t.hpp>
 
@@ -34,6 +35,20 @@ Verdict chooseVerdict(double baseCriterion, const std::vector<VerdictNumbers>& c
         if (!v.best || criterion < candidates[*v.best].criterion) v.best = i;
     }
     return v;
+}
+
+std::vector<std::string> statisticalShortfalls(const VerdictNumbers& c, const VerdictRule& rule, double baseCriterion) {
+    std::vector<std::string> out;
+    if (!(c.gain_pct >= rule.minimumGain_pct))
+        out.push_back("its held-out gain " + numberText(c.gain_pct) + " % is below the minimum " +
+                      numberText(rule.minimumGain_pct) + " %");
+    if (!(c.t > rule.tCritical))
+        out.push_back("not significant run by run: t = " + numberText(c.t) + " is not above t_critical " +
+                      numberText(rule.tCritical));
+    if (!(c.criterion < baseCriterion))
+        out.push_back("its BIC " + criterionText(c.criterion) + " is not below the base model's " +
+                      criterionText(baseCriterion));
+    return out;
 }
 
 }  // namespace forkbench

@@ -14,6 +14,7 @@
 /// diagnosis_judgement.h); the first in catalogue order on a tie. Otherwise none.
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace forkbench {
@@ -52,5 +53,12 @@ struct Verdict {
 bool isSignificant(const VerdictNumbers& candidate, const VerdictRule& rule);
 
 Verdict chooseVerdict(double baseCriterion, const std::vector<VerdictNumbers>& candidates, const VerdictRule& rule);
+
+/// The statistical parts of the rule a candidate fails, one sentence each, with its numbers
+/// (the physical checks give their own: PhysicsChecks::reasons): a gain below the minimum,
+/// a t not above t_critical, a criterion not below the base model's. Empty if it passes
+/// them all.
+std::vector<std::string> statisticalShortfalls(const VerdictNumbers& candidate, const VerdictRule& rule,
+                                               double baseCriterion);
 
 }  // namespace forkbench

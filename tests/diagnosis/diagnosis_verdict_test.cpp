@@ -100,3 +100,19 @@ TEST(Verdict, ACandidateThatDoesNotShowItsPhysicsIsNeverNamed) {
     EXPECT_EQ(*v.best, 0u);
     EXPECT_FALSE(chooseVerdict(100.0, {{80.0, 20.0, 6.0, false}}, kRule).cause);
 }
+
+TEST(Verdict, ACandidateLeftUnnamedSaysWhichStatisticalTestItFails) {
+    // Each part of the rule on its own, with the numbers: gain 2.5 % < 3 %, t 1.5 <= 2, BIC 101 >= 100.
+    const auto all = statisticalShortfalls({101.0, 2.5, 1.5}, kRule, 100.0);
+    ASSERT_EQ(all.size(), 3u);
+    EXPECT_NE(all[0].find("2.5 % is below the minimum 3 %"), std::string::npos) << all[0];
+    EXPECT_NE(all[1].find("t = 1.5 is not above t_critical 2"), std::string::npos) << all[1];
+    EXPECT_NE(all[2].find("not below the base model's 100"), std::string::npos) << all[2];
+    // A large gain that the runs cannot separate from their scatter: only the t test fails.
+    const auto onlyT = statisticalShortfalls({90.0, 37.0, 1.9}, kRule, 100.0);
+    ASSERT_EQ(onlyT.size(), 1u);
+    EXPECT_NE(onlyT[0].find("not significant run by run"), std::string::npos);
+    // Exactly t_critical is not above it; a candidate passing every part has nothing to say.
+    EXPECT_EQ(statisticalShortfalls({90.0, 5.0, 2.0}, kRule, 100.0).size(), 1u);
+    EXPECT_TRUE(statisticalShortfalls({90.0, 5.0, 2.01}, kRule, 100.0).empty());
+}
