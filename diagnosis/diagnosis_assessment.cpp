@@ -19,4 +19,6 @@ void assess(Assessment& a, const DiagnosisData& d) {
     a.k = static_cast<int>(a.model->parameters().size());
 }
 
+VerdictNumbers verdictNumbers(const Assessment& a) { return {a.criterion, a.gain_pct, a.runs.t, a.checks.pass()}; }
+
 }  // namespace forkbench

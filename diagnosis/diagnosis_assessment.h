@@ -7,6 +7,7 @@
 #include "diagnosis/diagnosis_physics_checks.h"
 #include "diagnosis/diagnosis_signature.h"
 #include "diagnosis/diagnosis_symptoms.h"
+#include "diagnosis/diagnosis_verdict.h"
 #include "diagnosis/heldout_comparison.h"
 #include "measurement/simulation.h"
 
@@ -40,5 +41,9 @@ struct Assessment {
 /// Simulates the fitted model on the whole test (with modes) and fills the held-out
 /// residuals, the symptoms and k.
 void assess(Assessment& a, const DiagnosisData& data);
+
+/// What the verdict reads of a scored model: its criterion, gain, per-run t and whether its
+/// physical checks pass.
+VerdictNumbers verdictNumbers(const Assessment& a);
 
 }  // namespace forkbench

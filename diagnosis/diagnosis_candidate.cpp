@@ -278,15 +278,16 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
     });
     for (std::size_t i = 0; i < design.size(); ++i)
         if (first[i] != i) screened[i] = {screened[first[i]].first, true};
+    // Every screened point, kept for the refinement of its lines.
     std::vector<ScreenedPoint> tried;
-    for (std::size_t i = 0; i < design.size(); ++i) {
-        const double objective = account(screened[i]).objective;
-        tried.push_back({design[i], objective});
+    auto keep = [&](const std::vector<double>& z, double objective) {
+        tried.push_back({z, objective});
         if (objective < bestScreened) {
             bestScreened = objective;
-            problem.start = design[i];
+            problem.start = z;
         }
-    }
+    };
+    for (std::size_t i = 0; i < design.size(); ++i) keep(design[i], account(screened[i]).objective);
     // The screening's lines refined (screening_refinement.h): each pass tries, line by line,
     // the parabola's vertex where it predicts a point better than the best so far.
     std::vector<std::size_t> addedAxes;
@@ -296,13 +297,7 @@ CandidateFit fitCandidate(const CandidateModel& model, const DiagnosisData& data
     for (int pass = 0; pass < kDiagnosisSettings.screeningRefinements; ++pass)
         for (const auto& [through, axis] : lines) {
             const auto vertex = parabolicLineVertex(tried, through, axis, bestScreened, options.xTolerance);
-            if (!vertex) continue;
-            const double objective = evaluateOne(vertex->z).objective;
-            tried.push_back({vertex->z, objective});
-            if (objective < bestScreened) {
-                bestScreened = objective;
-                problem.start = vertex->z;
-            }
+            if (vertex) keep(vertex->z, evaluateOne(vertex->z).objective);
         }
     problem.constraintCount = 0;
     problem.jobs = 1;

@@ -1,6 +1,5 @@
 #include "diagnosis/diagnosis_evidence.h"
 #include "diagnosis/diagnosis_settings.h"
-#include "diagnosis/diagnosis_verdict.h"
 #include "common/number_format.h"
 
 #include <algorithm>
@@ -95,9 +94,8 @@ std::vector<std::string> evidenceLines(const DiagnosisData& data, const Assessme
                       numberText(best->gain_pct) + " % (per run " + numberText(best->runs.gain_pct.mean) + " +- " +
                       numberText(best->runs.gain_pct.standardError) + " %, t = " + numberText(best->runs.t) +
                       "), BIC " + criterionText(best->criterion) + " vs base " + criterionText(base.criterion));
-        const VerdictNumbers numbers{best->criterion, best->gain_pct, best->runs.t, best->checks.pass()};
         for (const std::string& why :
-             statisticalShortfalls(numbers, {kDiagnosisSettings.minimumGain_pct, tCritical}, base.criterion))
+             statisticalShortfalls(verdictNumbers(*best), {kS.minimumGain_pct, tCritical}, base.criterion))
             out.push_back(best->id + ": " + why);
         for (const std::string& why : best->checks.reasons()) out.push_back(best->id + ": " + why);
     } else {

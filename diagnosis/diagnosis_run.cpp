@@ -178,7 +178,7 @@ Verdict scoreCandidates(const Assessment& base, std::vector<Assessment>& done, d
     std::vector<VerdictNumbers> numbers;
     for (Assessment& a : done) {
         scoreAgainstBase(base, a, nEff);
-        numbers.push_back({a.criterion, a.gain_pct, a.runs.t, a.checks.pass()});
+        numbers.push_back(verdictNumbers(a));
     }
     const Verdict v = chooseVerdict(base.criterion, numbers, {kS.minimumGain_pct, tCritical});
     for (std::size_t i = 0; i < done.size(); ++i) done[i].significant = v.significant[i];

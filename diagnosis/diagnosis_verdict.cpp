@@ -21,8 +21,14 @@ double perRunTCritical(std::size_t heldoutRuns, std::size_t candidates, double f
                        : INFINITY;
 }
 
+namespace {
+// The two parts of significance, each once: isSignificant and statisticalShortfalls read them.
+bool meetsMinimumGain(const VerdictNumbers& c, const VerdictRule& rule) { return c.gain_pct >= rule.minimumGain_pct; }
+bool passesRunTest(const VerdictNumbers& c, const VerdictRule& rule) { return c.t > rule.tCritical; }
+}  // namespace
+
 bool isSignificant(const VerdictNumbers& c, const VerdictRule& rule) {
-    return c.gain_pct >= rule.minimumGain_pct && c.t > rule.tCritical;
+    return meetsMinimumGain(c, rule) && passesRunTest(c, rule);
 }
 
 Verdict chooseVerdict(double baseCriterion, const std::vector<VerdictNumbers>& candidates, const VerdictRule& rule) {
@@ -39,10 +45,10 @@ Verdict chooseVerdict(double baseCriterion, const std::vector<VerdictNumbers>& c
 
 std::vector<std::string> statisticalShortfalls(const VerdictNumbers& c, const VerdictRule& rule, double baseCriterion) {
     std::vector<std::string> out;
-    if (!(c.gain_pct >= rule.minimumGain_pct))
+    if (!meetsMinimumGain(c, rule))
         out.push_back("its held-out gain " + numberText(c.gain_pct) + " % is below the minimum " +
                       numberText(rule.minimumGain_pct) + " %");
-    if (!(c.t > rule.tCritical))
+    if (!passesRunTest(c, rule))
         out.push_back("not significant run by run: t = " + numberText(c.t) + " is not above t_critical " +
                       numberText(rule.tCritical));
     if (!(c.criterion < baseCriterion))
